@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(cae_explore)
+
+find_package(catkin REQUIRED COMPONENTS
+  message_generation
+  std_msgs
+  geometry_msgs
+  sensor_msgs
+  nav_msgs
+  visualization_msgs
+  std_srvs
+)
+
+# The Python package lives in src/cae_explore; catkin merges it with the generated messages.
+catkin_python_setup()
+
+add_message_files(
+  FILES
+  Pedestrian.msg
+  PedestrianArray.msg
+)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs std_srvs
+)
+
+catkin_install_python(PROGRAMS
+  nodes/sim_node
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+install(DIRECTORY launch params models worlds
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/sim.test)
+endif()

@@ -1,0 +1,110 @@
+"""A precomputed distance field of a world's static geometry, for cheap proximity queries.
+
+Every static surface (wall segments, polygon edges, circles, occupied image cells) is
+rasterised onto an axis-aligned grid and a Euclidean distance transform taken. A lookup then
+costs a few array reads instead of a pass over every segment. The field is approximate, to
+within about one cell; callers use it to skip the exact test when a point is plainly far
+from everything, and for the pedestrians' wall forces.
+"""
+import math
+
+import numpy as np
+from scipy.ndimage import distance_transform_edt
+
+
+class DistanceField:
+    """Distance (m) from any point to the nearest static surface, and the way out.
+
+    Args:
+        world: a :class:`~cae_explore.sim.world.World`.
+        resolution: cell size, m (our choice: 0.05 m, or the map image's if finer).
+        margin: free border around the world's bounds, m.
+    """
+
+    def __init__(self, world, resolution=0.05, margin=1.0):
+        if world.image is not None:
+            resolution = min(resolution, world.image.resolution)
+        self.resolution = res = float(resolution)
+        x0, y0, x1, y1 = world.bounds
+        self.x0, self.y0 = x0 - margin, y0 - margin
+        self.width = int(math.ceil((x1 - x0 + 2 * margin) / res)) + 1
+        self.height = int(math.ceil((y1 - y0 + 2 * margin) / res)) + 1
+        surface = np.zeros((self.height, self.width), bool)
+        self._mark(surface, _segment_samples(world.segments, res / 2))
+        for cx, cy, r in world.circles:
+            self._mark(surface, _disc_samples(cx, cy, r, res / 2))
+        if world.image is not None:
+            self._mark(surface, _image_samples(world.image))
+        if surface.any():
+            edt = distance_transform_edt(~surface)
+        else:
+            edt = np.full(surface.shape, float(self.width + self.height))
+        # Cell-centre distance to the nearest marked cell, less half a cell for its extent.
+        self.distance = np.maximum(edt - 0.5, 0.0) * res
+        gy, gx = np.gradient(edt)
+        norm = np.hypot(gx, gy)
+        norm[norm < 1e-9] = 1.0
+        self.normal_x, self.normal_y = gx / norm, gy / norm
+        self._flat = self.distance.ravel()
+        self.error = res * math.sqrt(2.0)  # worst-case error of a lookup, m
+
+    def _cells(self, x, y):
+        ix = np.clip(((x - self.x0) / self.resolution).astype(np.int64), 0, self.width - 1)
+        iy = np.clip(((y - self.y0) / self.resolution).astype(np.int64), 0, self.height - 1)
+        return ix, iy
+
+    def _mark(self, surface, points):
+        if len(points):
+            ix, iy = self._cells(points[:, 0], points[:, 1])
+            surface[iy, ix] = True
+
+    def lookup(self, points):
+        """``(distance (P,), normal (P, 2))`` for ``(P, 2)`` points: approximate distance to
+        the nearest surface (m) and the unit vector pointing away from it."""
+        ix, iy = self._cells(points[:, 0], points[:, 1])
+        normal = np.empty((len(points), 2))
+        normal[:, 0] = self.normal_x[iy, ix]
+        normal[:, 1] = self.normal_y[iy, ix]
+        return self.distance[iy, ix], normal
+
+    def distance_at(self, x, y):
+        """Approximate distance (m) from one point to the nearest surface (scalar, fast)."""
+        ix = min(max(int((x - self.x0) / self.resolution), 0), self.width - 1)
+        iy = min(max(int((y - self.y0) / self.resolution), 0), self.height - 1)
+        return self._flat[iy * self.width + ix]
+
+
+def _segment_samples(segments, spacing):
+    """Points along every segment, at most ``spacing`` m apart, ``(K, 2)``."""
+    if len(segments) == 0:
+        return np.zeros((0, 2))
+    length = np.hypot(segments[:, 2] - segments[:, 0], segments[:, 3] - segments[:, 1])
+    counts = np.ceil(length / spacing).astype(np.int64) + 1
+    owner = np.repeat(np.arange(len(segments)), counts)
+    step = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    u = step / np.maximum(counts[owner] - 1, 1)
+    s = segments[owner]
+    return np.stack([s[:, 0] + u * (s[:, 2] - s[:, 0]), s[:, 1] + u * (s[:, 3] - s[:, 1])], axis=1)
+
+
+def _disc_samples(cx, cy, r, spacing):
+    """Points covering a solid disc (its rim and a grid inside), ``(K, 2)``."""
+    n_rim = max(8, int(math.ceil(2 * math.pi * r / spacing)))
+    a = np.linspace(0, 2 * math.pi, n_rim, endpoint=False)
+    rim = np.stack([cx + r * np.cos(a), cy + r * np.sin(a)], axis=1)
+    g = np.arange(-r, r + spacing, spacing)
+    gx, gy = np.meshgrid(g, g)
+    keep = gx ** 2 + gy ** 2 <= r * r
+    return np.vstack([rim, np.stack([cx + gx[keep], cy + gy[keep]], axis=1)])
+
+
+def _image_samples(image):
+    """World points at the centre and corners-inset of every occupied image cell."""
+    iy, ix = np.nonzero(image.occupied)
+    pts = []
+    for ox, oy in ((0.5, 0.5), (0.2, 0.2), (0.8, 0.2), (0.2, 0.8), (0.8, 0.8)):
+        u, v = (ix + ox) * image.resolution, (iy + oy) * image.resolution
+        c, s = math.cos(image.origin[2]), math.sin(image.origin[2])
+        pts.append(np.stack([image.origin[0] + u * c - v * s, image.origin[1] + u * s + v * c],
+                            axis=1))
+    return np.vstack(pts)

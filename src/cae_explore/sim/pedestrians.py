@@ -1,0 +1,259 @@
+"""Pedestrians: discs walking waypoint paths or wandering, moved by a social-force model.
+
+Each pedestrian is pulled toward its current target at its preferred speed and pushed away
+from the other pedestrians, from walls and obstacles and (if it reacts) from the robot,
+with exponential forces in the style of Helbing and Molnar's social force model. After
+every sub-step hard constraints take out any overlap left between pedestrians or with
+walls, so pedestrians never stand inside each other or inside an obstacle.
+
+The force constants are not in the CAE paper; they are our choice, in the usual
+social-force ranges, and are the fields of :class:`SocialForceParams`.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import WorldError
+from ..params import check_number
+from .geometry import nearest_on_segments
+
+
+@dataclass(frozen=True)
+class SocialForceParams:
+    """Constants of the social-force model (our choice; forces are per unit mass).
+
+    Attributes:
+        relax_time: time to reach the preferred velocity, s.
+        ped_strength, ped_range: pedestrian-pedestrian repulsion A (m/s^2) and B (m).
+        wall_strength, wall_range: wall repulsion, m/s^2 and m.
+        robot_strength, robot_range: repulsion from the robot (reacting pedestrians), m/s^2, m.
+        max_speed_factor: speed cap as a multiple of the preferred speed (never over 1.5 m/s).
+        target_tolerance: a waypoint is reached within this distance, m.
+        max_substep: longest integration step, s.
+    """
+
+    relax_time: float = 0.5
+    ped_strength: float = 2.0
+    ped_range: float = 0.3
+    wall_strength: float = 5.0
+    wall_range: float = 0.15
+    robot_strength: float = 3.0
+    robot_range: float = 0.4
+    max_speed_factor: float = 1.3
+    target_tolerance: float = 0.3
+    max_substep: float = 0.1
+
+    def __post_init__(self):
+        for name in ("relax_time", "ped_range", "wall_range", "robot_range",
+                     "target_tolerance", "max_substep"):
+            check_number(f"social_force.{name}", getattr(self, name), 0, 10, low_open=True)
+        for name in ("ped_strength", "wall_strength", "robot_strength"):
+            check_number(f"social_force.{name}", getattr(self, name), 0, 100)
+        check_number("social_force.max_speed_factor", self.max_speed_factor, 1, 3)
+
+
+MAX_SPEED = 1.5  # m/s: the fastest a simulated person walks
+
+
+class Crowd:
+    """The state of every pedestrian of a world, and its stepping.
+
+    Arrays: ``pos`` and ``vel`` ``(N, 2)`` in m and m/s, ``radius`` and ``speed`` ``(N,)``.
+    """
+
+    def __init__(self, world, specs, rng, avoid_points=(), params=SocialForceParams(),
+                 reacts_override=None):
+        self.world, self.specs, self.rng, self.params = world, specs, rng, params
+        n = len(specs)
+        self.radius = np.array([s.radius for s in specs], np.float64)
+        self.speed = np.array([s.speed for s in specs], np.float64)
+        self.reacts = np.array([s.reacts_to_robot if reacts_override is None else reacts_override
+                                for s in specs], bool)
+        self.pos = np.zeros((n, 2))
+        self.vel = np.zeros((n, 2))
+        self.target = np.zeros((n, 2))
+        self.waypoint_index = np.zeros(n, np.int64)
+        self.direction = np.ones(n, np.int64)
+        self.slow_time = np.zeros(n)
+        placed = [np.asarray(p, np.float64) for p in avoid_points]
+        for i, spec in enumerate(specs):
+            if spec.start is not None:
+                self.pos[i] = spec.start
+            else:
+                point = self._sample_free(spec, self.radius[i], placed)
+                if point is None:
+                    raise WorldError(world.path, f"pedestrians[{i}]",
+                                     "found no free place to start in its area or wander disc")
+                self.pos[i] = point
+            placed.append(self.pos[i].copy())
+            if len(spec.waypoints):
+                self.target[i] = spec.waypoints[0]
+                if np.hypot(*(self.target[i] - self.pos[i])) < params.target_tolerance:
+                    self._advance_waypoint(i)
+            else:
+                self._new_wander_target(i)
+
+    def __len__(self):
+        return len(self.specs)
+
+    def states(self):
+        """``(N, 5)`` array of ``x, y, vx, vy, radius``."""
+        return np.hstack([self.pos, self.vel, self.radius[:, None]])
+
+    def step(self, dt, robot_xy=None, robot_radius=0.0):
+        """Advance every pedestrian by ``dt`` seconds (sub-stepped)."""
+        if len(self.specs) == 0 or dt <= 0:
+            return
+        n_sub = max(1, int(math.ceil(dt / self.params.max_substep - 1e-9)))
+        for _ in range(n_sub):
+            self._substep(dt / n_sub, robot_xy, robot_radius)
+
+    # ------------------------------------------------------------------ internals
+
+    def _substep(self, dt, robot_xy, robot_radius):
+        p = self.params
+        self._update_targets(dt)
+        to_target = self.target - self.pos
+        dist = np.hypot(to_target[:, 0], to_target[:, 1])
+        direction = to_target / np.maximum(dist, 1e-9)[:, None]
+        # Slow down on arrival instead of orbiting the target.
+        desired = direction * np.minimum(self.speed, dist / p.relax_time)[:, None]
+        force = (desired - self.vel) / p.relax_time
+        force += self._pedestrian_forces()
+        wall_dist, wall_normal = self._nearest_walls()
+        force += (p.wall_strength * np.exp((self.radius - wall_dist) / p.wall_range))[:, None] * wall_normal
+        if robot_xy is not None and self.reacts.any():
+            away = self.pos - np.asarray(robot_xy)
+            d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
+            mag = p.robot_strength * np.exp((self.radius + robot_radius - d) / p.robot_range)
+            force += np.where(self.reacts[:, None], (mag / d)[:, None] * away, 0.0)
+        self.vel += force * dt
+        cap = np.minimum(self.speed * p.max_speed_factor, MAX_SPEED)
+        speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        self.vel *= np.minimum(1.0, cap / np.maximum(speed, 1e-9))[:, None]
+        self.pos += self.vel * dt
+        # Hard constraints: people apart, then out of walls (walls win a conflict).
+        self._separate_pedestrians()
+        self._push_out_of_walls()
+
+    def _pedestrian_forces(self):
+        n = len(self.specs)
+        if n < 2:
+            return np.zeros((n, 2))
+        diff = self.pos[:, None, :] - self.pos[None, :, :]
+        d = np.hypot(diff[..., 0], diff[..., 1])
+        np.fill_diagonal(d, np.inf)
+        reach = self.radius[:, None] + self.radius[None, :]
+        mag = self.params.ped_strength * np.exp((reach - d) / self.params.ped_range)
+        return np.sum((mag / np.maximum(d, 1e-9))[..., None] * diff, axis=1)
+
+    def _nearest_walls(self):
+        """Approximate distance to the nearest static surface and the unit vector away
+        from it, from the world's distance field (for the forces)."""
+        return self.world.field.lookup(self.pos)
+
+    def _exact_walls(self, rows):
+        """Exact distance and away-vector to the nearest static surface for ``rows``."""
+        world, pos = self.world, self.pos[rows]
+        best = np.full(len(rows), np.inf)
+        normal = np.tile([1.0, 0.0], (len(rows), 1))
+        candidates = []
+        if len(world.segments):
+            candidates.append(nearest_on_segments(pos, world.segments)[:2])
+        if len(world.circles):
+            diff = pos[:, None, :] - world.circles[None, :, :2]
+            dc = np.hypot(diff[..., 0], diff[..., 1])
+            j = np.argmin(dc - world.circles[None, :, 2], axis=1)
+            k = np.arange(len(rows))
+            dj = np.maximum(dc[k, j], 1e-9)
+            candidates.append((dj - world.circles[j, 2], diff[k, j] / dj[:, None]))
+        if world.image is not None:
+            candidates.append((world.image.clearance(pos, 1.0), world.field.lookup(pos)[1]))
+        for d, nrm in candidates:
+            closer = d < best
+            best = np.where(closer, d, best)
+            normal = np.where(closer[:, None], nrm, normal)
+        return best, normal
+
+    def _separate_pedestrians(self):
+        n = len(self.specs)
+        if n < 2:
+            return
+        diff = self.pos[:, None, :] - self.pos[None, :, :]
+        d = np.hypot(diff[..., 0], diff[..., 1])
+        np.fill_diagonal(d, np.inf)
+        overlap = self.radius[:, None] + self.radius[None, :] + 1e-6 - d
+        overlap = np.where(overlap > 0, overlap, 0.0)
+        if not overlap.any():
+            return
+        unit = diff / np.maximum(d, 1e-9)[..., None]
+        # Coincident centres: push apart along x (deterministic).
+        unit[d < 1e-9] = [1.0, 0.0]
+        self.pos += 0.5 * np.sum(overlap[..., None] * unit, axis=1)
+
+    def _push_out_of_walls(self):
+        approx, _ = self.world.field.lookup(self.pos)
+        rows = np.nonzero(approx < self.radius + 2 * self.world.field.error)[0]
+        if len(rows) == 0:
+            return
+        dist, normal = self._exact_walls(rows)
+        deficit = self.radius[rows] + 1e-6 - dist
+        inside = deficit > 0
+        rows, deficit, normal = rows[inside], deficit[inside], normal[inside]
+        if len(rows):
+            self.pos[rows] += deficit[:, None] * normal
+            # Keep only the velocity along the wall.
+            into = np.sum(self.vel[rows] * normal, axis=1)
+            self.vel[rows] -= np.minimum(into, 0.0)[:, None] * normal
+
+    def _update_targets(self, dt):
+        dist = np.hypot(*(self.target - self.pos).T)
+        moving = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        self.slow_time = np.where(moving < 0.1, self.slow_time + dt, 0.0)
+        for i in np.nonzero((dist < self.params.target_tolerance) | (self.slow_time > 5.0))[0]:
+            spec = self.specs[i]
+            self.slow_time[i] = 0.0
+            if len(spec.waypoints):
+                if dist[i] < self.params.target_tolerance:
+                    self._advance_waypoint(i)
+            else:
+                self._new_wander_target(i)
+
+    def _new_wander_target(self, i):
+        point = self._sample_free(self.specs[i], self.radius[i], [])
+        # No free target found: stand still until the next try.
+        self.target[i] = self.pos[i] if point is None else point
+
+    def _advance_waypoint(self, i):
+        spec = self.specs[i]
+        k = len(spec.waypoints)
+        if k == 1:
+            return
+        j = self.waypoint_index[i] + self.direction[i]
+        if spec.mode == "loop":
+            j %= k
+        elif j < 0 or j >= k:
+            self.direction[i] *= -1
+            j = self.waypoint_index[i] + self.direction[i]
+        self.waypoint_index[i] = j
+        self.target[i] = spec.waypoints[j]
+
+    def _sample_free(self, spec, radius, placed, tries=500):
+        """A random point with clearance for ``radius`` in the spec's area or wander disc.
+
+        Points in ``placed`` are kept ``2 radius + 0.3`` m away. None if no try succeeds.
+        """
+        for _ in range(tries):
+            if spec.area is not None:
+                x0, y0, x1, y1 = spec.area
+                point = np.array([self.rng.uniform(x0, x1), self.rng.uniform(y0, y1)])
+            else:
+                cx, cy, r = spec.wander
+                angle, rad = self.rng.uniform(0, 2 * math.pi), r * math.sqrt(self.rng.uniform())
+                point = np.array([cx + rad * math.cos(angle), cy + rad * math.sin(angle)])
+            if not self.world.is_free(point[None], radius + 0.05)[0]:
+                continue
+            if all(np.hypot(*(point - q)) > 2 * radius + 0.3 for q in placed):
+                return point
+        return None

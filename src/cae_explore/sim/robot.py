@@ -1,0 +1,93 @@
+"""Differential-drive kinematics with exact arc integration, and odometry with noise."""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import check_number
+
+
+@dataclass(frozen=True)
+class RobotParams:
+    """A differential-drive base. Defaults are a TurtleBot2 (Kobuki) base.
+
+    Attributes:
+        radius: footprint radius, m (Kobuki: 0.354 m across).
+        v_max: largest forward or backward speed, m/s (Kobuki: 0.7).
+        w_max: largest turn rate, rad/s (Kobuki: 180 deg/s).
+        a_max: linear acceleration limit, m/s^2 (Kobuki velocity smoother: 1.0).
+        alpha_max: angular acceleration limit, rad/s^2 (Kobuki velocity smoother: 2.0).
+        odom_noise_v: relative standard deviation of the odometry's linear speed (0 = exact).
+        odom_noise_w: relative standard deviation of the odometry's turn rate (0 = exact).
+        odom_drift_w: constant bias added to the odometry's turn rate, rad/s (gyro drift).
+    """
+
+    radius: float = 0.177
+    v_max: float = 0.7
+    w_max: float = math.pi
+    a_max: float = 1.0
+    alpha_max: float = 2.0
+    odom_noise_v: float = 0.0
+    odom_noise_w: float = 0.0
+    odom_drift_w: float = 0.0
+
+    def __post_init__(self):
+        check_number("robot.radius", self.radius, 0.0, 5.0, "m", low_open=True)
+        check_number("robot.v_max", self.v_max, 0.0, 10.0, "m/s", low_open=True)
+        check_number("robot.w_max", self.w_max, 0.0, 20.0, "rad/s", low_open=True)
+        check_number("robot.a_max", self.a_max, 0.0, math.inf, "m/s^2", low_open=True)
+        check_number("robot.alpha_max", self.alpha_max, 0.0, math.inf, "rad/s^2", low_open=True)
+        check_number("robot.odom_noise_v", self.odom_noise_v, 0.0, 1.0)
+        check_number("robot.odom_noise_w", self.odom_noise_w, 0.0, 1.0)
+        check_number("robot.odom_drift_w", self.odom_drift_w, -1.0, 1.0, "rad/s")
+
+
+def integrate_arc(x, y, yaw, v, w, dt):
+    """Pose after driving at constant (v, w) for dt, exactly (a circular arc or a line).
+
+    Args: pose (m, m, rad), v (m/s), w (rad/s), dt (s). Returns ``(x, y, yaw)``, yaw wrapped
+    into [-pi, pi).
+    """
+    if abs(w) < 1e-9:
+        x += v * dt * math.cos(yaw)
+        y += v * dt * math.sin(yaw)
+    else:
+        new_yaw = yaw + w * dt
+        x += v / w * (math.sin(new_yaw) - math.sin(yaw))
+        y -= v / w * (math.cos(new_yaw) - math.cos(yaw))
+        yaw = new_yaw
+    return x, y, wrap_angle(yaw)
+
+
+def wrap_angle(a):
+    """Angle wrapped into [-pi, pi), rad."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def limit_velocity(params, v_now, w_now, v_cmd, w_cmd, dt):
+    """The (v, w) the base reaches from (v_now, w_now) toward a command in dt.
+
+    The command is clipped to the speed limits, then approached within the acceleration
+    limits (the base's velocity smoother). Returns ``(v, w)`` in m/s and rad/s.
+    """
+    v_cmd = min(max(v_cmd, -params.v_max), params.v_max)
+    w_cmd = min(max(w_cmd, -params.w_max), params.w_max)
+    dv = params.a_max * dt
+    dw = params.alpha_max * dt
+    v = v_now + min(max(v_cmd - v_now, -dv), dv)
+    w = w_now + min(max(w_cmd - w_now, -dw), dw)
+    return v, w
+
+
+def odometry_twist(params, v, w, rng):
+    """What the wheel encoders and gyro report for a true twist (v, w): noise and drift."""
+    if params.odom_noise_v > 0:
+        v = v * (1.0 + rng.normal(0.0, params.odom_noise_v))
+    if params.odom_noise_w > 0:
+        w = w * (1.0 + rng.normal(0.0, params.odom_noise_w))
+    return v, w + params.odom_drift_w
+
+
+def pose_to_array(x, y, yaw):
+    """Pose as a float64 array ``[x, y, yaw]``."""
+    return np.array([x, y, yaw], np.float64)

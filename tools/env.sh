@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Puts a shell (or one command) in cae_explore's environment:
+#   source tools/env.sh          # in an interactive shell
+#   tools/env.sh COMMAND ARGS    # run one command inside it
+# The venv comes first on PATH (Debian's Python, which sees rospy), the catkin workspace is
+# sourced, and ROS_HOME / ROS_LOG_DIR point inside the build tree.
+_cae_repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+if [ ! -f "$_cae_repo/build/ws/devel/setup.bash" ]; then
+  echo "cae_explore: not set up yet; run 'make setup' first" >&2
+  return 1 2>/dev/null || exit 1
+fi
+export PYENV_VERSION=system
+# catkin's setup scripts reference unset variables; source them without nounset.
+_cae_nounset=$(set +o | grep nounset); set +u
+source "$_cae_repo/build/ws/devel/setup.bash"
+eval "$_cae_nounset"
+export PATH="$_cae_repo/.venv/bin:/usr/bin:$PATH"
+export ROS_HOME="$_cae_repo/build/ros_home"
+export ROS_LOG_DIR="$_cae_repo/build/ros_home/log"
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+export PYTHONPATH="$_cae_repo/src:${PYTHONPATH:-}"
+mkdir -p "$ROS_LOG_DIR"
+if [ "${BASH_SOURCE[0]}" = "$0" ] && [ $# -gt 0 ]; then
+  exec "$@"
+fi
