@@ -1,0 +1,15 @@
+# Transfer-learning worlds: the pretraining arena plus 3-6 wandering pedestrians
+# (0.5-1.5 m/s, reacting to the robot). Built by tools/build_worlds.py.
+name: train_dynamic
+laser: urg04lx
+generator:
+  size: [10.0, 10.0]
+  boxes: [3, 6]
+  box_size: [0.3, 1.5]
+  walls: [0, 2]
+  wall_length: [1.0, 4.0]
+  circles: [0, 3]
+  circle_radius: [0.15, 0.5]
+  goal_distance: [2.0, 8.0]
+  clearance: 0.3
+  pedestrians: [3, 6]
