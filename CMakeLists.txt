@@ -1,14 +1,12 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(cae_explore)
 
+# Only the message packages our .msg files build on are needed at build time; the nodes'
+# other message types are run dependencies (package.xml).
 find_package(catkin REQUIRED COMPONENTS
   message_generation
   std_msgs
   geometry_msgs
-  sensor_msgs
-  nav_msgs
-  visualization_msgs
-  std_srvs
 )
 
 # The Python package lives in src/cae_explore; catkin merges it with the generated messages.
@@ -22,7 +20,7 @@ add_message_files(
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs std_srvs
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs
 )
 
 catkin_install_python(PROGRAMS

@@ -18,7 +18,6 @@ export PATH="$_cae_repo/.venv/bin:/usr/bin:$PATH"
 export ROS_HOME="$_cae_repo/build/ros_home"
 export ROS_LOG_DIR="$_cae_repo/build/ros_home/log"
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
-export PYTHONPATH="$_cae_repo/src:${PYTHONPATH:-}"
 mkdir -p "$ROS_LOG_DIR"
 if [ "${BASH_SOURCE[0]}" = "$0" ] && [ $# -gt 0 ]; then
   exec "$@"

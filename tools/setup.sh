@@ -57,10 +57,19 @@ else
   say "no Python 3.8 at $py38 (set PY38): the Python 3.8 checks will be skipped"
 fi
 
-# 4. The catkin workspace. The package is linked in, so edits need no copy.
+# 4. The catkin workspace. The package directory there links to each top-level entry of
+# the repo, so edits need no copy; linking the repo itself would make a cycle (the
+# workspace lives inside it) that roslaunch's resource search would follow forever.
 ws=build/ws
-mkdir -p "$ws/src"
-[ -L "$ws/src/cae_explore" ] || ln -sfn "$repo" "$ws/src/cae_explore"
+pkg="$ws/src/cae_explore"
+[ -L "$pkg" ] && rm "$pkg"
+mkdir -p "$pkg"
+for entry in "$repo"/* "$repo"/.ci; do
+  name=$(basename "$entry")
+  case "$name" in build|runs) continue ;; esac
+  [ -e "$entry" ] && ln -sfn "$entry" "$pkg/$name"
+done
+for link in "$pkg"/*; do [ -e "$link" ] || rm -f "$link"; done  # entries since removed
 key=$(cat package.xml CMakeLists.txt setup.py msg/*.msg | sha1sum | cut -d' ' -f1)
 if ! stamp_ok catkin "$key" || [ ! -f "$ws/devel/setup.bash" ]; then
   say "building the catkin workspace $ws"

@@ -1,6 +1,6 @@
 """A precomputed distance field of a world's static geometry, for cheap proximity queries.
 
-Every static surface (wall segments, polygon edges, circles, occupied image cells) is
+Every static surface (wall segments, solid polygons, circles, occupied image cells) is
 rasterised onto an axis-aligned grid and a Euclidean distance transform taken. A lookup then
 costs a few array reads instead of a pass over every segment. The field is approximate, to
 within about one cell; callers use it to skip the exact test when a point is plainly far
@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 from scipy.ndimage import distance_transform_edt
+
+from .geometry import points_in_polygons
 
 
 class DistanceField:
@@ -33,6 +35,9 @@ class DistanceField:
         self._mark(surface, _segment_samples(world.segments, res / 2))
         for cx, cy, r in world.circles:
             self._mark(surface, _disc_samples(cx, cy, r, res / 2))
+        for k in range(world.n_polygons):  # solids are solid inside too
+            self._mark(surface, _polygon_samples(world.polygon_edges[world.polygon_owner == k],
+                                                 res / 2))
         if world.image is not None:
             self._mark(surface, _image_samples(world.image))
         if surface.any():
@@ -96,6 +101,16 @@ def _disc_samples(cx, cy, r, spacing):
     gx, gy = np.meshgrid(g, g)
     keep = gx ** 2 + gy ** 2 <= r * r
     return np.vstack([rim, np.stack([cx + gx[keep], cy + gy[keep]], axis=1)])
+
+
+def _polygon_samples(edges, spacing):
+    """Grid points inside one polygon given by its edges, ``(K, 2)``."""
+    x0, x1 = edges[:, [0, 2]].min(), edges[:, [0, 2]].max()
+    y0, y1 = edges[:, [1, 3]].min(), edges[:, [1, 3]].max()
+    gx, gy = np.meshgrid(np.arange(x0, x1 + spacing, spacing), np.arange(y0, y1 + spacing, spacing))
+    points = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    inside = points_in_polygons(points, edges, np.zeros(len(edges), np.int64), 1)
+    return points[inside]
 
 
 def _image_samples(image):

@@ -48,7 +48,7 @@ class OccupancyImage:
         # A step of (edt - sqrt2) cells from anywhere in a cell cannot reach an occupied cell.
         self._safe_step = np.maximum(edt - SQRT2, 0.0).ravel()
         self._occupied_flat = self.occupied.ravel()
-        gy, gx = np.gradient(edt)
+        gy, gx = np.gradient(edt) if min(edt.shape) > 1 else (np.zeros_like(edt),) * 2
         self._edt = edt
         self._grad = (gx, gy)
 

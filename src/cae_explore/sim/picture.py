@@ -116,7 +116,7 @@ def save_picture(path, sim, path_xy=(), scale=20.0):
     if len(sim.crowd):
         canvas.discs(sim.crowd.pos, sim.crowd.radius, "pedestrian")
     canvas.discs([[x, y]], sim.robot.radius, "robot")
-    canvas.segments([[x, y, x + 2 * sim.robot.radius * math.cos(yaw),
-                      y + 2 * sim.robot.radius * math.sin(yaw)]], "background", 2)
+    nose = 1.6 * sim.robot.radius
+    canvas.dots([[x + nose * math.cos(yaw), y + nose * math.sin(yaw)]], "wall", 2)
     canvas.save(path)
     return canvas

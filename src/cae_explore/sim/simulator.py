@@ -95,6 +95,7 @@ class Simulator:
         self.social_force = social_force
         self.world = world
         self._rng = None
+        self.time = 0.0
         self._angles = self.laser.beam_angles
         self._n_wall_segments = len(world.segments) - len(world.polygon_edges)
 
@@ -175,21 +176,25 @@ class Simulator:
         is found by bisection to 1/64 of the sub-step (under 1 mm at TurtleBot speeds).
         """
         x, y, yaw = integrate_arc(*self.pose, v, w, h)
-        hit = self._contact(x, y)
+        hit = self.contact_at(x, y)
         if hit is None:
             self.pose = [x, y, yaw]
             return h, None
         free_t, hit_t = 0.0, h
         for _ in range(6):
             mid = 0.5 * (free_t + hit_t)
-            if self._contact(*integrate_arc(*self.pose, v, w, mid)[:2]) is None:
+            if self.contact_at(*integrate_arc(*self.pose, v, w, mid)[:2]) is None:
                 free_t = mid
             else:
                 hit_t = mid
         self.pose = list(integrate_arc(*self.pose, v, w, free_t))
         return free_t, hit
 
-    def _contact(self, x, y):
+    def contact_at(self, x, y):
+        """The :class:`Collision` a robot centred at (x, y) would be in now, or None.
+
+        Contact means clearance <= the robot radius: touching counts.
+        """
         return self._static_contact(x, y) or self._pedestrian_contact(x, y)
 
     def scan(self):

@@ -1,0 +1,15 @@
+<launch>
+  <!-- cae_explore's 2D simulator in place of Stage/Gazebo (mirrors stage_ros). -->
+  <arg name="world" default="$(find cae_explore)/worlds/cafeteria.yaml"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="seed" default="0"/>
+  <arg name="laser" default=""/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="cae_explore" type="sim_node" name="cae_sim" output="screen" required="true">
+    <rosparam command="load" file="$(find cae_explore)/params/sim.yaml"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="laser" value="$(arg laser)"/>
+  </node>
+</launch>

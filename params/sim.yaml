@@ -1,0 +1,15 @@
+# Parameters of the simulator node (cae_sim). Units: SI (REP 103).
+# world: set by the launch file (world YAML or map_server YAML).
+seed: 0                  # random seed of the run (noise, pedestrians, training layouts)
+update_rate: 40.0        # Hz of simulated time, (0, 1000]: physics steps per simulated second
+odom_rate: 20.0          # Hz, (0, update_rate]: odom, TF and ground-truth publishing rate
+real_time_factor: 1.0    # simulated s per wall s, [0, 1000]; 0 = as fast as possible
+cmd_vel_timeout: 0.2     # s of sim time, (0, 10]: older commands are replaced by zero (stage_ros)
+odom_frame: odom
+base_frame: base_footprint
+robot_frame: base_link
+laser_frame: base_laser_link
+world_frame: map
+# laser: utm30lx         # a profile name (urg04lx, utm30lx) or overrides; default: the world's
+# start: [0.0, 0.0, 0.0] # m, m, rad; default: the world's
+# goal: [5.0, 0.0]       # m; default: the world's

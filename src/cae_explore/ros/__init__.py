@@ -1,0 +1,1 @@
+"""ROS adapters: the only part of cae_explore that imports rospy or message classes."""

@@ -1,0 +1,127 @@
+"""Laser ranges against exact geometry: walls, circles, rooms, range limits, beam order."""
+import math
+
+import numpy as np
+import pytest
+
+from cae_explore.errors import ParameterError
+from cae_explore.sim import LaserParams, Simulator, build_world, laser_from_spec
+from cae_explore.sim.laser import finish_scan
+
+EXACT = LaserParams(beams=361, angle_min=-math.pi / 2, angle_max=math.pi / 2, range_min=0.05,
+                    range_max=20.0)
+
+
+def sim_for(doc, laser=EXACT, start=(0.0, 0.0, 0.0)):
+    doc = dict(doc, start=list(start))
+    sim = Simulator(build_world(doc, "test.yaml", "."), laser=laser)
+    sim.reset(seed=0)
+    return sim
+
+
+def beam_angles(scan):
+    return scan.angle_min + scan.angle_increment * np.arange(len(scan.ranges))
+
+
+def test_wall_at_known_distance_and_angle():
+    # A long wall along x = 3 m; the robot faces +x at the origin, yawed by 20 degrees.
+    yaw = math.radians(20)
+    sim = sim_for({"walls": [[[3.0, -100.0], [3.0, 100.0]]]}, start=(0.0, 0.0, yaw))
+    scan = sim.scan()
+    world_angle = yaw + beam_angles(scan)
+    hits = np.abs(world_angle) < math.radians(80)
+    expected = 3.0 / np.cos(world_angle[hits])
+    np.testing.assert_allclose(scan.ranges[hits], expected, rtol=1e-6)
+    # Beams pointing away from the wall see nothing.
+    assert np.all(np.isinf(scan.ranges[world_angle > math.pi / 2 + 1e-9]))
+
+
+def test_circular_room_from_its_centre():
+    # A regular 720-gon of circumradius 4 m: along angle a the wall is at
+    # apothem / cos(a - a_mid) with a_mid the middle of the side the beam meets.
+    n, radius = 720, 4.0
+    corners = [[radius * math.cos(2 * math.pi * k / n), radius * math.sin(2 * math.pi * k / n)]
+               for k in range(n + 1)]
+    laser = LaserParams(beams=1081, angle_min=-math.pi, angle_max=math.pi * (1 - 2 / 1081),
+                        range_max=10.0)
+    sim = sim_for({"walls": [corners]}, laser=laser)
+    scan = sim.scan()
+    a = beam_angles(scan)
+    side = np.floor(np.mod(a, 2 * math.pi) / (2 * math.pi / n))
+    a_mid = (side + 0.5) * 2 * math.pi / n
+    expected = radius * math.cos(math.pi / n) / np.cos(np.mod(a, 2 * math.pi) - a_mid)
+    np.testing.assert_allclose(scan.ranges, expected, rtol=1e-6)
+
+
+def test_circle_obstacle_straight_ahead():
+    sim = sim_for({"circles": [{"center": [5.0, 0.0], "radius": 0.5}]})
+    scan = sim.scan()
+    a = beam_angles(scan)
+    ahead = np.argmin(np.abs(a))
+    assert scan.ranges[ahead] == pytest.approx(4.5, abs=1e-6)
+    # Tangent beams: the disc subtends asin(0.5 / 5) either side.
+    half = math.asin(0.1)
+    assert np.all(np.isfinite(scan.ranges[np.abs(a) < half - 1e-3]))
+    assert np.all(np.isinf(scan.ranges[np.abs(a) > half + 1e-3]))
+
+
+def test_pedestrian_is_seen_by_the_laser():
+    doc = {"pedestrians": [{"start": [2.0, 0.0], "waypoints": [[2.0, 0.0]], "radius": 0.3}]}
+    scan = sim_for(doc).scan()
+    assert scan.ranges[np.argmin(np.abs(beam_angles(scan)))] == pytest.approx(1.7, abs=1e-6)
+
+
+def test_readings_past_range_max_are_inf_or_range_max():
+    doc = {"walls": [[[30.0, -100.0], [30.0, 100.0]]]}
+    assert np.all(np.isinf(sim_for(doc).scan().ranges))
+    clamped = LaserParams(**{**EXACT.__dict__, "over_range": "range_max"})
+    assert np.all(sim_for(doc, laser=clamped).scan().ranges == np.float32(20.0))
+
+
+def test_too_close_reads_minus_inf_and_dropout_reads_nan():
+    params = LaserParams(beams=5, angle_min=-0.1, angle_max=0.1, range_min=0.5, range_max=5.0,
+                         dropout=1.0)
+    rng = np.random.default_rng(0)
+    assert np.all(np.isnan(finish_scan(np.array([0.2, 1.0, 2.0, np.inf, 9.0]), params, rng)))
+    params = LaserParams(beams=5, angle_min=-0.1, angle_max=0.1, range_min=0.5, range_max=5.0)
+    out = finish_scan(np.array([0.2, 1.0, 2.0, np.inf, 9.0]), params, rng)
+    assert out[0] == -np.inf and out[1] == 1.0 and out[2] == 2.0
+    assert np.isinf(out[3]) and out[3] > 0 and np.isinf(out[4]) and out[4] > 0
+
+
+def test_reversed_angle_order_gives_the_same_scene():
+    doc = {"walls": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]]],
+           "boxes": [{"center": [2.0, 1.0], "size": [1.0, 0.5], "yaw": 0.3}]}
+    forward = sim_for(doc).scan()
+    backward_laser = LaserParams(**{**EXACT.__dict__, "angle_min": EXACT.angle_max,
+                                    "angle_max": EXACT.angle_min})
+    backward = sim_for(doc, laser=backward_laser).scan()
+    assert backward.angle_increment < 0
+    np.testing.assert_allclose(backward.ranges[::-1], forward.ranges, rtol=1e-6)
+
+
+def test_laser_mount_offset_moves_the_origin():
+    doc = {"walls": [[[3.0, -100.0], [3.0, 100.0]]]}
+    laser = LaserParams(**{**EXACT.__dict__, "mount_x": 0.5})
+    scan = sim_for(doc, laser=laser).scan()
+    assert scan.ranges[np.argmin(np.abs(beam_angles(scan)))] == pytest.approx(2.5, abs=1e-6)
+
+
+def test_profiles_and_bad_laser_specs():
+    utm = laser_from_spec("utm30lx")
+    assert utm.beams == 1081 and utm.range_max == 30.0
+    assert math.degrees(utm.angle_max - utm.angle_min) == pytest.approx(270.0)
+    assert math.degrees(utm.angle_increment) == pytest.approx(0.25)
+    urg = laser_from_spec("urg04lx")
+    assert math.degrees(urg.angle_max - urg.angle_min) == pytest.approx(240.0)
+    assert urg.range_max == 5.6
+    assert laser_from_spec({"profile": "utm30lx", "fov_deg": 180}).angle_max == pytest.approx(
+        math.pi / 2)
+    with pytest.raises(ParameterError, match="unknown profile"):
+        laser_from_spec("lms100")
+    with pytest.raises(ParameterError, match="unknown key"):
+        laser_from_spec({"beamz": 3})
+    with pytest.raises(ParameterError, match="laser.range_max"):
+        LaserParams(range_min=1.0, range_max=0.5)
+    with pytest.raises(ParameterError, match="laser.beams"):
+        LaserParams(beams=1)

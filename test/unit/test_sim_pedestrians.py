@@ -1,0 +1,60 @@
+"""Pedestrians stay out of walls and apart, walk at people's speeds, react or ignore."""
+from itertools import combinations
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cae_explore.sim import Simulator, build_world, load_world
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("name", ["cafeteria", "car_park", "env2"])
+def test_pedestrians_stay_out_of_walls_and_apart(name):
+    world = load_world(REPO / "worlds" / f"{name}.yaml")
+    sim = Simulator(world)
+    sim.reset(seed=2)
+    for _ in range(300):  # 30 s
+        result = sim.step(0.0, 0.0, 0.1, scan=False)
+        peds = result.pedestrians
+        clearance = sim.world.clearance(peds[:, :2], reach=1.0)
+        assert np.all(clearance >= peds[:, 4] - 1e-6), "a pedestrian is inside a wall"
+        for i, j in combinations(range(len(peds)), 2):
+            gap = np.hypot(*(peds[i, :2] - peds[j, :2])) - peds[i, 4] - peds[j, 4]
+            assert gap >= -1e-6, "two pedestrians overlap"
+        speeds = np.hypot(peds[:, 2], peds[:, 3])
+        assert np.all(speeds <= 1.5 + 1e-9)
+
+
+def test_waypoint_walker_reaches_its_waypoints():
+    doc = {"start": [0, -3, 0], "walls": [[[-6, -6], [6, -6], [6, 6], [-6, 6], [-6, -6]]],
+           "pedestrians": [{"start": [-4, 0], "waypoints": [[4, 0], [-4, 0]],
+                            "mode": "pingpong", "speed": 1.0}]}
+    sim = Simulator(build_world(doc, "t.yaml", "."))
+    sim.reset(seed=0)
+    xs = [sim.step(0, 0, 0.1, scan=False).pedestrians[0, 0] for _ in range(200)]
+    assert max(xs) > 3.6 and min(xs[100:]) < -3.6  # went there and came back
+    speeds = [np.hypot(*sim.step(0, 0, 0.1, scan=False).pedestrians[0, 2:4]) for _ in range(5)]
+    assert 0.5 <= np.median(speeds) <= 1.5
+
+
+def _closest_approach(reacts):
+    doc = {"start": [0, 0, 0], "walls": [[[-6, -3], [6, -3], [6, 3], [-6, 3], [-6, -3]]],
+           "pedestrians": [{"start": [4, 0.05], "waypoints": [[-4, 0.05]], "speed": 1.0,
+                            "reacts_to_robot": reacts}]}
+    sim = Simulator(build_world(doc, "t.yaml", "."))
+    sim.reset(seed=0)
+    closest, hit = np.inf, None
+    for _ in range(80):
+        result = sim.step(0, 0, 0.1, scan=False)
+        closest = min(closest, np.hypot(*result.pedestrians[0, :2]) - 0.25 - 0.177)
+        hit = hit or result.collision
+    return closest, hit
+
+
+def test_pedestrians_react_to_the_robot_or_ignore_it():
+    closest, hit = _closest_approach(reacts=True)
+    assert hit is None and closest > 0.05
+    closest, hit = _closest_approach(reacts=False)
+    assert hit is not None and hit.kind == "pedestrian"
