@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Simulator speed, on one thread, measured in this run (machines here are shared and noisy).
+
+1. Real-time factor (simulated s per wall s) on the cafeteria world with its pedestrians and
+   the UTM-30LX laser (1081 beams), 0.1 s steps with a scan every step. Target >= 200x.
+2. Time of one 1081-beam scan on a map-image world of 40 m x 20 m at 0.04 m/px
+   (worlds/office_map.yaml). Target <= 2 ms.
+
+Each figure is the median of several repeats; the spread is printed beside it.
+Run: tools/env.sh python bench/bench_sim.py [--steps N] [--repeats K]
+"""
+import argparse
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "src"))
+
+import numpy as np  # noqa: E402
+
+from cae_explore.sim import PROFILES, Simulator, load_world  # noqa: E402
+
+
+def real_time_factor(steps, dt=0.1):
+    sim = Simulator(load_world(REPO / "worlds" / "cafeteria.yaml"), laser=PROFILES["utm30lx"])
+    sim.reset(seed=0)
+    rng = np.random.default_rng(0)
+    commands = [(rng.uniform(0.0, 0.5), rng.uniform(-1.0, 1.0)) for _ in range(steps)]
+    start = time.perf_counter()
+    collisions = 0
+    for v, w in commands:
+        result = sim.step(v, w, dt)
+        if result.collision is not None:  # keep the robot moving: restart from the start pose
+            collisions += 1
+            sim.reset(seed=collisions)
+    wall = time.perf_counter() - start
+    return steps * dt / wall, collisions
+
+
+def scan_time(scans):
+    world = load_world(REPO / "worlds" / "office_map.yaml", start=(2.0, 10.0, 0.0))
+    sim = Simulator(world, laser=PROFILES["utm30lx"])
+    sim.reset(seed=0)
+    rng = np.random.default_rng(1)
+    poses = []
+    while len(poses) < scans:  # random free poses all over the floor
+        x, y = rng.uniform(0.5, 39.5), rng.uniform(0.5, 19.5)
+        if world.is_free(np.array([[x, y]]), 0.2)[0]:
+            poses.append((x, y, rng.uniform(-np.pi, np.pi)))
+    start = time.perf_counter()
+    for x, y, yaw in poses:
+        sim.true_ranges(x, y, yaw)
+    return (time.perf_counter() - start) / scans * 1e3
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=3000, help="steps per repeat (0.1 s each)")
+    parser.add_argument("--scans", type=int, default=500, help="scans per repeat")
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    rtfs = [real_time_factor(args.steps)[0] for _ in range(args.repeats)]
+    ms = [scan_time(args.scans) for _ in range(args.repeats)]
+    rtf, scan_ms = statistics.median(rtfs), statistics.median(ms)
+    print(f"cafeteria + 10 pedestrians + UTM-30LX, 0.1 s steps: real-time factor "
+          f"{rtf:.0f}x (runs: {', '.join(f'{r:.0f}' for r in rtfs)}; target >= 200x: "
+          f"{'met' if rtf >= 200 else 'MISSED'})")
+    print(f"office map 40 m x 20 m at 0.04 m/px, 1081-beam scan: {scan_ms:.2f} ms "
+          f"(runs: {', '.join(f'{m:.2f}' for m in ms)}; target <= 2 ms: "
+          f"{'met' if scan_ms <= 2.0 else 'MISSED'})")
+
+
+if __name__ == "__main__":
+    main()
