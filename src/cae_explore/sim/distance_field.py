@@ -49,13 +49,16 @@ class DistanceField:
         gy, gx = np.gradient(edt)
         norm = np.hypot(gx, gy)
         norm[norm < 1e-9] = 1.0
-        self.normal_x, self.normal_y = gx / norm, gy / norm
+        self._normal_flat = np.stack([gx / norm, gy / norm], axis=-1).reshape(-1, 2)
         self._flat = self.distance.ravel()
         self.error = res * math.sqrt(2.0)  # worst-case error of a lookup, m
 
     def _cells(self, x, y):
-        ix = np.clip(((x - self.x0) / self.resolution).astype(np.int64), 0, self.width - 1)
-        iy = np.clip(((y - self.y0) / self.resolution).astype(np.int64), 0, self.height - 1)
+        # (np.clip is slow on small arrays; minimum/maximum do the same.)
+        ix = np.minimum(np.maximum(((x - self.x0) / self.resolution).astype(np.int64), 0),
+                        self.width - 1)
+        iy = np.minimum(np.maximum(((y - self.y0) / self.resolution).astype(np.int64), 0),
+                        self.height - 1)
         return ix, iy
 
     def _mark(self, surface, points):
@@ -67,10 +70,8 @@ class DistanceField:
         """``(distance (P,), normal (P, 2))`` for ``(P, 2)`` points: approximate distance to
         the nearest surface (m) and the unit vector pointing away from it."""
         ix, iy = self._cells(points[:, 0], points[:, 1])
-        normal = np.empty((len(points), 2))
-        normal[:, 0] = self.normal_x[iy, ix]
-        normal[:, 1] = self.normal_y[iy, ix]
-        return self.distance[iy, ix], normal
+        cell = iy * self.width + ix
+        return self._flat[cell], self._normal_flat[cell]
 
     def distance_at(self, x, y):
         """Approximate distance (m) from one point to the nearest surface (scalar, fast)."""

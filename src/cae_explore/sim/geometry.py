@@ -44,7 +44,7 @@ def _beam_pairs(phi_lo, span, increment, n_beams):
     return pair_owner, beam
 
 
-def cast_segments(ox, oy, first_angle, increment, cos_b, sin_b, segments):
+def cast_segments(ox, oy, first_angle, increment, cos_b, sin_b, segments, one_sided=None):
     """Distance along each beam to the nearest segment; ``inf`` where none is hit.
 
     Args:
@@ -53,10 +53,17 @@ def cast_segments(ox, oy, first_angle, increment, cos_b, sin_b, segments):
         increment: beam spacing, rad, > 0.
         cos_b, sin_b: ``(N,)`` world-frame beam directions (precomputed by the caller).
         segments: ``(S, 4)`` segments.
+        one_sided: optional ``(S,)`` bool: edges of solid counter-clockwise polygons, which
+            can only be hit from their outer (right-hand) side; the others are skipped.
     Returns:
         ``(N,)`` float64 distances, m.
     """
     ranges = np.full(len(cos_b), np.inf)
+    if one_sided is not None:
+        # Back faces of solids are never the first surface a beam meets from outside.
+        facing = (segments[:, 2] - segments[:, 0]) * (oy - segments[:, 1]) - (
+            segments[:, 3] - segments[:, 1]) * (ox - segments[:, 0]) < 0
+        segments = segments[facing | ~one_sided]
     if len(segments) == 0:
         return ranges
     x1 = segments[:, 0] - ox

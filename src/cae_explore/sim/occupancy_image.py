@@ -5,16 +5,14 @@ occupied when ``p > occupied_thresh``, free when ``p < free_thresh``, unknown ot
 Our choice: unknown cells do not stop the laser or the robot (a SLAM map's unknown cells lie
 outside its walls), unless the world sets ``unknown_is_occupied``.
 
-Ray casting marches each beam through a Euclidean distance transform (sphere tracing) and
-finishes with exact cell-boundary (DDA) steps next to walls, so a hit lands exactly on the
-boundary of the first occupied cell along the beam.
+For ray casting the image is turned once into line segments: the boundaries between
+occupied and free cells, merged along rows and columns. The segment caster then finds, for
+every beam, exactly the boundary of the first occupied cell it meets.
 """
 import math
 
 import numpy as np
 from scipy.ndimage import distance_transform_edt
-
-SQRT2 = math.sqrt(2.0)
 
 
 class OccupancyImage:
@@ -26,6 +24,9 @@ class OccupancyImage:
         origin: ``(x, y, yaw)`` of the lower-left pixel's corner in the world, m and rad.
         negate, occupied_thresh, free_thresh: map_server's meaning.
         unknown_is_occupied: treat unknown cells as walls.
+    Attributes:
+        occupied, unknown: ``(H, W)`` bool.
+        segments: ``(S, 4)`` occupied-cell boundaries in the world, m (for the laser).
     """
 
     def __init__(self, image, resolution, origin, negate=False, occupied_thresh=0.65,
@@ -45,12 +46,10 @@ class OccupancyImage:
             edt = distance_transform_edt(~self.occupied)
         else:
             edt = np.full(self.occupied.shape, float(self.width + self.height))
-        # A step of (edt - sqrt2) cells from anywhere in a cell cannot reach an occupied cell.
-        self._safe_step = np.maximum(edt - SQRT2, 0.0).ravel()
-        self._occupied_flat = self.occupied.ravel()
         gy, gx = np.gradient(edt) if min(edt.shape) > 1 else (np.zeros_like(edt),) * 2
         self._edt = edt
         self._grad = (gx, gy)
+        self.segments = self._to_world(boundary_segments(self.occupied))
 
     @property
     def extent(self):
@@ -67,62 +66,14 @@ class OccupancyImage:
         return ((dx * self._cos0 + dy * self._sin0) / self.resolution,
                 (-dx * self._sin0 + dy * self._cos0) / self.resolution)
 
-    def cast(self, ox, oy, cos_b, sin_b, max_range):
-        """Distance along each beam to the first occupied cell, m; ``inf`` if none in range.
-
-        Args:
-            ox, oy: beam origin in the world, m.
-            cos_b, sin_b: ``(N,)`` world-frame beam directions.
-            max_range: beams stop here, m.
-        """
-        n = len(cos_b)
-        out = np.full(n, np.inf)
-        px, py = self.to_cells(ox, oy)
-        dx = cos_b * self._cos0 + sin_b * self._sin0
-        dy = -cos_b * self._sin0 + sin_b * self._cos0
-        t_enter, t_exit = self._clip_to_grid(px, py, dx, dy)
-        t_end = np.minimum(t_exit, max_range / self.resolution)
-        live = t_enter <= t_end
-        beam = np.nonzero(live)[0]
-        t, dx, dy, t_end = t_enter[live], dx[live], dy[live], t_end[live]
-        with np.errstate(divide="ignore"):
-            inv_dx, inv_dy = 1.0 / dx, 1.0 / dy
-        step_x, step_y = (dx > 0).astype(np.float64), (dy > 0).astype(np.float64)
-        width = self.width
-        while len(beam):
-            x = px + t * dx
-            y = py + t * dy
-            ix = np.clip(np.floor(x).astype(np.int64), 0, width - 1)
-            iy = np.clip(np.floor(y).astype(np.int64), 0, self.height - 1)
-            cell = iy * width + ix
-            hit = self._occupied_flat[cell]
-            out[beam[hit]] = t[hit] * self.resolution
-            # Far from walls jump by the distance transform; near them, to the next cell edge.
-            with np.errstate(invalid="ignore"):
-                to_x = np.abs((ix + step_x - x) * inv_dx)
-                to_y = np.abs((iy + step_y - y) * inv_dy)
-            to_edge = np.fmin(to_x, to_y) + 1e-7
-            t = t + np.maximum(self._safe_step[cell], to_edge)
-            keep = ~hit & (t <= t_end)
-            beam, t, dx, dy, t_end = beam[keep], t[keep], dx[keep], dy[keep], t_end[keep]
-            inv_dx, inv_dy = inv_dx[keep], inv_dy[keep]
-            step_x, step_y = step_x[keep], step_y[keep]
+    def _to_world(self, cell_segments):
+        """``(S, 4)`` segments in cell units -> world coordinates, m."""
+        s = cell_segments * self.resolution
+        out = np.empty_like(s)
+        for k in (0, 2):
+            out[:, k] = self.origin[0] + s[:, k] * self._cos0 - s[:, k + 1] * self._sin0
+            out[:, k + 1] = self.origin[1] + s[:, k] * self._sin0 + s[:, k + 1] * self._cos0
         return out
-
-    def _clip_to_grid(self, px, py, dx, dy):
-        """Slab clipping of the rays to the grid box; returns entry and exit t (cells)."""
-        with np.errstate(divide="ignore", invalid="ignore"):
-            tx1, tx2 = (0.0 - px) / dx, (self.width - px) / dx
-            ty1, ty2 = (0.0 - py) / dy, (self.height - py) / dy
-        inside_x = (px >= 0) & (px < self.width)
-        inside_y = (py >= 0) & (py < self.height)
-        tx_lo = np.where(dx == 0, np.where(inside_x, -np.inf, np.inf), np.minimum(tx1, tx2))
-        tx_hi = np.where(dx == 0, np.where(inside_x, np.inf, -np.inf), np.maximum(tx1, tx2))
-        ty_lo = np.where(dy == 0, np.where(inside_y, -np.inf, np.inf), np.minimum(ty1, ty2))
-        ty_hi = np.where(dy == 0, np.where(inside_y, np.inf, -np.inf), np.maximum(ty1, ty2))
-        t_enter = np.maximum(np.maximum(tx_lo, ty_lo), 0.0)
-        t_exit = np.minimum(tx_hi, ty_hi) - 1e-9
-        return t_enter, t_exit
 
     def clearance(self, points, reach):
         """Exact distance from each point to the nearest occupied cell square, m.
@@ -163,3 +114,28 @@ class OccupancyImage:
         wx = nx * self._cos0 - ny * self._sin0
         wy = nx * self._sin0 + ny * self._cos0
         return dist, np.stack([wx, wy], axis=1)
+
+
+def boundary_segments(occupied):
+    """The edges between occupied and free cells, merged into maximal straight runs.
+
+    Args:
+        occupied: ``(H, W)`` bool, ``[iy, ix]``; cell (ix, iy) spans [ix, ix+1] x [iy, iy+1].
+    Returns:
+        ``(S, 4)`` float segments ``x1, y1, x2, y2`` in cell units. Cells outside the image
+        count as free, so occupied cells on its rim get their outer edge too.
+    """
+    pad = np.pad(occupied, 1)
+    # Horizontal edges at y = r (r = 0..H) over x in [c, c+1]: the cells below and above differ.
+    horizontal = pad[1:, 1:-1] != pad[:-1, 1:-1]          # (H+1, W)
+    vertical = (pad[1:-1, 1:] != pad[1:-1, :-1]).T         # (W+1, H): x = c, over y
+    out = []
+    for edges, transpose in ((horizontal, False), (vertical, True)):
+        step = np.diff(np.pad(edges, ((0, 0), (1, 1))).astype(np.int8), axis=1)
+        line, first = np.nonzero(step == 1)                # run starts, row-major order
+        _, stop = np.nonzero(step == -1)                   # the matching run ends
+        if transpose:
+            out.append(np.stack([line, first, line, stop], axis=1))
+        else:
+            out.append(np.stack([first, line, stop, line], axis=1))
+    return np.vstack(out).astype(np.float64)

@@ -115,7 +115,7 @@ class Crowd:
         p = self.params
         self._update_targets(dt)
         to_target = self.target - self.pos
-        dist = np.hypot(to_target[:, 0], to_target[:, 1])
+        dist = np.sqrt(np.sum(to_target * to_target, axis=1))
         direction = to_target / np.maximum(dist, 1e-9)[:, None]
         # Slow down on arrival instead of orbiting the target.
         desired = direction * np.minimum(self.speed, dist / p.relax_time)[:, None]
@@ -125,12 +125,12 @@ class Crowd:
         force += (p.wall_strength * np.exp((self.radius - wall_dist) / p.wall_range))[:, None] * wall_normal
         if robot_xy is not None and self.reacts.any():
             away = self.pos - np.asarray(robot_xy)
-            d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
+            d = np.maximum(np.sqrt(np.sum(away * away, axis=1)), 1e-9)
             mag = p.robot_strength * np.exp((self.radius + robot_radius - d) / p.robot_range)
             force += np.where(self.reacts[:, None], (mag / d)[:, None] * away, 0.0)
         self.vel += force * dt
         cap = np.minimum(self.speed * p.max_speed_factor, MAX_SPEED)
-        speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        speed = np.sqrt(np.sum(self.vel * self.vel, axis=1))
         self.vel *= np.minimum(1.0, cap / np.maximum(speed, 1e-9))[:, None]
         self.pos += self.vel * dt
         # Hard constraints: people apart, then out of walls (walls win a conflict).
@@ -142,7 +142,7 @@ class Crowd:
         if n < 2:
             return np.zeros((n, 2))
         diff = self.pos[:, None, :] - self.pos[None, :, :]
-        d = np.hypot(diff[..., 0], diff[..., 1])
+        d = np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
         np.fill_diagonal(d, np.inf)
         reach = self.radius[:, None] + self.radius[None, :]
         mag = self.params.ped_strength * np.exp((reach - d) / self.params.ped_range)
@@ -163,7 +163,7 @@ class Crowd:
             candidates.append(nearest_on_segments(pos, world.segments)[:2])
         if len(world.circles):
             diff = pos[:, None, :] - world.circles[None, :, :2]
-            dc = np.hypot(diff[..., 0], diff[..., 1])
+            dc = np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
             j = np.argmin(dc - world.circles[None, :, 2], axis=1)
             k = np.arange(len(rows))
             dj = np.maximum(dc[k, j], 1e-9)
@@ -181,7 +181,7 @@ class Crowd:
         if n < 2:
             return
         diff = self.pos[:, None, :] - self.pos[None, :, :]
-        d = np.hypot(diff[..., 0], diff[..., 1])
+        d = np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
         np.fill_diagonal(d, np.inf)
         overlap = self.radius[:, None] + self.radius[None, :] + 1e-6 - d
         overlap = np.where(overlap > 0, overlap, 0.0)
@@ -208,8 +208,9 @@ class Crowd:
             self.vel[rows] -= np.minimum(into, 0.0)[:, None] * normal
 
     def _update_targets(self, dt):
-        dist = np.hypot(*(self.target - self.pos).T)
-        moving = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        to_target = self.target - self.pos
+        dist = np.sqrt(np.sum(to_target * to_target, axis=1))
+        moving = np.sqrt(np.sum(self.vel * self.vel, axis=1))
         self.slow_time = np.where(moving < 0.1, self.slow_time + dt, 0.0)
         for i in np.nonzero((dist < self.params.target_tolerance) | (self.slow_time > 5.0))[0]:
             spec = self.specs[i]

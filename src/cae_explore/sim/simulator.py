@@ -110,6 +110,11 @@ class Simulator:
             world = generate_layout(world, self._rng, self.robot.radius)
         self.world = world
         self._n_wall_segments = len(world.segments) - len(world.polygon_edges)
+        # Everything straight the laser can see: walls, polygon edges, map cell boundaries.
+        image_segments = world.image.segments if world.image is not None else np.zeros((0, 4))
+        self._laser_segments = np.vstack([world.segments, image_segments])
+        self._one_sided = np.zeros(len(self._laser_segments), bool)
+        self._one_sided[self._n_wall_segments:len(world.segments)] = True
         start = start if start is not None else world.start
         if start is None:
             raise WorldError(world.path, "start", "the world has no start pose: pass one")
@@ -221,7 +226,8 @@ class Simulator:
             increment = -increment
         cos_b, sin_b = np.cos(world_angles), np.sin(world_angles)
         first = world_angles[0]
-        ranges = cast_segments(ox, oy, first, increment, cos_b, sin_b, self.world.segments)
+        ranges = cast_segments(ox, oy, first, increment, cos_b, sin_b, self._laser_segments,
+                               self._one_sided)
         circles = self.world.circles
         if len(self.crowd):
             peds = np.hstack([self.crowd.pos, self.crowd.radius[:, None]])
@@ -229,8 +235,6 @@ class Simulator:
         if len(circles):
             ranges = np.minimum(ranges, cast_circles(ox, oy, first, increment, cos_b, sin_b,
                                                      circles))
-        if self.world.image is not None:
-            ranges = np.minimum(ranges, self.world.image.cast(ox, oy, cos_b, sin_b, lp.range_max))
         return ranges[::-1] if reverse else ranges
 
     # ----------------------------------------------------------------- internals

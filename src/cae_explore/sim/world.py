@@ -56,8 +56,8 @@ class World:
 
     Attributes:
         segments: ``(S, 4)`` every straight surface: walls and polygon/box edges.
-        polygon_edges, polygon_owner, n_polygons: solid polygons (boxes included), for
-            inside tests.
+        polygon_edges, polygon_owner, n_polygons: solid polygons (boxes included), edges in
+            counter-clockwise order; they are also the last rows of ``segments``.
         circles: ``(C, 3)`` solid discs ``x, y, r``.
         image: :class:`OccupancyImage` or None.
         start: ``(x, y, yaw)`` or None; goal: ``(x, y)`` or None.
@@ -174,6 +174,10 @@ def build_world(doc, path, base_dir, start=None, goal=None):
     for i, box in enumerate(chk.list(doc, "boxes")):
         polygons.append(chk.box(box, f"boxes[{i}]"))
     for owner, poly in enumerate(polygons):
+        # Counter-clockwise order: the inside lies left of every edge (used for culling).
+        x, y = poly[:, 0], poly[:, 1]
+        if np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y) < 0:
+            poly = poly[::-1]
         edges = np.hstack([poly, np.roll(poly, -1, axis=0)])
         poly_edges.append(edges)
         poly_owner.append(np.full(len(edges), owner))
