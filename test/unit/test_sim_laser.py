@@ -125,3 +125,38 @@ def test_profiles_and_bad_laser_specs():
         LaserParams(range_min=1.0, range_max=0.5)
     with pytest.raises(ParameterError, match="laser.beams"):
         LaserParams(beams=1)
+
+
+def brute_force(ox, oy, angles, segments, circles):
+    """Every beam against every primitive, no culling: the reference for :func:`cast`."""
+    d = np.stack([np.cos(angles), np.sin(angles)], axis=1)[:, None, :]
+    p, q = segments[None, :, :2] - [ox, oy], segments[None, :, 2:] - [ox, oy]
+    e = q - p
+    denom = d[..., 0] * e[..., 1] - d[..., 1] * e[..., 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (p[..., 0] * e[..., 1] - p[..., 1] * e[..., 0]) / denom
+        u = (p[..., 0] * d[..., 1] - p[..., 1] * d[..., 0]) / denom
+    t = np.where((denom != 0) & (t >= 0) & (u >= 0) & (u <= 1), t, np.inf)
+    c = circles[None, :, :2] - [ox, oy]
+    b = np.sum(d * c, axis=2)
+    disc = b * b - (np.sum(c * c, axis=2) - circles[None, :, 2] ** 2)
+    tc = np.where((disc >= 0) & (b > 0), b - np.sqrt(np.maximum(disc, 0)), np.inf)
+    return np.minimum(t.min(axis=1, initial=np.inf), tc.min(axis=1, initial=np.inf))
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_angular_culling_matches_brute_force(seed):
+    from cae_explore.sim.geometry import cast
+    rng = np.random.default_rng(seed)
+    segments = rng.uniform(-8, 8, (40, 4))
+    circles = np.column_stack([rng.uniform(-8, 8, (15, 2)), rng.uniform(0.05, 0.6, 15)])
+    ox, oy = rng.uniform(-1, 1, 2)
+    keep = np.hypot(circles[:, 0] - ox, circles[:, 1] - oy) > circles[:, 2]
+    circles = circles[keep]
+    n = int(rng.integers(50, 1500))
+    fov = rng.uniform(0.5, 2 * math.pi)
+    first = rng.uniform(-math.pi, math.pi)
+    increment = fov / (n - 1)
+    angles = first + increment * np.arange(n)
+    got = cast(ox, oy, first, increment, np.cos(angles), np.sin(angles), segments, circles)
+    np.testing.assert_allclose(got, brute_force(ox, oy, angles, segments, circles), rtol=1e-9)

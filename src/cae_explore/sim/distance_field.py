@@ -17,15 +17,20 @@ from .geometry import points_in_polygons
 class DistanceField:
     """Distance (m) from any point to the nearest static surface, and the way out.
 
+    Lookups are within ``error`` (= resolution x sqrt 2) of the true distance: surfaces are
+    sampled every half cell (or at five points per image cell), so the nearest sample is
+    within 0.42 cells of the nearest surface point, and a lookup uses the cell centre.
+
     Args:
         world: a :class:`~cae_explore.sim.world.World`.
-        resolution: cell size, m (our choice: 0.05 m, or the map image's if finer).
+        resolution: cell size, m (our choice: 0.05 m; a map image's own when there is one,
+            so that its cells are sampled densely enough for the bound above).
         margin: free border around the world's bounds, m.
     """
 
     def __init__(self, world, resolution=0.05, margin=1.0):
         if world.image is not None:
-            resolution = min(resolution, world.image.resolution)
+            resolution = world.image.resolution
         self.resolution = res = float(resolution)
         x0, y0, x1, y1 = world.bounds
         self.x0, self.y0 = x0 - margin, y0 - margin
@@ -51,6 +56,10 @@ class DistanceField:
         norm[norm < 1e-9] = 1.0
         self._normal_flat = np.stack([gx / norm, gy / norm], axis=-1).reshape(-1, 2)
         self._flat = self.distance.ravel()
+        self._origin = np.array([self.x0, self.y0])
+        self._inv_res = 1.0 / res
+        self._max_index = np.array([self.width - 1, self.height - 1])
+        self._strides = np.array([1, self.width])
         self.error = res * math.sqrt(2.0)  # worst-case error of a lookup, m
 
     def _cells(self, x, y):
@@ -69,8 +78,9 @@ class DistanceField:
     def lookup(self, points):
         """``(distance (P,), normal (P, 2))`` for ``(P, 2)`` points: approximate distance to
         the nearest surface (m) and the unit vector pointing away from it."""
-        ix, iy = self._cells(points[:, 0], points[:, 1])
-        cell = iy * self.width + ix
+        idx = ((points - self._origin) * self._inv_res).astype(np.int64)
+        idx = np.minimum(np.maximum(idx, 0), self._max_index)
+        cell = idx @ self._strides
         return self._flat[cell], self._normal_flat[cell]
 
     def distance_at(self, x, y):

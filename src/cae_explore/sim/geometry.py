@@ -22,21 +22,24 @@ def _beam_pairs(phi_lo, span, increment, n_beams):
         span: ``(K,)`` interval width, rad, in [0, pi].
         increment: beam spacing, rad, > 0.
     Returns:
-        ``(owner, beam)`` flat int arrays. An interval running past 2 pi wraps onto the
-        first beams. One spare beam is kept at each end; the intersection tests that follow
-        are exact, so spares cost only time.
+        ``(owner, beam)`` flat int arrays, sorted by owner. An interval running past 2 pi
+        wraps onto the first beams. The bounds are widened by a millionth of a beam so that a
+        beam grazing an end is kept; the intersection tests that follow decide exactly.
     """
-    lo = phi_lo / increment
-    hi = lo + span / increment
-    start = lo.astype(np.int64)  # floor: lo >= 0
-    stop = np.minimum(hi.astype(np.int64) + 2, n_beams)
+    lo = phi_lo / increment - 1e-6
+    hi = lo + span / increment + 2e-6
+    start = np.ceil(lo).astype(np.int64)
+    stop = np.minimum(hi.astype(np.int64) + 1, n_beams)  # hi >= 0: astype floors
     owner = np.arange(len(lo))
-    wrapped = hi >= TWO_PI / increment - 1.0
+    wrapped = hi >= TWO_PI / increment
     if wrapped.any():
-        wrap_stop = np.minimum((hi[wrapped] - TWO_PI / increment).astype(np.int64) + 2, n_beams)
+        wrap_stop = np.minimum(np.floor(hi[wrapped] - TWO_PI / increment).astype(np.int64) + 1,
+                               n_beams)
         owner = np.concatenate([owner, owner[wrapped]])
         start = np.concatenate([start, np.zeros(len(wrap_stop), np.int64)])
         stop = np.concatenate([stop, wrap_stop])
+        order = np.argsort(owner, kind="stable")  # keep the pairs grouped by owner
+        owner, start, stop = owner[order], start[order], stop[order]
     counts = np.maximum(stop - start, 0)
     ends = np.cumsum(counts)
     pair_owner = np.repeat(owner, counts)
@@ -44,8 +47,8 @@ def _beam_pairs(phi_lo, span, increment, n_beams):
     return pair_owner, beam
 
 
-def cast_segments(ox, oy, first_angle, increment, cos_b, sin_b, segments, one_sided=None):
-    """Distance along each beam to the nearest segment; ``inf`` where none is hit.
+def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_sided=None):
+    """Distance along each beam to the nearest segment or circle; ``inf`` where none is hit.
 
     Args:
         ox, oy: beam origin in the world frame, m.
@@ -53,69 +56,54 @@ def cast_segments(ox, oy, first_angle, increment, cos_b, sin_b, segments, one_si
         increment: beam spacing, rad, > 0.
         cos_b, sin_b: ``(N,)`` world-frame beam directions (precomputed by the caller).
         segments: ``(S, 4)`` segments.
+        circles: ``(C, 3)`` solid discs.
         one_sided: optional ``(S,)`` bool: edges of solid counter-clockwise polygons, which
             can only be hit from their outer (right-hand) side; the others are skipped.
     Returns:
-        ``(N,)`` float64 distances, m.
+        ``(N,)`` float64 distances, m. An origin inside a circle reads 0 on every beam (a
+        contact, not a measurement).
     """
-    ranges = np.full(len(cos_b), np.inf)
+    n = len(cos_b)
+    # Rows relative to the origin, (4, S) and (3, C): contiguous rows gather fast.
+    seg = segments.T - np.array([[ox], [oy], [ox], [oy]])
     if one_sided is not None:
         # Back faces of solids are never the first surface a beam meets from outside.
-        facing = (segments[:, 2] - segments[:, 0]) * (oy - segments[:, 1]) - (
-            segments[:, 3] - segments[:, 1]) * (ox - segments[:, 0]) < 0
-        segments = segments[facing | ~one_sided]
-    if len(segments) == 0:
-        return ranges
-    x1 = segments[:, 0] - ox
-    y1 = segments[:, 1] - oy
-    x2 = segments[:, 2] - ox
-    y2 = segments[:, 3] - oy
-    phi1 = np.arctan2(y1, x1) - first_angle
-    span = np.arctan2(y2, x2) - first_angle - phi1
-    # A segment subtends the shorter arc between its end points (exactly pi when the origin
-    # lies on it, a contact: the test below is still right for every beam).
-    span = (span + math.pi) % TWO_PI - math.pi
-    phi_lo = np.where(span < 0, phi1 + span, phi1) % TWO_PI
-    seg, beam = _beam_pairs(phi_lo, np.abs(span), increment, len(cos_b))
-    if len(beam) == 0:
-        return ranges
-    # Ray o + t d against segment p1 + u e, solved with 2D cross products.
-    px, py = x1[seg], y1[seg]
-    ex, ey = x2[seg] - px, y2[seg] - py
-    dx, dy = cos_b[beam], sin_b[beam]
-    denom = dx * ey - dy * ex
-    parallel = denom == 0
-    inv = 1.0 / (denom + parallel)  # parallel beams never hit: masked out below
-    t = (px * ey - py * ex) * inv
-    u = (px * dy - py * dx) * inv
-    ok = ~parallel & (t >= 0) & (u >= 0) & (u <= 1)
-    np.minimum.at(ranges, beam[ok], t[ok])
-    return ranges
-
-
-def cast_circles(ox, oy, first_angle, increment, cos_b, sin_b, circles):
-    """Distance along each beam to the nearest circle; ``inf`` where none is hit.
-
-    Arguments as :func:`cast_segments`, with ``circles`` an ``(C, 3)`` array. A beam origin
-    inside a circle reads 0 on every beam (a contact, not a measurement).
-    """
-    ranges = np.full(len(cos_b), np.inf)
-    if len(circles) == 0:
-        return ranges
-    cx = circles[:, 0] - ox
-    cy = circles[:, 1] - oy
-    r = circles[:, 2]
+        seg = seg[:, (seg[0] * seg[3] - seg[1] * seg[2] > 0) | ~one_sided]
+    cx, cy, r = circles.T - np.array([[ox], [oy], [0.0]])
     dist2 = cx * cx + cy * cy
     if np.any(dist2 <= r * r):
-        ranges[:] = 0.0
-        return ranges
+        return np.zeros(n)
+    # Angular interval of each primitive. A segment subtends the shorter arc between its
+    # end points (exactly pi when the origin lies on it: a contact, still tested right).
+    phi1 = np.arctan2(seg[1], seg[0])
+    span = (np.arctan2(seg[3], seg[2]) - phi1 + math.pi) % TWO_PI - math.pi
     half = np.arcsin(r / np.sqrt(dist2))
-    phi_lo = (np.arctan2(cy, cx) - half - first_angle) % TWO_PI
-    circ, beam = _beam_pairs(phi_lo, 2 * half, increment, len(cos_b))
-    b = cos_b[beam] * cx[circ] + sin_b[beam] * cy[circ]
-    disc = b * b - (dist2[circ] - r[circ] ** 2)
-    ok = (disc >= 0) & (b > 0)
-    np.minimum.at(ranges, beam[ok], b[ok] - np.sqrt(disc[ok]))
+    phi_lo = np.concatenate([phi1 + np.minimum(span, 0.0), np.arctan2(cy, cx) - half])
+    owner, beam = _beam_pairs((phi_lo - first_angle) % TWO_PI,
+                              np.concatenate([np.abs(span), 2 * half]), increment, n)
+    n_seg = seg.shape[1]
+    split = np.searchsorted(owner, n_seg)  # pairs come sorted by owner: segments first
+    dx, dy = np.take(cos_b, beam), np.take(sin_b, beam)
+    # Segments: ray t (dx, dy) against p + u e, with 2D cross products.
+    px, py, qx, qy = np.take(seg, owner[:split], axis=1)
+    sdx, sdy = dx[:split], dy[:split]
+    ex, ey = qx - px, qy - py
+    denom = sdx * ey - sdy * ex
+    parallel = denom == 0
+    inv = 1.0 / (denom + parallel)  # parallel beams never hit: masked out below
+    t_seg = (px * ey - py * ex) * inv
+    u = (px * sdy - py * sdx) * inv
+    hit_seg = (t_seg >= 0) & (u >= 0) & (u <= 1) & ~parallel
+    # Circles: nearer root of |t d - c|^2 = r^2.
+    circ = owner[split:] - n_seg
+    ccx, ccy, reach2 = np.take(cx, circ), np.take(cy, circ), np.take(dist2 - r * r, circ)
+    b = dx[split:] * ccx + dy[split:] * ccy
+    disc = b * b - reach2
+    hit_circ = (disc >= 0) & (b > 0)
+    t_circ = b - np.sqrt(np.maximum(disc, 0.0))
+    ranges = np.full(n, np.inf)
+    hit = np.concatenate([hit_seg, hit_circ])
+    np.minimum.at(ranges, beam[hit], np.concatenate([t_seg, t_circ])[hit])
     return ranges
 
 

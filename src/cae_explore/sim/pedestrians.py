@@ -76,6 +76,11 @@ class Crowd:
         self.waypoint_index = np.zeros(n, np.int64)
         self.direction = np.ones(n, np.int64)
         self.slow_time = np.zeros(n)
+        # Pair contact distances (diagonal inf: nobody pushes itself) and reacting mask.
+        self._reach = self.radius[:, None] + self.radius[None, :]
+        np.fill_diagonal(self._reach, -np.inf)
+        self._reacts_f = self.reacts.astype(np.float64)[:, None]
+        self._speed = np.zeros(n)
         placed = [np.asarray(p, np.float64) for p in avoid_points]
         for i, spec in enumerate(specs):
             if spec.start is not None:
@@ -93,6 +98,7 @@ class Crowd:
                     self._advance_waypoint(i)
             else:
                 self._new_wander_target(i)
+        self._measure()
 
     def __len__(self):
         return len(self.specs)
@@ -112,41 +118,48 @@ class Crowd:
     # ------------------------------------------------------------------ internals
 
     def _substep(self, dt, robot_xy, robot_radius):
+        """One explicit Euler step of the social forces, then the hard constraints.
+
+        Uses the pair geometry and wall distances measured at the end of the previous
+        sub-step (``_measure``), so each is computed once per sub-step.
+        """
         p = self.params
-        self._update_targets(dt)
         to_target = self.target - self.pos
-        dist = np.sqrt(np.sum(to_target * to_target, axis=1))
-        direction = to_target / np.maximum(dist, 1e-9)[:, None]
-        # Slow down on arrival instead of orbiting the target.
-        desired = direction * np.minimum(self.speed, dist / p.relax_time)[:, None]
-        force = (desired - self.vel) / p.relax_time
-        force += self._pedestrian_forces()
-        wall_dist, wall_normal = self._nearest_walls()
-        force += (p.wall_strength * np.exp((self.radius - wall_dist) / p.wall_range))[:, None] * wall_normal
+        dist = np.sqrt(np.einsum("ij,ij->i", to_target, to_target))
+        if self._update_targets(dt, dist):
+            to_target = self.target - self.pos
+            dist = np.sqrt(np.einsum("ij,ij->i", to_target, to_target))
+        # Toward the target at the preferred speed, slowing down on arrival.
+        gain = np.minimum(self.speed, dist / p.relax_time) / np.maximum(dist, 1e-9)
+        force = (to_target * gain[:, None] - self.vel) / p.relax_time
+        if len(self.specs) > 1:
+            mag = p.ped_strength * np.exp((self._reach - self._pair_dist) / p.ped_range)
+            force += np.einsum("ij,ijk->ik", mag / self._pair_dist, self._pair_diff)
+        force += (p.wall_strength * np.exp((self.radius - self._wall_dist) / p.wall_range)
+                  )[:, None] * self._wall_normal
         if robot_xy is not None and self.reacts.any():
-            away = self.pos - np.asarray(robot_xy)
-            d = np.maximum(np.sqrt(np.sum(away * away, axis=1)), 1e-9)
+            away = self.pos - robot_xy
+            d = np.maximum(np.sqrt(np.einsum("ij,ij->i", away, away)), 1e-9)
             mag = p.robot_strength * np.exp((self.radius + robot_radius - d) / p.robot_range)
-            force += np.where(self.reacts[:, None], (mag / d)[:, None] * away, 0.0)
+            force += away * (mag / d)[:, None] * self._reacts_f
         self.vel += force * dt
+        speed = np.sqrt(np.einsum("ij,ij->i", self.vel, self.vel))
         cap = np.minimum(self.speed * p.max_speed_factor, MAX_SPEED)
-        speed = np.sqrt(np.sum(self.vel * self.vel, axis=1))
         self.vel *= np.minimum(1.0, cap / np.maximum(speed, 1e-9))[:, None]
+        self._speed = np.minimum(speed, cap)
         self.pos += self.vel * dt
         # Hard constraints: people apart, then out of walls (walls win a conflict).
-        self._separate_pedestrians()
-        self._push_out_of_walls()
+        self._measure()
+        if self._separate_pedestrians() | self._push_out_of_walls():
+            self._measure()
 
-    def _pedestrian_forces(self):
-        n = len(self.specs)
-        if n < 2:
-            return np.zeros((n, 2))
-        diff = self.pos[:, None, :] - self.pos[None, :, :]
-        d = np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
-        np.fill_diagonal(d, np.inf)
-        reach = self.radius[:, None] + self.radius[None, :]
-        mag = self.params.ped_strength * np.exp((reach - d) / self.params.ped_range)
-        return np.sum((mag / np.maximum(d, 1e-9))[..., None] * diff, axis=1)
+    def _measure(self):
+        """Pair vectors and distances, and the field's wall distances, at the current pose."""
+        if len(self.specs) > 1:
+            self._pair_diff = self.pos[:, None, :] - self.pos[None, :, :]
+            self._pair_dist = np.maximum(np.sqrt(np.einsum("ijk,ijk->ij", self._pair_diff,
+                                                           self._pair_diff)), 1e-9)
+        self._wall_dist, self._wall_normal = self.world.field.lookup(self.pos)
 
     def _nearest_walls(self):
         """Approximate distance to the nearest static surface and the unit vector away
@@ -177,42 +190,45 @@ class Crowd:
         return best, normal
 
     def _separate_pedestrians(self):
-        n = len(self.specs)
-        if n < 2:
-            return
-        diff = self.pos[:, None, :] - self.pos[None, :, :]
-        d = np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
-        np.fill_diagonal(d, np.inf)
-        overlap = self.radius[:, None] + self.radius[None, :] + 1e-6 - d
-        overlap = np.where(overlap > 0, overlap, 0.0)
-        if not overlap.any():
-            return
-        unit = diff / np.maximum(d, 1e-9)[..., None]
+        """Push overlapping pedestrians apart, half the overlap each. True if any moved."""
+        if len(self.specs) < 2:
+            return False
+        overlap = self._reach + 1e-6 - self._pair_dist
+        if not (overlap > 0).any():
+            return False
+        overlap = np.maximum(overlap, 0.0)
+        unit = self._pair_diff / self._pair_dist[..., None]
         # Coincident centres: push apart along x (deterministic).
-        unit[d < 1e-9] = [1.0, 0.0]
-        self.pos += 0.5 * np.sum(overlap[..., None] * unit, axis=1)
+        unit[self._pair_dist <= 1e-9] = [1.0, 0.0]
+        self.pos += 0.5 * np.einsum("ij,ijk->ik", overlap, unit)
+        return True
 
     def _push_out_of_walls(self):
-        approx, _ = self.world.field.lookup(self.pos)
-        rows = np.nonzero(approx < self.radius + 2 * self.world.field.error)[0]
+        """Move pedestrians that overlap a wall out along its normal. True if any moved."""
+        rows = np.nonzero(self._wall_dist < self.radius + self.world.field.error)[0]
         if len(rows) == 0:
-            return
+            return False
         dist, normal = self._exact_walls(rows)
         deficit = self.radius[rows] + 1e-6 - dist
         inside = deficit > 0
         rows, deficit, normal = rows[inside], deficit[inside], normal[inside]
-        if len(rows):
-            self.pos[rows] += deficit[:, None] * normal
-            # Keep only the velocity along the wall.
-            into = np.sum(self.vel[rows] * normal, axis=1)
-            self.vel[rows] -= np.minimum(into, 0.0)[:, None] * normal
+        if len(rows) == 0:
+            return False
+        self.pos[rows] += deficit[:, None] * normal
+        # Keep only the velocity along the wall.
+        into = np.sum(self.vel[rows] * normal, axis=1)
+        self.vel[rows] -= np.minimum(into, 0.0)[:, None] * normal
+        return True
 
-    def _update_targets(self, dt):
-        to_target = self.target - self.pos
-        dist = np.sqrt(np.sum(to_target * to_target, axis=1))
-        moving = np.sqrt(np.sum(self.vel * self.vel, axis=1))
-        self.slow_time = np.where(moving < 0.1, self.slow_time + dt, 0.0)
-        for i in np.nonzero((dist < self.params.target_tolerance) | (self.slow_time > 5.0))[0]:
+    def _update_targets(self, dt, dist):
+        """Next waypoint on arrival; a new wander target on arrival or after 5 s stuck.
+
+        Returns True if any target changed."""
+        self.slow_time = (self.slow_time + dt) * (self._speed < 0.1)
+        due = (dist < self.params.target_tolerance) | (self.slow_time > 5.0)
+        if not due.any():
+            return False
+        for i in np.nonzero(due)[0]:
             spec = self.specs[i]
             self.slow_time[i] = 0.0
             if len(spec.waypoints):
@@ -220,6 +236,7 @@ class Crowd:
                     self._advance_waypoint(i)
             else:
                 self._new_wander_target(i)
+        return True
 
     def _new_wander_target(self, i):
         point = self._sample_free(self.specs[i], self.radius[i], [])

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..errors import ParameterError, WorldError
 from ..params import check_number
-from .geometry import cast_circles, cast_segments, nearest_on_segments, points_in_polygons
+from .geometry import cast, nearest_on_segments, points_in_polygons
 from .generator import generate_layout
 from .laser import LaserParams, finish_scan
 from .pedestrians import Crowd, SocialForceParams
@@ -97,6 +97,7 @@ class Simulator:
         self._rng = None
         self.time = 0.0
         self._angles = self.laser.beam_angles
+        self._cos_angles, self._sin_angles = np.cos(self._angles), np.sin(self._angles)
         self._n_wall_segments = len(world.segments) - len(world.polygon_edges)
 
     # ----------------------------------------------------------------- public API
@@ -131,6 +132,8 @@ class Simulator:
         self.crowd = Crowd(world, world.pedestrians, self._rng,
                            avoid_points=[start[:2]], params=self.social_force,
                            reacts_override=self.pedestrians_react)
+        self._laser_circles = np.vstack([world.circles, np.hstack(
+            [self.crowd.pos, self.crowd.radius[:, None]])])
         return self._result(scan=True, collision=None)
 
     def step(self, v, w, dt=0.1, scan=True):
@@ -218,23 +221,18 @@ class Simulator:
     def true_ranges(self, ox, oy, laser_yaw):
         """Exact distance along every beam from (ox, oy), m; ``inf`` past range_max."""
         lp = self.laser
-        world_angles = laser_yaw + self._angles
-        increment = lp.angle_increment
+        c, s = math.cos(laser_yaw), math.sin(laser_yaw)
+        cos_b = self._cos_angles * c - self._sin_angles * s  # beams rotated into the world
+        sin_b = self._sin_angles * c + self._cos_angles * s
+        first, increment = laser_yaw + self._angles[0], lp.angle_increment
         reverse = increment < 0
         if reverse:  # the casts want counter-clockwise order
-            world_angles = world_angles[::-1]
-            increment = -increment
-        cos_b, sin_b = np.cos(world_angles), np.sin(world_angles)
-        first = world_angles[0]
-        ranges = cast_segments(ox, oy, first, increment, cos_b, sin_b, self._laser_segments,
-                               self._one_sided)
-        circles = self.world.circles
-        if len(self.crowd):
-            peds = np.hstack([self.crowd.pos, self.crowd.radius[:, None]])
-            circles = np.vstack([circles, peds]) if len(circles) else peds
-        if len(circles):
-            ranges = np.minimum(ranges, cast_circles(ox, oy, first, increment, cos_b, sin_b,
-                                                     circles))
+            cos_b, sin_b = cos_b[::-1], sin_b[::-1]
+            first, increment = laser_yaw + self._angles[-1], -increment
+        # Static discs, then the pedestrians where they stand now.
+        self._laser_circles[len(self.world.circles):, :2] = self.crowd.pos
+        ranges = cast(ox, oy, first, increment, cos_b, sin_b, self._laser_segments,
+                      self._laser_circles, self._one_sided)
         return ranges[::-1] if reverse else ranges
 
     # ----------------------------------------------------------------- internals
@@ -243,7 +241,7 @@ class Simulator:
         """The static thing a robot at (x, y) touches (clearance <= radius), or None."""
         r = self.robot.radius
         world = self.world
-        if world.field.distance_at(x, y) > r + 2 * world.field.error:
+        if world.field.distance_at(x, y) > r + world.field.error:
             return None  # plainly clear of everything static
         point = np.array([[x, y]])
         if len(world.segments):
