@@ -4,7 +4,6 @@
 The worlds are data; this script is how they were drawn, so a change to a layout is a
 change here followed by ``python tools/build_worlds.py``. Units: m and rad.
 """
-import math
 import sys
 from pathlib import Path
 

@@ -2,7 +2,6 @@
 import math
 
 import numpy as np
-import pytest
 
 from cae_explore.sim import RobotParams, Simulator, build_world
 from cae_explore.sim.image_io import write_png

@@ -1,7 +1,6 @@
 """Kinematics: exact arcs, limits, odometry apart from ground truth."""
 import math
 
-import numpy as np
 import pytest
 
 from cae_explore.errors import ParameterError

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from cae_explore.errors import WorldError
-from cae_explore.sim import Simulator, build_world, load_world
+from cae_explore.sim import Simulator, load_world
 
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED = sorted((REPO / "worlds").glob("*.yaml"))

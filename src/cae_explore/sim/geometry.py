@@ -107,18 +107,6 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
     return ranges
 
 
-def point_segment_distance(px, py, segments):
-    """Distance from point(s) to each segment.
-
-    ``px, py`` are scalars (result ``(S,)``) or ``(P, 1)`` columns (result ``(P, S)``).
-    """
-    x1, y1 = segments[:, 0], segments[:, 1]
-    ex, ey = segments[:, 2] - x1, segments[:, 3] - y1
-    inv_length2 = 1.0 / np.maximum(ex * ex + ey * ey, 1e-300)
-    u = np.clip(((px - x1) * ex + (py - y1) * ey) * inv_length2, 0.0, 1.0)
-    return np.hypot(px - (x1 + u * ex), py - (y1 + u * ey))
-
-
 def nearest_on_segments(points, segments):
     """For each point, the distance to the nearest segment and the unit vector away from it.
 

@@ -161,11 +161,6 @@ class Crowd:
                                                            self._pair_diff)), 1e-9)
         self._wall_dist, self._wall_normal = self.world.field.lookup(self.pos)
 
-    def _nearest_walls(self):
-        """Approximate distance to the nearest static surface and the unit vector away
-        from it, from the world's distance field (for the forces)."""
-        return self.world.field.lookup(self.pos)
-
     def _exact_walls(self, rows):
         """Exact distance and away-vector to the nearest static surface for ``rows``."""
         world, pos = self.world, self.pos[rows]

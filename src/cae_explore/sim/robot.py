@@ -2,8 +2,6 @@
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from ..params import check_number
 
 
@@ -86,8 +84,3 @@ def odometry_twist(params, v, w, rng):
     if params.odom_noise_w > 0:
         w = w * (1.0 + rng.normal(0.0, params.odom_noise_w))
     return v, w + params.odom_drift_w
-
-
-def pose_to_array(x, y, yaw):
-    """Pose as a float64 array ``[x, y, yaw]``."""
-    return np.array([x, y, yaw], np.float64)

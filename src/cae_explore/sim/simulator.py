@@ -5,7 +5,7 @@ scan, odometry, ground truth, any collision and the pedestrians. Everything rand
 from one ``numpy.random.Generator`` seeded at reset, so the same seed gives the same run.
 """
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
