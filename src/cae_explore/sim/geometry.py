@@ -14,27 +14,32 @@ import numpy as np
 TWO_PI = 2.0 * math.pi
 
 
-def _beam_pairs(phi_lo, span, increment, n_beams):
+def _beam_pairs(phi, span, increment, n_beams):
     """Every (primitive, beam) pair whose beam lies in the primitive's angular interval.
 
+    Angles are measured from the seam: the middle of the laser's blind sector (beam 0 for a
+    full circle), so that only intervals reaching behind the laser need to wrap.
+
     Args:
-        phi_lo: ``(K,)`` start of each interval measured from beam 0, in [0, 2 pi).
+        phi: ``(K,)`` start of each interval, rad from the seam, in [0, 2 pi).
         span: ``(K,)`` interval width, rad, in [0, pi].
         increment: beam spacing, rad, > 0.
+        n_beams: number of beams N, spread over (N - 1) increments centred opposite the seam.
     Returns:
-        ``(owner, beam)`` flat int arrays, sorted by owner. An interval running past 2 pi
-        wraps onto the first beams. The bounds are widened by a millionth of a beam so that a
-        beam grazing an end is kept; the intersection tests that follow decide exactly.
+        ``(owner, beam)`` flat int arrays, sorted by owner. The bounds are widened by a
+        millionth of a beam so that a beam grazing an end is kept; the intersection tests
+        that follow decide exactly.
     """
-    lo = phi_lo / increment - 1e-6
+    seam = max(TWO_PI - (n_beams - 1) * increment, 0.0) / 2  # beam 0 is this far from it
+    lo = (phi - seam) / increment - 1e-6
     hi = lo + span / increment + 2e-6
-    start = np.ceil(lo).astype(np.int64)
-    stop = np.minimum(hi.astype(np.int64) + 1, n_beams)  # hi >= 0: astype floors
+    start = np.maximum(np.ceil(lo), 0).astype(np.int64)
+    stop = np.minimum(np.floor(hi).astype(np.int64) + 1, n_beams)
     owner = np.arange(len(lo))
-    wrapped = hi >= TWO_PI / increment
-    if wrapped.any():
-        wrap_stop = np.minimum(np.floor(hi[wrapped] - TWO_PI / increment).astype(np.int64) + 1,
-                               n_beams)
+    wrapped = phi + span >= TWO_PI
+    if wrapped.any():  # the part past the seam covers the first beams
+        wrap_hi = hi[wrapped] - TWO_PI / increment
+        wrap_stop = np.minimum(np.floor(wrap_hi).astype(np.int64) + 1, n_beams)
         owner = np.concatenate([owner, owner[wrapped]])
         start = np.concatenate([start, np.zeros(len(wrap_stop), np.int64)])
         stop = np.concatenate([stop, wrap_stop])
@@ -66,32 +71,39 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
     n = len(cos_b)
     # Rows relative to the origin, (4, S) and (3, C): contiguous rows gather fast.
     seg = segments.T - np.array([[ox], [oy], [ox], [oy]])
+    # cross(p1, p2): > 0 when the origin is right of p1 -> p2, where solids face out.
+    p_cross_q = seg[0] * seg[3] - seg[1] * seg[2]
     if one_sided is not None:
         # Back faces of solids are never the first surface a beam meets from outside.
-        seg = seg[:, (seg[0] * seg[3] - seg[1] * seg[2] > 0) | ~one_sided]
+        keep = (p_cross_q > 0) | ~one_sided
+        seg, p_cross_q = seg[:, keep], p_cross_q[keep]
     cx, cy, r = circles.T - np.array([[ox], [oy], [0.0]])
     dist2 = cx * cx + cy * cy
     if np.any(dist2 <= r * r):
         return np.zeros(n)
-    # Angular interval of each primitive. A segment subtends the shorter arc between its
-    # end points (exactly pi when the origin lies on it: a contact, still tested right).
+    # Angular interval of each primitive, from the seam behind the laser. A segment
+    # subtends the shorter arc between its end points (exactly pi when the origin lies on
+    # it: a contact, still tested right).
+    seam_angle = first_angle - max(TWO_PI - (n - 1) * increment, 0.0) / 2
     phi1 = np.arctan2(seg[1], seg[0])
     span = (np.arctan2(seg[3], seg[2]) - phi1 + math.pi) % TWO_PI - math.pi
     half = np.arcsin(r / np.sqrt(dist2))
     phi_lo = np.concatenate([phi1 + np.minimum(span, 0.0), np.arctan2(cy, cx) - half])
-    owner, beam = _beam_pairs((phi_lo - first_angle) % TWO_PI,
+    owner, beam = _beam_pairs((phi_lo - seam_angle) % TWO_PI,
                               np.concatenate([np.abs(span), 2 * half]), increment, n)
     n_seg = seg.shape[1]
     split = np.searchsorted(owner, n_seg)  # pairs come sorted by owner: segments first
     dx, dy = np.take(cos_b, beam), np.take(sin_b, beam)
-    # Segments: ray t (dx, dy) against p + u e, with 2D cross products.
-    px, py, qx, qy = np.take(seg, owner[:split], axis=1)
+    # Segments: ray t d against p + u e (e = q - p): t = cross(p, e) / cross(d, e) and
+    # u = cross(p, d) / cross(d, e); cross(p, e) = cross(p, q) per segment.
+    s_own = owner[:split]
+    px, py = np.take(seg[0], s_own), np.take(seg[1], s_own)
+    ex, ey = np.take(seg[2] - seg[0], s_own), np.take(seg[3] - seg[1], s_own)
     sdx, sdy = dx[:split], dy[:split]
-    ex, ey = qx - px, qy - py
     denom = sdx * ey - sdy * ex
     parallel = denom == 0
     inv = 1.0 / (denom + parallel)  # parallel beams never hit: masked out below
-    t_seg = (px * ey - py * ex) * inv
+    t_seg = np.take(p_cross_q, s_own) * inv
     u = (px * sdy - py * sdx) * inv
     hit_seg = (t_seg >= 0) & (u >= 0) & (u <= 1) & ~parallel
     # Circles: nearer root of |t d - c|^2 = r^2.
