@@ -1,0 +1,228 @@
+"""A log-odds occupancy grid built from scans and odometry, growing as the robot explores.
+
+Each scan marks the cell of every hit as more likely occupied and every cell its beam
+crossed before the hit as more likely free; a beam with no return clears cells up to
+``max_clear_range`` without marking anything. A cell is counted once per scan however many
+beams cross it. Exported as ``nav_msgs/OccupancyGrid`` values (-1 unknown, 0 free, 100
+occupied) and saved / loaded in map_server's PGM + YAML format. The log-odds constants are
+our choice (the paper does not give them), in the usual range of laser mapping.
+"""
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from ..errors import CaeError
+from ..params import check_number
+from ..sim.image_io import read_image, write_pgm
+
+
+class MapFileError(CaeError, ValueError):
+    """A map file pair (YAML + image) cannot be read."""
+
+
+@dataclass(frozen=True)
+class GridParams:
+    """Occupancy-grid constants.
+
+    Attributes:
+        resolution: cell size, m.
+        hit_logodds, free_logodds: added per scan for a hit / a crossed cell.
+        clamp: log-odds are kept within +-clamp (so the map can change its mind).
+        occupied_logodds, free_threshold_logodds: export thresholds for 100 / 0.
+        max_clear_range: beams clear cells at most this far, m (bounds the cost of long
+            lasers; hits farther away are still marked).
+        grow_margin: extra room added when the grid grows, m.
+    """
+
+    resolution: float = 0.1
+    hit_logodds: float = 0.9
+    free_logodds: float = -0.4
+    clamp: float = 5.0
+    occupied_logodds: float = 0.6
+    free_threshold_logodds: float = -0.6
+    max_clear_range: float = 10.0
+    grow_margin: float = 10.0
+
+    def __post_init__(self):
+        check_number("map.resolution", self.resolution, 0.005, 5.0, "m")
+        check_number("map.hit_logodds", self.hit_logodds, 0, 10, low_open=True)
+        check_number("map.free_logodds", self.free_logodds, -10, 0, high_open=True)
+        check_number("map.clamp", self.clamp, 0.1, 100)
+        check_number("map.occupied_logodds", self.occupied_logodds, 0, self.clamp, low_open=True)
+        check_number("map.free_threshold_logodds", self.free_threshold_logodds, -self.clamp, 0,
+                     high_open=True)
+        check_number("map.max_clear_range", self.max_clear_range, 0, 1000, "m", low_open=True)
+        check_number("map.grow_margin", self.grow_margin, 0, 1000, "m")
+
+
+class OccupancyGrid:
+    """Log-odds grid ``[iy, ix]``; cell (ix, iy) covers origin + [ix, ix+1) x [iy, iy+1) cells.
+
+    Attributes:
+        logodds: ``(H, W)`` float32; ``observed``: ``(H, W)`` bool (seen at least once).
+        origin: ``(x, y)`` of the lower-left corner, m.
+    """
+
+    def __init__(self, params=GridParams(), origin=(-10.0, -10.0), size=(20.0, 20.0)):
+        self.params = params
+        res = params.resolution
+        self.origin = np.array(origin, np.float64)
+        w, h = int(math.ceil(size[0] / res)), int(math.ceil(size[1] / res))
+        self.logodds = np.zeros((h, w), np.float32)
+        self.observed = np.zeros((h, w), bool)
+        self._delta = np.array([0.0, params.free_logodds, params.hit_logodds], np.float32)
+
+    @property
+    def resolution(self):
+        return self.params.resolution
+
+    def update(self, pose, points, open_angles, laser_xy=None):
+        """Add one scan.
+
+        Args:
+            pose: robot pose ``(x, y, yaw)`` in the map frame, m and rad.
+            points: ``(H, 2)`` hit points in the robot frame, m.
+            open_angles: ``(K,)`` robot-frame angles of beams with no return, rad.
+            laser_xy: laser position in the robot frame, m (default: the robot centre).
+        """
+        x, y, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx, ly = (0.0, 0.0) if laser_xy is None else laser_xy
+        ox, oy = x + c * lx - s * ly, y + s * lx + c * ly
+        hits = np.asarray(points, np.float64).reshape(-1, 2)
+        world = np.stack([x + c * hits[:, 0] - s * hits[:, 1],
+                          y + s * hits[:, 0] + c * hits[:, 1]], axis=1)
+        a = np.asarray(open_angles, np.float64) + yaw
+        reach = self.params.max_clear_range
+        ends = np.stack([ox + reach * np.cos(a), oy + reach * np.sin(a)], axis=1)
+        self._grow(np.vstack([world, ends, [[ox, oy]]]))
+        # Free cells: samples along each beam from the laser to just short of its hit,
+        # and the whole way along each open beam.
+        # One mark per cell and scan: 1 crossed, 2 hit (a hit wins over a crossing). Rays
+        # for clearing are thinned to about one per cell at max_clear_range.
+        mark = np.zeros(self.logodds.size, np.int8)
+        mark[self._ray_cells(ox, oy, self._thin(world, ox, oy), stop_short=True)] = 1
+        mark[self._ray_cells(ox, oy, self._thin(ends, ox, oy), stop_short=False)] = 1
+        mark[self._cells(world)] = 2
+        mark = mark.reshape(self.logodds.shape)
+        self.logodds += self._delta[mark]
+        self.observed |= mark > 0
+        np.clip(self.logodds, -self.params.clamp, self.params.clamp, out=self.logodds)
+
+    def _cells(self, world_xy):
+        idx = np.floor((world_xy - self.origin) / self.resolution).astype(np.int64)
+        h, w = self.logodds.shape
+        idx = np.minimum(np.maximum(idx, 0), [w - 1, h - 1])
+        return idx[:, 1] * w + idx[:, 0]
+
+    def _thin(self, ends, ox, oy):
+        """Every k-th ray end, so rays stay about a cell apart at max_clear_range."""
+        if len(ends) < 3:
+            return ends
+        a = np.unwrap(np.arctan2(ends[:, 1] - oy, ends[:, 0] - ox))
+        spacing = np.median(np.abs(np.diff(a)))
+        k = int(max(1, (self.resolution / self.params.max_clear_range) // max(spacing, 1e-9)))
+        return ends[::k] if k > 1 else ends
+
+    def _ray_cells(self, ox, oy, ends, stop_short):
+        if len(ends) == 0:
+            return np.zeros(0, np.int64)
+        d = ends - [ox, oy]
+        length = np.hypot(d[:, 0], d[:, 1])
+        step = 0.7 * self.resolution  # dense enough that a ray misses no cell it crosses far
+        reach = np.minimum(length, self.params.max_clear_range)
+        n = np.maximum(np.ceil(reach / step).astype(np.int64), 1)
+        if stop_short:  # leave the hit cell itself to the hit update
+            n = np.where(length > reach, n, np.maximum(n - 1, 0))
+        owner = np.repeat(np.arange(len(ends)), n)
+        k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+        frac = (k * step / np.maximum(length[owner], 1e-12))[:, None]
+        return self._cells(np.array([ox, oy]) + frac * d[owner])
+
+    def _grow(self, world_xy):
+        """Enlarge the grid (keeping its contents) so that every point fits."""
+        res, margin = self.resolution, self.params.grow_margin
+        h, w = self.logodds.shape
+        lo = world_xy.min(axis=0)
+        hi = world_xy.max(axis=0)
+        top = self.origin + np.array([w, h]) * res
+        if np.all(lo >= self.origin) and np.all(hi < top):
+            return
+        add_lo = np.where(lo < self.origin, np.ceil((self.origin - lo + margin) / res), 0)
+        add_hi = np.where(hi >= top, np.ceil((hi - top + margin) / res), 0)
+        add_lo, add_hi = add_lo.astype(np.int64), add_hi.astype(np.int64)
+        new_shape = (h + add_lo[1] + add_hi[1], w + add_lo[0] + add_hi[0])
+        for name in ("logodds", "observed"):
+            old = getattr(self, name)
+            new = np.zeros(new_shape, old.dtype)
+            new[add_lo[1]:add_lo[1] + h, add_lo[0]:add_lo[0] + w] = old
+            setattr(self, name, new)
+        self.origin = self.origin - add_lo * res
+
+    def to_msg_data(self):
+        """``(H, W)`` int8 in nav_msgs/OccupancyGrid terms: -1 unknown, 0 free, 100 occupied.
+
+        Cells seen but not yet decided (between the thresholds) stay -1.
+        """
+        out = np.full(self.logodds.shape, -1, np.int8)
+        out[self.observed & (self.logodds <= self.params.free_threshold_logodds)] = 0
+        out[self.observed & (self.logodds >= self.params.occupied_logodds)] = 100
+        return out
+
+    def known_area(self):
+        """Known area in m^2: (free + occupied cells) x resolution^2, as the paper counts."""
+        return float(np.count_nonzero(self.to_msg_data() != -1)) * self.resolution ** 2
+
+    def value_at(self, xy):
+        """OccupancyGrid values (-1, 0, 100) at world points ``(P, 2)``; -1 off the grid."""
+        xy = np.asarray(xy, np.float64).reshape(-1, 2)
+        idx = np.floor((xy - self.origin) / self.resolution).astype(np.int64)
+        h, w = self.logodds.shape
+        inside = (idx[:, 0] >= 0) & (idx[:, 0] < w) & (idx[:, 1] >= 0) & (idx[:, 1] < h)
+        out = np.full(len(xy), -1, np.int8)
+        data = self.to_msg_data()
+        out[inside] = data[idx[inside, 1], idx[inside, 0]]
+        return out
+
+    def save(self, yaml_path):
+        """Write map_server's pair: ``NAME.pgm`` (254 free, 0 occupied, 205 unknown) and
+        ``NAME.yaml`` (image, resolution, origin, negate, thresholds)."""
+        yaml_path = Path(yaml_path)
+        data = self.to_msg_data()
+        image = np.full(data.shape, 205, np.uint8)
+        image[data == 0] = 254
+        image[data == 100] = 0
+        pgm = yaml_path.with_suffix(".pgm")
+        write_pgm(pgm, np.flipud(image))  # image row 0 is the top of the map
+        meta = {"image": pgm.name, "resolution": float(self.resolution),
+                "origin": [float(self.origin[0]), float(self.origin[1]), 0.0],
+                "negate": 0, "occupied_thresh": 0.65, "free_thresh": 0.196}
+        yaml_path.write_text(yaml.safe_dump(meta, default_flow_style=None, sort_keys=False))
+
+    @classmethod
+    def load(cls, yaml_path, params=None):
+        """Read a map_server pair back (cells: free -> free threshold, occupied -> hit)."""
+        yaml_path = Path(yaml_path)
+        try:
+            meta = yaml.safe_load(yaml_path.read_text())
+        except (OSError, yaml.YAMLError) as exc:
+            raise MapFileError(f"{yaml_path}: cannot read the map YAML ({exc})") from None
+        if not isinstance(meta, dict) or "image" not in meta or "resolution" not in meta:
+            raise MapFileError(f"{yaml_path}: needs at least 'image' and 'resolution'")
+        try:
+            image = np.flipud(read_image(yaml_path.parent / str(meta["image"])))
+        except CaeError as exc:
+            raise MapFileError(f"{yaml_path}: {exc}") from None
+        params = params or GridParams(resolution=float(meta["resolution"]))
+        grid = cls(params, origin=tuple(meta.get("origin", [0, 0, 0])[:2]), size=(0, 0))
+        p = image / 255.0 if meta.get("negate", 0) else (255.0 - image) / 255.0
+        occupied = p > meta.get("occupied_thresh", 0.65)
+        free = p < meta.get("free_thresh", 0.196)
+        grid.logodds = np.zeros(image.shape, np.float32)
+        grid.logodds[free] = params.free_threshold_logodds
+        grid.logodds[occupied] = params.occupied_logodds
+        grid.observed = free | occupied
+        return grid

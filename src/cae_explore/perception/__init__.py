@@ -1,0 +1,7 @@
+"""Perception: scans to checked beams, CAE cluster points and GDAE's points of interest."""
+from .clusters import ClusterParams, cluster_candidates
+from .poi import PoiParams, gdae_points
+from .scan import Beams, ScanError, bin_scan, check_scan
+
+__all__ = ["ClusterParams", "cluster_candidates", "PoiParams", "gdae_points", "Beams",
+           "ScanError", "bin_scan", "check_scan"]
