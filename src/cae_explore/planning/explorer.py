@@ -1,0 +1,276 @@
+"""The exploration loop (the paper's Algorithm 2, reconstructed) as an explicit state machine.
+
+Every scan: update the map, generate candidates (CAE clusters or GDAE POIs), update the
+store (merge, prune, visit), then act on the state:
+
+* ``select``: the goal in sight becomes the waypoint; else the cheapest open candidate;
+  with none open, turn on the spot once to look round; still none: ``unreachable``.
+* ``drive``: the local controller drives to the waypoint. Re-select when it is reached,
+  becomes invalid (deleted), after ``reselect_period``, or when a clearly cheaper
+  candidate appears.
+* local optimum: no progress toward the goal for ``progress_timeout`` or a frozen robot
+  (spread of recent positions below ``frozen_spread``): the area round the robot is
+  blacklisted, the waypoint fails, and the robot backtracks to the best stored candidate.
+
+The run ends with an outcome: ``reached`` (within ``goal_tolerance``), ``unreachable``
+(nothing left to try), ``timeout`` or ``collision`` (the last two decided by the caller,
+which owns time limits and contact, through :meth:`Explorer.finish`).
+Everything is in the odom frame; thresholds are our choice unless said (GDAE's values
+in anchors.md are the starting points).
+"""
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..mapping import GridParams, OccupancyGrid
+from ..params import check_choice, check_number
+from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
+from .selection import SelectionParams, candidate_costs
+from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
+
+SELECT, DRIVE, LOOK_AROUND, DONE = "select", "drive", "look_around", "done"
+
+
+@dataclass(frozen=True)
+class ExplorerParams:
+    """Attributes (m, s unless said):
+        method: ``cae`` (clusters + our heuristic) or ``gdae`` (POIs + GDAE's heuristic).
+        goal_tolerance: the goal counts as reached this near (GDAE 1.5 m).
+        reach_radius: a waypoint counts as reached this near (GDAE 1.0 m).
+        goal_sight_range: the goal becomes the waypoint when in line of sight this near.
+        reselect_period: re-run the selection this often while driving.
+        progress_timeout, progress_delta: no progress = the best distance to the goal has
+            not shrunk by progress_delta within progress_timeout.
+        frozen_window, frozen_spread: frozen = the std of the last frozen_window seconds
+            of x and y both below frozen_spread (GDAE: 400 steps, 0.16 m).
+        blacklist_radius: radius of the area given up on at a local optimum.
+        look_around_time: how long to turn on the spot when no candidate is open.
+        waypoint_timeout: give up on one waypoint after this long (GDAE: 700 steps).
+    """
+
+    method: str = "cae"
+    goal_tolerance: float = 1.0
+    reach_radius: float = 0.75
+    goal_sight_range: float = 5.0
+    reselect_period: float = 2.0
+    progress_timeout: float = 40.0
+    progress_delta: float = 0.5
+    frozen_window: float = 20.0
+    frozen_spread: float = 0.16
+    blacklist_radius: float = 1.5
+    look_around_time: float = 8.0
+    waypoint_timeout: float = 60.0
+    clusters: ClusterParams = field(default_factory=ClusterParams)
+    poi: PoiParams = field(default_factory=PoiParams)
+    store: StoreParams = field(default_factory=StoreParams)
+    selection: SelectionParams = None
+    grid: GridParams = field(default_factory=GridParams)
+
+    def __post_init__(self):
+        check_choice("explorer.method", self.method, {"cae", "gdae"})
+        for name in ("goal_tolerance", "reach_radius", "goal_sight_range", "reselect_period",
+                     "progress_timeout", "progress_delta", "frozen_window", "frozen_spread",
+                     "blacklist_radius", "look_around_time", "waypoint_timeout"):
+            check_number(f"explorer.{name}", getattr(self, name), 0, 1e6, low_open=True)
+        if self.selection is None:  # each method uses its own heuristic unless told
+            object.__setattr__(self, "selection", SelectionParams(heuristic=self.method))
+
+
+@dataclass
+class Decision:
+    """What the explorer wants now: drive to ``waypoint`` (odom xy), turn on the spot
+    (``turn`` rad/s), or stop (``done`` with ``outcome``)."""
+
+    state: str
+    waypoint: object = None
+    turn: float = 0.0
+    outcome: str = None
+
+
+class Explorer:
+    """Goal-directed exploration state; call :meth:`update` with every scan."""
+
+    def __init__(self, goal_xy, params=ExplorerParams()):
+        self.params = params
+        self.goal = np.asarray(goal_xy, np.float64)
+        self.store = CandidateStore(params.store)
+        self.grid = OccupancyGrid(params.grid)
+        self.state = SELECT
+        self.waypoint = None
+        self.waypoint_index = None  # store index, or None when the waypoint is the goal
+        self.outcome = None
+        self.blacklist = []
+        self.trajectory = []
+        self.distance = 0.0
+        self._history = deque()
+        self._best_goal_distance = math.inf
+        self._last_progress = 0.0
+        self._selected_at = -math.inf
+        self._checked_at = -math.inf
+        self._look_started = None
+        self._looked = False
+
+    # ------------------------------------------------------------------ public
+
+    def update(self, time, pose, beams):
+        """One exploration step.
+
+        Args:
+            time: s (monotonic, the caller's clock).
+            pose: robot ``(x, y, yaw)`` in the odom frame.
+            beams: :class:`~cae_explore.perception.Beams` of the latest scan.
+        Returns:
+            :class:`Decision`.
+        """
+        if self.state == DONE:
+            return Decision(DONE, outcome=self.outcome)
+        x, y, yaw = pose
+        robot = np.array([x, y])
+        self._track(time, robot)
+        to_odom = _frame(x, y, yaw)
+        hits = beams.points()
+        self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin)
+        found = (cluster_candidates(beams, self.params.clusters) if self.params.method == "cae"
+                 else gdae_points(beams, self.params.poi))
+        self.store.add(to_odom(found.xy), found.kind, time)
+        self.store.prune(to_odom(hits))
+        self.store.visit(robot)
+
+        if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
+            return self.finish("reached")
+        if self._stuck(time, robot):
+            self._escape(time, robot)
+        if self.state == DRIVE and self._must_reselect(time, robot):
+            self.state = SELECT
+        if (self.state == DRIVE and time - self._checked_at >= self.params.reselect_period):
+            self._checked_at = time
+            if self._cheaper_exists(robot):
+                self.state = SELECT
+        if self.state in (SELECT, LOOK_AROUND):
+            self._select(time, robot, beams, to_odom, pose)
+        if self.state == LOOK_AROUND:
+            if time - self._look_started > self.params.look_around_time:
+                return self.finish("unreachable")
+            return Decision(LOOK_AROUND, turn=1.0)
+        if self.state == DONE:
+            return Decision(DONE, outcome=self.outcome)
+        return Decision(DRIVE, waypoint=self.waypoint.copy())
+
+    def finish(self, outcome):
+        """End the run with ``outcome`` (reached, unreachable, timeout, collision)."""
+        self.state, self.outcome = DONE, outcome
+        return Decision(DONE, outcome=outcome)
+
+    # ------------------------------------------------------------------ internals
+
+    def _track(self, time, robot):
+        if self.trajectory:
+            self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
+        self.trajectory.append((time, robot[0], robot[1]))
+        self._history.append((time, robot[0], robot[1]))
+        while self._history and self._history[0][0] < time - self.params.frozen_window:
+            self._history.popleft()
+        d = float(np.hypot(*(self.goal - robot)))
+        if d < self._best_goal_distance - self.params.progress_delta:
+            self._best_goal_distance, self._last_progress = d, time
+        elif self._best_goal_distance == math.inf:
+            self._best_goal_distance, self._last_progress = d, time
+
+    def _stuck(self, time, robot):
+        p = self.params
+        if self.state != DRIVE:
+            return False
+        no_progress = time - self._last_progress > p.progress_timeout
+        hist = np.array(self._history)
+        full = len(hist) > 2 and hist[-1, 0] - hist[0, 0] >= 0.95 * p.frozen_window
+        frozen = full and hist[:, 1].std() < p.frozen_spread and hist[:, 2].std() < p.frozen_spread
+        overdue = time - self._selected_at > p.waypoint_timeout and self.waypoint_index is not None
+        return no_progress or frozen or overdue
+
+    def _escape(self, time, robot):
+        """Local optimum: blacklist this area, fail the waypoint, backtrack."""
+        r = self.params.blacklist_radius
+        self.blacklist.append((robot[0], robot[1], r))
+        self.store.fail_area(robot, r)
+        if self.waypoint_index is not None:
+            self.store.state[self.waypoint_index] = FAILED
+        self._last_progress = time
+        self._best_goal_distance = float(np.hypot(*(self.goal - robot)))
+        self._history.clear()
+        self.state = SELECT
+
+    def _must_reselect(self, time, robot):
+        if np.hypot(*(self.waypoint - robot)) < self.params.reach_radius:
+            if self.waypoint_index is not None:
+                self.store.state[self.waypoint_index] = VISITED
+            return True
+        # Deleted (an obstacle appeared next to it) or failed meanwhile.
+        return self.waypoint_index is not None and self.store.state[self.waypoint_index] != OPEN
+
+    def _cheaper_exists(self, robot):
+        if self.waypoint_index is None:
+            return False
+        idx = self.store.open_indices()
+        if len(idx) < 2:
+            return False
+        costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
+                                self.grid, self.blacklist)
+        mine = costs[idx == self.waypoint_index]
+        return len(mine) == 1 and costs.min() < self.params.selection.switch_ratio * mine[0]
+
+    def _select(self, time, robot, beams, to_odom, pose):
+        if self._goal_in_sight(robot, beams, pose):
+            self.waypoint, self.waypoint_index = self.goal.copy(), None
+            self._begin_drive(time)
+            return
+        idx = self.store.open_indices()
+        if len(idx) == 0:
+            if self.state != LOOK_AROUND:
+                if self._looked:
+                    self.finish("unreachable")
+                    return
+                self.state, self._look_started, self._looked = LOOK_AROUND, time, True
+            return
+        costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
+                                self.grid, self.blacklist)
+        best = idx[int(np.argmin(costs))]
+        self.waypoint, self.waypoint_index = self.store.xy[best].copy(), int(best)
+        self._begin_drive(time)
+
+    def _begin_drive(self, time):
+        if self.state == LOOK_AROUND:
+            self._looked = False
+        self.state = DRIVE
+        self._selected_at = time
+
+    def _goal_in_sight(self, robot, beams, pose):
+        """The goal is near and the scan shows a free corridor to it."""
+        d = float(np.hypot(*(self.goal - robot)))
+        if d > self.params.goal_sight_range:
+            return False
+        x, y, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        rel = self.goal - robot
+        local = np.array([c * rel[0] + s * rel[1], -s * rel[0] + c * rel[1]]) - beams.origin
+        bearing = math.atan2(local[1], local[0])
+        dist = math.hypot(*local)
+        width = math.asin(min(1.0, self.params.clusters.robot_radius / max(dist, 1e-6)))
+        near = np.abs((beams.angle - bearing + math.pi) % (2 * math.pi) - math.pi) <= width
+        if not near.any():
+            return False
+        seen = beams.hit[near] | beams.open[near]
+        reach = np.where(beams.open[near], np.inf, beams.range[near])
+        return bool(seen.all() and np.all(reach > dist))
+
+
+def _frame(x, y, yaw):
+    """A function mapping robot-frame points ``(K, 2)`` to the odom frame."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    rot = np.array([[c, -s], [s, c]])
+
+    def to_odom(points):
+        points = np.asarray(points, np.float64).reshape(-1, 2)
+        return points @ rot.T + [x, y]
+    return to_odom

@@ -1,0 +1,109 @@
+"""Choosing the next local goal among the open candidates: lowest heuristic cost wins.
+
+Two heuristics:
+
+* ``cae`` (ours, the default): ``d(c, goal) + w_robot d(robot, c)
+  - w_unknown x (unknown fraction of the map round c) + penalties`` where the penalties
+  grow near visited candidates and near failed ones / blacklisted areas (Gaussian bumps).
+  It prefers candidates that lead toward the goal, are near, open onto unexplored space,
+  and do not send the robot back where it was.
+* ``gdae``: GDAE / IDLE's published form,
+  ``tanh(exp((d_rc/l1)^2) / exp((l2/l1)^2)) l2 + d_cg + min(50, exp(mean map value))``
+  over a 15 x 15 cell window, with map values unknown 0, free 1, obstacle 5.
+
+All weights are our choice unless said (GDAE's l1 = 5 m, l2 = 10 m).
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import check_choice, check_number
+from .store import FAILED, VISITED
+
+
+@dataclass(frozen=True)
+class SelectionParams:
+    """Attributes:
+        heuristic: ``cae`` or ``gdae``.
+        w_robot: weight of the robot-candidate distance (cae).
+        w_unknown: bonus (m) for a window round the candidate that is all unknown (cae).
+        window: half-width of the map window round a candidate, m.
+        visited_penalty, failed_penalty: height of the bump at a visited / failed place, m.
+        penalty_sigma: width of the bumps, m.
+        l1, l2: GDAE's distance scales, m.
+        switch_ratio: a new candidate replaces the current waypoint only if its cost is
+            below switch_ratio x the current one (hysteresis), (0, 1].
+    """
+
+    heuristic: str = "cae"
+    w_robot: float = 0.5
+    w_unknown: float = 3.0
+    window: float = 1.5
+    visited_penalty: float = 4.0
+    failed_penalty: float = 30.0
+    penalty_sigma: float = 1.5
+    l1: float = 5.0
+    l2: float = 10.0
+    switch_ratio: float = 0.8
+
+    def __post_init__(self):
+        check_choice("selection.heuristic", self.heuristic, {"cae", "gdae"})
+        for name in ("w_robot", "w_unknown", "visited_penalty", "failed_penalty"):
+            check_number(f"selection.{name}", getattr(self, name), 0, 1000)
+        for name in ("window", "penalty_sigma", "l1", "l2"):
+            check_number(f"selection.{name}", getattr(self, name), 0, 1000, "m", low_open=True)
+        check_number("selection.switch_ratio", self.switch_ratio, 0, 1, low_open=True)
+
+
+def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=()):
+    """Heuristic cost of the candidates ``indices`` of ``store`` (lower is better).
+
+    Args:
+        robot_xy, goal_xy: odom-frame positions, m.
+        grid: :class:`~cae_explore.mapping.OccupancyGrid` (odom frame) or None.
+        blacklist: ``[(x, y, radius), ...]`` areas given up on.
+    Returns:
+        ``(len(indices),)`` float costs, m.
+    """
+    c = store.xy[indices]
+    d_rc = np.hypot(*(c - robot_xy).T)
+    d_cg = np.hypot(*(c - goal_xy).T)
+    if params.heuristic == "gdae":
+        l1, l2 = params.l1, params.l2
+        near = np.tanh(np.exp((d_rc / l1) ** 2) / math.exp((l2 / l1) ** 2)) * l2
+        info = np.minimum(50.0, np.exp(_window_values(grid, c, 7, gdae=True)))
+        return near + d_cg + info
+    cost = d_cg + params.w_robot * d_rc
+    if grid is not None:
+        half = max(1, int(round(params.window / grid.resolution)))
+        cost -= params.w_unknown * _window_values(grid, c, half, gdae=False)
+    for state, height in ((VISITED, params.visited_penalty), (FAILED, params.failed_penalty)):
+        places = store.xy[store.state == state]
+        if len(places):
+            d2 = ((c[:, None, :] - places[None, :, :]) ** 2).sum(axis=2)
+            cost += height * np.exp(-d2 / (2 * params.penalty_sigma ** 2)).max(axis=1)
+    for x, y, radius in blacklist:
+        inside = np.hypot(c[:, 0] - x, c[:, 1] - y) < radius
+        cost += np.where(inside, params.failed_penalty * 3, 0.0)
+    return cost
+
+
+def _window_values(grid, xy, half, gdae):
+    """Per point: GDAE's mean map value, or (cae) the unknown fraction, over a window."""
+    if grid is None:
+        return np.zeros(len(xy))
+    data = grid.to_msg_data()
+    h, w = data.shape
+    idx = np.floor((xy - grid.origin) / grid.resolution).astype(np.int64)
+    offs = np.arange(-half, half + 1)
+    ix = idx[:, 0, None, None] + offs[None, None, :]
+    iy = idx[:, 1, None, None] + offs[None, :, None]
+    ix, iy = np.broadcast_arrays(ix, iy)
+    inside = (ix >= 0) & (ix < w) & (iy >= 0) & (iy < h)
+    vals = np.full(ix.shape, -1, np.int16)
+    vals[inside] = data[iy[inside], ix[inside]]
+    if gdae:
+        mapped = np.where(vals == -1, 0.0, np.where(vals == 100, 5.0, 1.0))
+        return mapped.reshape(len(xy), -1).mean(axis=1)
+    return (vals == -1).reshape(len(xy), -1).mean(axis=1)

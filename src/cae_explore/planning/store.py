@@ -1,0 +1,112 @@
+"""The candidate store: every candidate local goal seen so far, in the odom frame.
+
+Candidates are ``open`` (may still be chosen), ``visited`` (the robot went there),
+``failed`` (chosen but given up on, or inside a blacklisted area) or ``deleted`` (an
+obstacle appeared next to it). New candidates close to a stored one are merged into it.
+The rules and radii follow GDAE's bookkeeping (anchors.md); the merge radius default is
+our choice (GDAE: 2.5 m, which hides the side openings of a narrow corridor).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import check_int, check_number
+
+OPEN, VISITED, FAILED, DELETED = 0, 1, 2, 3
+STATE_NAMES = {OPEN: "open", VISITED: "visited", FAILED: "failed", DELETED: "deleted"}
+
+
+@dataclass(frozen=True)
+class StoreParams:
+    """Attributes (m unless said):
+        merge_radius: a new candidate this near a stored open/visited/failed one is merged.
+        deleted_radius: a new candidate this near a deleted one is refused (GDAE 0.75).
+        prune_radius: an open candidate with a laser hit this near is deleted (GDAE 0.3).
+        visit_radius: an open candidate this near the robot becomes visited (GDAE 0.75).
+        max_size: most candidates kept; the oldest deleted, then visited, go first.
+    """
+
+    merge_radius: float = 1.0
+    deleted_radius: float = 0.75
+    prune_radius: float = 0.3
+    visit_radius: float = 0.75
+    max_size: int = 2000
+
+    def __post_init__(self):
+        for name in ("merge_radius", "deleted_radius", "prune_radius", "visit_radius"):
+            check_number(f"store.{name}", getattr(self, name), 0, 100, "m")
+        check_int("store.max_size", self.max_size, 10, 10 ** 6)
+
+
+class CandidateStore:
+    """Arrays ``xy`` (M, 2) in the odom frame, ``state`` (M,), ``kind`` (M,), ``born`` (M,) s."""
+
+    def __init__(self, params=StoreParams()):
+        self.params = params
+        self.xy = np.zeros((0, 2))
+        self.state = np.zeros(0, np.int8)
+        self.kind = np.zeros(0, np.int8)
+        self.born = np.zeros(0)
+        self.generated = 0  # candidates offered, merged or not (the paper's Av.p counts these)
+
+    def __len__(self):
+        return len(self.xy)
+
+    def open_indices(self):
+        return np.nonzero(self.state == OPEN)[0]
+
+    def add(self, xy, kind, time):
+        """Offer new candidates ``(K, 2)`` (odom frame); returns how many were stored."""
+        xy = np.asarray(xy, np.float64).reshape(-1, 2)
+        kind = np.broadcast_to(np.asarray(kind, np.int8), (len(xy),))
+        self.generated += len(xy)
+        p = self.params
+        added = 0
+        for point, k in zip(xy, kind):
+            if len(self.xy):
+                d = np.hypot(*(self.xy - point).T)
+                live = self.state != DELETED
+                if np.any(live & (d < p.merge_radius)):
+                    continue
+                if np.any(~live & (d < p.deleted_radius)):
+                    continue
+            self.xy = np.vstack([self.xy, point])
+            self.state = np.append(self.state, np.int8(OPEN))
+            self.kind = np.append(self.kind, np.int8(k))
+            self.born = np.append(self.born, float(time))
+            added += 1
+        if len(self.xy) > p.max_size:
+            self._shrink()
+        return added
+
+    def prune(self, hits_xy):
+        """Delete open candidates with a laser hit (odom frame ``(H, 2)``) within prune_radius."""
+        idx = self.open_indices()
+        hits = np.asarray(hits_xy, np.float64).reshape(-1, 2)
+        if len(idx) == 0 or len(hits) == 0:
+            return 0
+        d2 = ((self.xy[idx, None, :] - hits[None, :, :]) ** 2).sum(axis=2).min(axis=1)
+        gone = idx[d2 < self.params.prune_radius ** 2]
+        self.state[gone] = DELETED
+        return len(gone)
+
+    def visit(self, robot_xy):
+        """Mark open candidates within visit_radius of the robot visited."""
+        idx = self.open_indices()
+        near = idx[np.hypot(*(self.xy[idx] - robot_xy).T) < self.params.visit_radius]
+        self.state[near] = VISITED
+        return len(near)
+
+    def fail_area(self, centre, radius):
+        """Blacklist: open candidates within radius of centre become failed."""
+        idx = self.open_indices()
+        near = idx[np.hypot(*(self.xy[idx] - centre).T) < radius]
+        self.state[near] = FAILED
+        return len(near)
+
+    def _shrink(self):
+        order = np.lexsort((self.born, -(self.state == DELETED), -(self.state == VISITED)))
+        keep = np.sort(order[len(self.xy) - self.params.max_size:])
+        keep = np.union1d(keep, self.open_indices())[-self.params.max_size:]
+        self.xy, self.state = self.xy[keep], self.state[keep]
+        self.kind, self.born = self.kind[keep], self.born[keep]

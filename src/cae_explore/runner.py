@@ -1,0 +1,107 @@
+"""Headless trials: the simulator, the explorer and a local controller in one process.
+
+The same core the ROS nodes call, stepped as fast as the machine allows. The explorer
+sees only what a robot has: the scan and the odometry; the goal is handed over in the
+odom frame (which starts at the robot's start pose), as the explorer node receives it.
+"""
+import math
+import time as wallclock
+from dataclasses import dataclass
+
+import numpy as np
+
+from .params import check_number
+from .perception import check_scan
+from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
+from .sim import Simulator, load_world
+
+
+@dataclass
+class TrialResult:
+    """One trial's numbers (the columns of the benchmark tables)."""
+
+    world: str
+    method: str
+    seed: int
+    outcome: str
+    reached: int
+    time_s: float
+    distance_m: float
+    candidates: int
+    map_area_m2: float
+    collisions: int
+    min_clearance_m: float
+    wall_s: float
+
+
+def world_to_odom(start, point):
+    """A world-frame point in the odom frame whose origin is the start pose."""
+    x0, y0, yaw0 = start
+    dx, dy = point[0] - x0, point[1] - y0
+    c, s = math.cos(yaw0), math.sin(yaw0)
+    return np.array([c * dx + s * dy, -s * dx + c * dy])
+
+
+def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
+              explorer_params=None, controller=GoToPointParams(), on_step=None):
+    """Run one exploration trial to its outcome.
+
+    Args:
+        world: a World or a path to a world file.
+        method: ``cae`` or ``gdae``.
+        start, goal: override the world's, world frame.
+        time_limit: simulated seconds before ``timeout``.
+        dt: control period, s (one scan per step).
+        on_step: optional ``f(sim, explorer, decision)`` called after every step.
+    Returns:
+        ``(TrialResult, explorer, simulator)``.
+    """
+    check_number("time_limit", time_limit, 0, 1e7, "s", low_open=True)
+    check_number("dt", dt, 0, 10, "s", low_open=True)
+    if not hasattr(world, "segments"):
+        world = load_world(world, start=start, goal=goal)
+    sim = Simulator(world)
+    result = sim.reset(seed=seed, start=start, goal=goal)
+    start_pose = (result.ground_truth.x, result.ground_truth.y, result.ground_truth.yaw)
+    if sim.goal is None:
+        raise ValueError(f"{world.path}: the world has no goal: pass one")
+    params = explorer_params or ExplorerParams(method=method)
+    explorer = Explorer(world_to_odom(start_pose, sim.goal), params)
+    lp = sim.laser
+    mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
+    collisions, min_clear = 0, math.inf
+    wall0 = wallclock.perf_counter()
+    decision = None
+    while True:
+        scan = result.scan
+        beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
+                           scan.ranges, scan.angle_max, mount)
+        odom = result.odom
+        pose = (odom.x, odom.y, odom.yaw)
+        if result.collision is not None:
+            collisions += 1
+            decision = explorer.finish("collision")
+        elif result.time >= time_limit:
+            decision = explorer.finish("timeout")
+        else:
+            decision = explorer.update(result.time, pose, beams)
+        if on_step is not None:
+            on_step(sim, explorer, decision)
+        if decision.state == "done":
+            break
+        if decision.waypoint is not None:
+            v, w = go_to_point(controller, pose, decision.waypoint, beams)
+        else:
+            v, w = 0.0, decision.turn
+        result = sim.step(v, w, dt)
+        gt = result.ground_truth
+        min_clear = min(min_clear, float(world.clearance([[gt.x, gt.y]], reach=1.0)[0])
+                        - sim.robot.radius)
+    summary = TrialResult(
+        world=world.name, method=params.method, seed=seed, outcome=explorer.outcome,
+        reached=int(explorer.outcome == "reached"), time_s=round(result.time, 3),
+        distance_m=round(explorer.distance, 3), candidates=explorer.store.generated,
+        map_area_m2=round(explorer.grid.known_area(), 3), collisions=collisions,
+        min_clearance_m=round(min_clear, 3) if math.isfinite(min_clear) else float("nan"),
+        wall_s=round(wallclock.perf_counter() - wall0, 3))
+    return summary, explorer, sim
