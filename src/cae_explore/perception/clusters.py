@@ -46,7 +46,7 @@ class ClusterParams:
     bin_deg: float = 1.0
     window_min: float = 0.3
     window_max: float = 0.95
-    eps: float = 0.35
+    eps: float = 0.5
     min_samples: int = 3
     scale: float = 0.6
     open_run_deg: float = 10.0

@@ -54,7 +54,9 @@ def gdae_points(beams, params=PoiParams()):
     pts = []
     # 1. gaps between consecutive hits
     both = hit[:-1] & hit[1:]
-    jump = both & (np.abs(np.diff(r)) > params.gap_jump) & (r[:-1] < params.gap_max) & (
+    with np.errstate(invalid="ignore"):  # inf - inf between open beams
+        step = np.abs(np.diff(r))
+    jump = both & (step > params.gap_jump) & (r[:-1] < params.gap_max) & (
         r[1:] < params.gap_max)
     for i in np.nonzero(jump)[0]:
         pts.append(_polar(0.5 * (r[i] + r[i + 1]), 0.5 * (a[i] + a[i + 1])))

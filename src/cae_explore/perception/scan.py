@@ -121,4 +121,16 @@ def bin_scan(beams, bin_width, fov):
     has_open = np.zeros(len(centre), bool)
     has_open[index[inside & beams.open]] = True
     state = np.where(np.isfinite(nearest), 1, np.where(has_open, 0, -1))
+    # Bins that no beam fell into, inside the scan's coverage: a sensor coarser than the
+    # bins. They take the nearest beam's reading (nearest-neighbour resampling).
+    empty = np.ones(len(centre), bool)
+    empty[index[inside]] = False
+    if len(beams.angle) > 1 and empty.any():
+        spacing = np.median(np.diff(beams.angle))
+        j = np.clip(np.searchsorted(beams.angle, centre), 1, len(beams.angle) - 1)
+        j -= (centre - beams.angle[j - 1]) < (beams.angle[j] - centre)
+        covered = empty & (np.abs(beams.angle[j] - centre) <= spacing)
+        nearest[covered] = np.where(beams.hit[j[covered]], beams.range[j[covered]], np.inf)
+        state[covered] = np.where(beams.hit[j[covered]], 1,
+                                  np.where(beams.open[j[covered]], 0, -1))
     return centre, nearest, state

@@ -105,8 +105,10 @@ class CandidateStore:
         return len(near)
 
     def _shrink(self):
-        order = np.lexsort((self.born, -(self.state == DELETED), -(self.state == VISITED)))
-        keep = np.sort(order[len(self.xy) - self.params.max_size:])
-        keep = np.union1d(keep, self.open_indices())[-self.params.max_size:]
+        """Drop the oldest deleted, then visited, then failed (then open) candidates."""
+        rank = np.select([self.state == DELETED, self.state == VISITED, self.state == FAILED],
+                         [0, 1, 2], 3)
+        drop = np.lexsort((self.born, rank))[:len(self.xy) - self.params.max_size]
+        keep = np.setdiff1d(np.arange(len(self.xy)), drop)
         self.xy, self.state = self.xy[keep], self.state[keep]
         self.kind, self.born = self.kind[keep], self.born[keep]

@@ -1,0 +1,70 @@
+"""The occupancy grid: cell values after known rays, growth, known area, PGM/YAML round trip."""
+import math
+
+import numpy as np
+import pytest
+
+from cae_explore.mapping import GridParams, MapFileError, OccupancyGrid
+
+
+def test_one_ray_marks_free_cells_and_the_hit():
+    grid = OccupancyGrid(GridParams(resolution=0.1), origin=(-1, -1), size=(4, 2))
+    # One hit 2.05 m straight ahead of a robot at (0.05, 0.05).
+    grid.update((0.05, 0.05, 0.0), [[2.0, 0.0]], [])
+    values = grid.value_at([[x + 0.05, 0.05] for x in np.arange(0.0, 2.0, 0.1)] + [[2.05, 0.05]])
+    assert values[-1] == 100 or grid.logodds[10, 30] > 0  # the hit cell (ix 30, iy 10)
+    assert grid.logodds[10, 30] == pytest.approx(grid.params.hit_logodds)
+    crossed = grid.logodds[10, 10:30]
+    assert np.allclose(crossed, grid.params.free_logodds)  # once each, though sampled twice
+    assert grid.logodds[12, 20] == 0 and not grid.observed[12, 20]  # off the ray: unknown
+
+
+def test_repeated_scans_decide_cells_and_open_beams_clear_without_marking():
+    grid = OccupancyGrid(GridParams(resolution=0.1, max_clear_range=3.0), origin=(-5, -5),
+                         size=(10, 10))
+    for _ in range(3):
+        grid.update((0.0, 0.0, 0.0), [[2.0, 0.0]], [math.pi / 2])
+    data = grid.to_msg_data()
+    assert grid.value_at([[2.01, 0.01]])[0] == 100
+    assert grid.value_at([[1.0, 0.01]])[0] == 0
+    assert grid.value_at([[0.01, 2.5]])[0] == 0       # cleared by the open beam
+    assert (data == 100).sum() == 1                   # an open beam marks nothing
+    assert grid.value_at([[0.01, 3.5]])[0] == -1      # beyond max_clear_range
+
+
+def test_grid_grows_and_keeps_what_it_knew():
+    grid = OccupancyGrid(GridParams(resolution=0.1, grow_margin=1.0), origin=(0, 0), size=(2, 2))
+    grid.update((1.0, 1.0, 0.0), [[0.5, 0.0]], [])
+    before = grid.known_area()
+    grid.update((1.0, 1.0, 0.0), [[-5.0, 0.0]], [])
+    assert grid.origin[0] < -3.9 and grid.value_at([[1.55, 1.05]])[0] != -1
+    assert grid.known_area() > before
+
+
+def test_known_area_counts_free_and_occupied_cells():
+    grid = OccupancyGrid(GridParams(resolution=0.5), origin=(0, 0), size=(5, 5))
+    grid.logodds[0, 0:3] = -2.0
+    grid.logodds[1, 0] = 2.0
+    grid.observed[0, 0:3] = True
+    grid.observed[1, 0] = True
+    assert grid.known_area() == pytest.approx(4 * 0.25)
+
+
+def test_pgm_yaml_round_trip(tmp_path):
+    grid = OccupancyGrid(GridParams(resolution=0.1), origin=(-2, -3), size=(6, 5))
+    for yaw in np.linspace(0, 2 * np.pi, 12, endpoint=False):
+        grid.update((0.0, 0.0, yaw), [[1.5, 0.3]], [0.5])
+    grid.save(tmp_path / "map.yaml")
+    assert (tmp_path / "map.pgm").read_bytes().startswith(b"P5")
+    back = OccupancyGrid.load(tmp_path / "map.yaml")
+    assert np.array_equal(back.to_msg_data(), grid.to_msg_data())
+    np.testing.assert_allclose(back.origin, grid.origin)
+    assert back.known_area() == pytest.approx(grid.known_area())
+
+
+def test_bad_map_files_are_named(tmp_path):
+    with pytest.raises(MapFileError, match="missing.yaml"):
+        OccupancyGrid.load(tmp_path / "missing.yaml")
+    (tmp_path / "m.yaml").write_text("image: nope.pgm\nresolution: 0.05\n")
+    with pytest.raises(MapFileError, match="nope.pgm"):
+        OccupancyGrid.load(tmp_path / "m.yaml")
