@@ -99,7 +99,7 @@ class Explorer:
         self.grid = OccupancyGrid(params.grid)
         self.state = SELECT
         self.waypoint = None
-        self.waypoint_index = None  # store index, or None when the waypoint is the goal
+        self.waypoint_id = None  # store id, or None when the waypoint is the goal
         self.outcome = None
         self.blacklist = []
         self.trajectory = []
@@ -186,7 +186,7 @@ class Explorer:
         hist = np.array(self._history)
         full = len(hist) > 2 and hist[-1, 0] - hist[0, 0] >= 0.95 * p.frozen_window
         frozen = full and hist[:, 1].std() < p.frozen_spread and hist[:, 2].std() < p.frozen_spread
-        overdue = time - self._selected_at > p.waypoint_timeout and self.waypoint_index is not None
+        overdue = time - self._selected_at > p.waypoint_timeout and self.waypoint_id is not None
         return no_progress or frozen or overdue
 
     def _escape(self, time, robot):
@@ -194,8 +194,7 @@ class Explorer:
         r = self.params.blacklist_radius
         self.blacklist.append((robot[0], robot[1], r))
         self.store.fail_area(robot, r)
-        if self.waypoint_index is not None:
-            self.store.state[self.waypoint_index] = FAILED
+        self._set_waypoint_state(FAILED)
         self._last_progress = time
         self._best_goal_distance = float(np.hypot(*(self.goal - robot)))
         self._history.clear()
@@ -203,26 +202,34 @@ class Explorer:
 
     def _must_reselect(self, time, robot):
         if np.hypot(*(self.waypoint - robot)) < self.params.reach_radius:
-            if self.waypoint_index is not None:
-                self.store.state[self.waypoint_index] = VISITED
+            self._set_waypoint_state(VISITED)
             return True
-        # Deleted (an obstacle appeared next to it) or failed meanwhile.
-        return self.waypoint_index is not None and self.store.state[self.waypoint_index] != OPEN
+        if self.waypoint_id is None:
+            return False
+        # Dropped, deleted (an obstacle appeared next to it) or failed meanwhile.
+        index = self.store.index_of(self.waypoint_id)
+        return index is None or self.store.state[index] != OPEN
+
+    def _set_waypoint_state(self, state):
+        index = None if self.waypoint_id is None else self.store.index_of(self.waypoint_id)
+        if index is not None:
+            self.store.state[index] = state
 
     def _cheaper_exists(self, robot):
-        if self.waypoint_index is None:
+        index = None if self.waypoint_id is None else self.store.index_of(self.waypoint_id)
+        if index is None:
             return False
         idx = self.store.open_indices()
         if len(idx) < 2:
             return False
         costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
                                 self.grid, self.blacklist)
-        mine = costs[idx == self.waypoint_index]
+        mine = costs[idx == index]
         return len(mine) == 1 and costs.min() < self.params.selection.switch_ratio * mine[0]
 
     def _select(self, time, robot, beams, to_odom, pose):
         if self._goal_in_sight(robot, beams, pose):
-            self.waypoint, self.waypoint_index = self.goal.copy(), None
+            self.waypoint, self.waypoint_id = self.goal.copy(), None
             self._begin_drive(time)
             return
         idx = self.store.open_indices()
@@ -236,7 +243,7 @@ class Explorer:
         costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
                                 self.grid, self.blacklist)
         best = idx[int(np.argmin(costs))]
-        self.waypoint, self.waypoint_index = self.store.xy[best].copy(), int(best)
+        self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)
 
     def _begin_drive(self, time):

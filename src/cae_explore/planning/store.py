@@ -39,7 +39,8 @@ class StoreParams:
 
 
 class CandidateStore:
-    """Arrays ``xy`` (M, 2) in the odom frame, ``state`` (M,), ``kind`` (M,), ``born`` (M,) s."""
+    """Arrays ``xy`` (M, 2) in the odom frame, ``state`` (M,), ``kind`` (M,), ``born`` (M,) s,
+    and ``ids`` (M,): a candidate's id never changes, its index may (when the store shrinks)."""
 
     def __init__(self, params=StoreParams()):
         self.params = params
@@ -47,6 +48,8 @@ class CandidateStore:
         self.state = np.zeros(0, np.int8)
         self.kind = np.zeros(0, np.int8)
         self.born = np.zeros(0)
+        self.ids = np.zeros(0, np.int64)
+        self._next_id = 0
         self.generated = 0  # candidates offered, merged or not (the paper's Av.p counts these)
 
     def __len__(self):
@@ -54,6 +57,11 @@ class CandidateStore:
 
     def open_indices(self):
         return np.nonzero(self.state == OPEN)[0]
+
+    def index_of(self, candidate_id):
+        """Current index of a candidate id, or None if it was dropped."""
+        hit = np.nonzero(self.ids == candidate_id)[0]
+        return int(hit[0]) if len(hit) else None
 
     def add(self, xy, kind, time):
         """Offer new candidates ``(K, 2)`` (odom frame); returns how many were stored."""
@@ -74,6 +82,8 @@ class CandidateStore:
             self.state = np.append(self.state, np.int8(OPEN))
             self.kind = np.append(self.kind, np.int8(k))
             self.born = np.append(self.born, float(time))
+            self.ids = np.append(self.ids, self._next_id)
+            self._next_id += 1
             added += 1
         if len(self.xy) > p.max_size:
             self._shrink()
@@ -111,4 +121,4 @@ class CandidateStore:
         drop = np.lexsort((self.born, rank))[:len(self.xy) - self.params.max_size]
         keep = np.setdiff1d(np.arange(len(self.xy)), drop)
         self.xy, self.state = self.xy[keep], self.state[keep]
-        self.kind, self.born = self.kind[keep], self.born[keep]
+        self.kind, self.born, self.ids = self.kind[keep], self.born[keep], self.ids[keep]
