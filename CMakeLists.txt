@@ -14,6 +14,9 @@ catkin_python_setup()
 
 add_message_files(
   FILES
+  Candidate.msg
+  CandidateArray.msg
+  ExplorationStatus.msg
   Pedestrian.msg
   PedestrianArray.msg
 )
@@ -25,6 +28,7 @@ catkin_package(
 
 catkin_install_python(PROGRAMS
   nodes/sim_node
+  nodes/explorer_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
@@ -35,4 +39,5 @@ install(DIRECTORY launch params models worlds
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/sim.test)
+  add_rostest(test/rostest/explorer.test)
 endif()

@@ -1,13 +1,19 @@
 """Conversions between the core's plain data and ROS messages."""
 import math
 
+import numpy as np
 import rospy
-from geometry_msgs.msg import Quaternion, TransformStamped
-from nav_msgs.msg import Odometry
+from geometry_msgs.msg import Point, PoseStamped, Quaternion, TransformStamped
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from cae_explore.msg import Pedestrian, PedestrianArray
+from cae_explore.msg import Candidate, CandidateArray, Pedestrian, PedestrianArray
+
+# RViz colours of candidate states: open green, visited blue, failed red, deleted grey.
+STATE_COLOURS = {0: (0.1, 0.8, 0.2), 1: (0.2, 0.4, 1.0), 2: (1.0, 0.1, 0.1), 3: (0.6, 0.6, 0.6)}
+STATE_NAMESPACES = {0: "open", 1: "visited", 2: "failed", 3: "deleted"}
 
 
 def yaw_to_quaternion(yaw):
@@ -76,3 +82,78 @@ def pedestrian_markers(states, frame_id, stamp):
         m.lifetime = rospy.Duration(1.0)
         markers.markers.append(m)
     return markers
+
+
+def pose_stamped(xy, frame_id, stamp):
+    """An ``(x, y)`` point as a geometry_msgs/PoseStamped (identity orientation)."""
+    msg = PoseStamped()
+    msg.header.stamp, msg.header.frame_id = stamp, frame_id
+    msg.pose.position.x, msg.pose.position.y = float(xy[0]), float(xy[1])
+    msg.pose.orientation.w = 1.0
+    return msg
+
+
+def candidates_msg(store, costs, frame_id, stamp):
+    """A :class:`CandidateStore` -> cae_explore/CandidateArray."""
+    msg = CandidateArray(generated=store.generated)
+    msg.header.stamp, msg.header.frame_id = stamp, frame_id
+    for cid, (x, y), state, kind, cost in zip(store.ids, store.xy, store.state, store.kind, costs):
+        c = Candidate(id=int(cid), state=int(state), kind=int(kind), cost=float(cost))
+        c.position.x, c.position.y = float(x), float(y)
+        msg.candidates.append(c)
+    return msg
+
+
+def candidate_markers(store, waypoint, frame_id, stamp):
+    """Candidates as RViz sphere lists, one per state, and the chosen waypoint as a sphere."""
+    markers = MarkerArray()
+    for marker_id, state in enumerate(sorted(STATE_COLOURS)):
+        m = _marker(frame_id, stamp, STATE_NAMESPACES[state], marker_id, Marker.SPHERE_LIST,
+                    0.2, STATE_COLOURS[state])
+        m.points = [Point(x=float(x), y=float(y), z=0.1) for x, y in store.xy[store.state == state]]
+        if not m.points:
+            m.action = Marker.DELETE
+        markers.markers.append(m)
+    m = _marker(frame_id, stamp, "chosen", 10, Marker.SPHERE, 0.4, (1.0, 0.9, 0.0))
+    if waypoint is None:
+        m.action = Marker.DELETE
+    else:
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = float(waypoint[0]), float(
+            waypoint[1]), 0.2
+    markers.markers.append(m)
+    return markers
+
+
+def _marker(frame_id, stamp, ns, marker_id, kind, size, rgb):
+    m = Marker()
+    m.header.stamp, m.header.frame_id = stamp, frame_id
+    m.ns, m.id, m.type, m.action = ns, marker_id, kind, Marker.ADD
+    m.pose.orientation.w = 1.0
+    m.scale.x = m.scale.y = m.scale.z = size
+    m.color = ColorRGBA(r=rgb[0], g=rgb[1], b=rgb[2], a=1.0)
+    return m
+
+
+def path_msg(trajectory, frame_id, stamp):
+    """``[(t, x, y), ...]`` -> nav_msgs/Path (every 5th point, to keep messages small)."""
+    msg = Path()
+    msg.header.stamp, msg.header.frame_id = stamp, frame_id
+    for t, x, y in trajectory[::5]:
+        pose = pose_stamped((x, y), frame_id, rospy.Time.from_sec(t))
+        msg.poses.append(pose)
+    return msg
+
+
+def grid_msg(grid, frame_id, stamp):
+    """:class:`cae_explore.mapping.OccupancyGrid` -> nav_msgs/OccupancyGrid."""
+    data = grid.to_msg_data()
+    msg = OccupancyGrid()
+    msg.header.stamp, msg.header.frame_id = stamp, frame_id
+    msg.info.map_load_time = stamp
+    msg.info.resolution = grid.resolution
+    msg.info.height, msg.info.width = data.shape
+    msg.info.origin.position.x, msg.info.origin.position.y = float(grid.origin[0]), float(
+        grid.origin[1])
+    msg.info.origin.orientation.w = 1.0
+    msg.data = np.ascontiguousarray(data).ravel().tolist()
+    return msg

@@ -1,0 +1,13 @@
+# The explorer's state, published at ~status_rate.
+std_msgs/Header header
+string method              # cae | gdae
+string state               # waiting_for_goal | select | drive | look_around | done
+string outcome             # "" while running; reached | unreachable | timeout | collision
+geometry_msgs/Point goal   # odom frame, m
+bool has_waypoint
+geometry_msgs/Point waypoint
+float32 distance_travelled # m, from odometry
+float32 elapsed            # s since the goal was received
+uint32 candidates_generated
+uint32 candidates_open
+float32 map_area           # m^2 of known cells

@@ -1,0 +1,57 @@
+# Parameters of the explorer node (cae_explorer). Units: m, s, rad unless said.
+# Where the CAE paper gives no value the choice is ours (see the docstrings of
+# cae_explore.perception.clusters, cae_explore.planning.*); GDAE's values come from
+# reference/anchors.md.
+method: cae                 # cae (cluster points + CAE heuristic) | gdae (POIs + GDAE heuristic)
+goal_tolerance: 1.0         # the goal counts as reached this near, m (GDAE 1.5)
+reach_radius: 0.75          # a waypoint counts as reached this near, m
+goal_sight_range: 5.0       # the goal itself becomes the waypoint when visible this near, m
+reselect_period: 2.0        # s between checks for a clearly cheaper candidate
+progress_timeout: 40.0      # s without getting progress_delta closer to the goal = local optimum
+progress_delta: 0.5         # m
+frozen_window: 20.0         # s of positions looked at for "frozen"
+frozen_spread: 0.16         # m: std of x and y below this = frozen (GDAE)
+blacklist_radius: 1.5       # m round the robot given up on at a local optimum
+look_around_time: 8.0       # s turning on the spot when no candidate is open
+waypoint_timeout: 60.0      # s on one waypoint before giving up on it
+clusters:
+  fov_deg: 180.0            # frontal field for candidates, deg
+  bin_deg: 1.0              # canonical bin width, deg
+  window_min: 0.3           # normalised range window r / range_max ...
+  window_max: 0.95          # ... for clustering
+  eps: 0.5                  # DBSCAN radius, m
+  min_samples: 3            # DBSCAN core size, bins
+  scale: 0.6                # candidate = scale x cluster centroid
+  open_run_deg: 10.0        # narrowest run of no-return bins that makes a candidate, deg
+  open_distance: 3.0        # m from the laser for such a candidate
+  robot_radius: 0.177       # m (TurtleBot2)
+  clearance_margin: 0.15    # m of free space round a candidate beyond the radius
+  sight_margin: 0.03        # m of free space along the way to it beyond the radius
+poi:                        # GDAE's POI thresholds (method gdae)
+  fov_deg: 180.0
+  gap_jump: 1.5
+  gap_max: 8.5
+  free_run_deg: 8.75
+  free_min: 4.5
+  free_max: 9.9
+  free_distance: 4.0
+  open_run_deg: 12.5
+  open_min: 6.9
+store:
+  merge_radius: 1.0         # m (GDAE 2.5)
+  deleted_radius: 0.75      # m (GDAE)
+  prune_radius: 0.3         # m (GDAE)
+  visit_radius: 0.75        # m (GDAE)
+  max_size: 2000
+grid:
+  resolution: 0.1           # m
+  hit_logodds: 0.9
+  free_logodds: -0.4
+  clamp: 5.0
+  occupied_logodds: 0.6
+  free_threshold_logodds: -0.6
+  max_clear_range: 10.0     # m
+  grow_margin: 10.0         # m
+# selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
+#             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8}
+#   (by default each method uses its own heuristic)

@@ -1,0 +1,227 @@
+"""The explorer as a ROS node: scans and odometry in, local goal, map and status out.
+
+Subscribes ``scan`` (LaserScan) and ``odom`` (Odometry); the goal comes from ``~goal``
+(``[x, y]`` in ``~odom_frame``) or ``/move_base_simple/goal`` (RViz's 2D Nav Goal; other
+frames are transformed with TF). Publishes ``~waypoint`` (PoseStamped), ``~candidates``
+(cae_explore/CandidateArray), ``~candidate_markers`` (MarkerArray), ``map``
+(OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus) and,
+with ``~controller: simple``, ``cmd_vel``. Exploration parameters: ``~explorer`` (a
+mapping, defaults in params/explorer.yaml); node parameters: params/explorer_node.yaml.
+Bad scans, NaN or jumping odometry and goals in unknown frames are refused with a
+throttled warning; nothing bad becomes a candidate or a command.
+"""
+import math
+import threading
+
+import numpy as np
+import rospy
+import tf2_ros
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from sensor_msgs.msg import LaserScan
+from visualization_msgs.msg import MarkerArray
+
+from cae_explore.errors import CaeError
+from cae_explore.msg import CandidateArray, ExplorationStatus
+from cae_explore.params import check_choice, check_number
+from cae_explore.perception import ScanError, check_scan
+from cae_explore.planning import Explorer, GoToPointParams, go_to_point
+from cae_explore.planning.config import explorer_params_from_dict
+from cae_explore.planning.selection import candidate_costs
+from cae_explore.ros import convert
+
+
+class ExplorerNode:
+    def __init__(self):
+        self.p = read_params()
+        self.explorer_params = explorer_params_from_dict(rospy.get_param("~explorer", {}))
+        self.controller = GoToPointParams(robot_radius=self.explorer_params.clusters.robot_radius)
+        self.lock = threading.Lock()
+        self.explorer = None
+        self.odom = None          # (x, y, yaw) last accepted
+        self.goal_time = None
+        self.mount = (self.p["laser_x"], self.p["laser_y"], self.p["laser_yaw"])
+        self.tf_buffer = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.pub_cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
+        self.pub_waypoint = rospy.Publisher("~waypoint", PoseStamped, queue_size=1)
+        self.pub_candidates = rospy.Publisher("~candidates", CandidateArray, queue_size=1)
+        self.pub_markers = rospy.Publisher("~candidate_markers", MarkerArray, queue_size=1)
+        self.pub_map = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+        self.pub_path = rospy.Publisher("~trajectory", Path, queue_size=1)
+        self.pub_status = rospy.Publisher("~status", ExplorationStatus, queue_size=1)
+        rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=1)
+        rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
+        rospy.Subscriber("/move_base_simple/goal", PoseStamped, self.on_goal, queue_size=1)
+        if self.p["goal"] is not None:
+            self.start(self.p["goal"])
+        rospy.Timer(rospy.Duration(1.0 / self.p["status_rate"]), self.publish_status)
+        rospy.Timer(rospy.Duration(1.0 / self.p["candidates_rate"]), self.publish_candidates)
+        rospy.Timer(rospy.Duration(1.0 / self.p["map_rate"]), self.publish_map)
+
+    # ------------------------------------------------------------------ inputs
+
+    def start(self, goal_xy):
+        with self.lock:
+            self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
+            self.goal_time = rospy.get_time()
+        rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
+                      self.p["odom_frame"], self.explorer_params.method)
+
+    def on_goal(self, msg):
+        frame = msg.header.frame_id or self.p["odom_frame"]
+        x, y = msg.pose.position.x, msg.pose.position.y
+        if not (math.isfinite(x) and math.isfinite(y)):
+            rospy.logwarn_throttle(5.0, "goal ignored: non-finite position")
+            return
+        if frame != self.p["odom_frame"]:
+            try:
+                t = self.tf_buffer.lookup_transform(self.p["odom_frame"], frame, rospy.Time(0),
+                                                    rospy.Duration(0.5))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                    tf2_ros.ExtrapolationException) as exc:
+                rospy.logwarn_throttle(5.0, "goal ignored: no transform from %s to %s (%s)"
+                                       % (frame, self.p["odom_frame"], exc))
+                return
+            tr, q = t.transform.translation, t.transform.rotation
+            yaw = 2 * math.atan2(q.z, q.w)
+            x, y = tr.x + math.cos(yaw) * x - math.sin(yaw) * y, tr.y + math.sin(yaw) * x + \
+                math.cos(yaw) * y
+        self.start((x, y))
+
+    def on_odom(self, msg):
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        pose = (p.x, p.y, 2 * math.atan2(q.z, q.w))
+        if not all(math.isfinite(v) for v in pose + (q.w,)):
+            rospy.logwarn_throttle(5.0, "odom ignored: non-finite pose")
+            return
+        with self.lock:
+            if self.odom is not None and math.hypot(pose[0] - self.odom[0],
+                                                    pose[1] - self.odom[1]) > self.p["max_odom_jump"]:
+                rospy.logwarn_throttle(5.0, "odom ignored: jumped %.2f m in one message (more "
+                                       "than ~max_odom_jump)" % math.hypot(
+                                           pose[0] - self.odom[0], pose[1] - self.odom[1]))
+                return
+            self.odom = pose
+
+    def on_scan(self, msg):
+        try:
+            beams = check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
+                               msg.ranges, msg.angle_max, self.mount)
+        except ScanError as exc:
+            rospy.logwarn_throttle(5.0, "scan ignored: %s" % exc)
+            return
+        with self.lock:
+            if self.explorer is None or self.odom is None:
+                return
+            now = rospy.get_time()
+            if self.p["time_limit"] > 0 and now - self.goal_time > self.p["time_limit"]:
+                decision = self.explorer.finish("timeout")
+            else:
+                decision = self.explorer.update(now, self.odom, beams)
+            pose = self.odom
+        self.act(decision, pose, beams, msg.header.stamp)
+
+    # ------------------------------------------------------------------ outputs
+
+    def act(self, decision, pose, beams, stamp):
+        cmd = Twist()
+        if decision.waypoint is not None:
+            self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p["odom_frame"],
+                                                          stamp))
+            if self.p["controller"] == "simple":
+                cmd.linear.x, cmd.angular.z = go_to_point(self.controller, pose,
+                                                          decision.waypoint, beams)
+        elif decision.state == "look_around":
+            cmd.angular.z = decision.turn
+        if self.p["controller"] == "simple" or decision.state == "done":
+            self.pub_cmd.publish(cmd)
+        if decision.state == "done":
+            rospy.loginfo_once("cae_explorer: finished: %s" % decision.outcome)
+            self.publish_status()
+            if self.p["shutdown_on_done"]:
+                rospy.signal_shutdown("exploration finished: %s" % decision.outcome)
+
+    def publish_status(self, _event=None):
+        with self.lock:
+            ex = self.explorer
+            msg = ExplorationStatus(method=self.explorer_params.method)
+            msg.header.stamp = rospy.Time.now()
+            msg.header.frame_id = self.p["odom_frame"]
+            if ex is None:
+                msg.state = "waiting_for_goal"
+            else:
+                msg.state, msg.outcome = ex.state, ex.outcome or ""
+                msg.goal.x, msg.goal.y = float(ex.goal[0]), float(ex.goal[1])
+                msg.has_waypoint = ex.waypoint is not None
+                if ex.waypoint is not None:
+                    msg.waypoint.x, msg.waypoint.y = float(ex.waypoint[0]), float(ex.waypoint[1])
+                msg.distance_travelled = ex.distance
+                msg.elapsed = rospy.get_time() - self.goal_time
+                msg.candidates_generated = ex.store.generated
+                msg.candidates_open = len(ex.store.open_indices())
+                msg.map_area = ex.grid.known_area()
+        self.pub_status.publish(msg)
+
+    def publish_candidates(self, _event=None):
+        with self.lock:
+            ex = self.explorer
+            if ex is None or self.odom is None:
+                return
+            store = ex.store
+            costs = np.full(len(store), np.nan)
+            idx = store.open_indices()
+            if len(idx):
+                costs[idx] = candidate_costs(ex.params.selection, store, idx,
+                                             np.array(self.odom[:2]), ex.goal, ex.grid,
+                                             ex.blacklist)
+            stamp = rospy.Time.now()
+            frame = self.p["odom_frame"]
+            self.pub_candidates.publish(convert.candidates_msg(store, costs, frame, stamp))
+            self.pub_markers.publish(convert.candidate_markers(store, ex.waypoint, frame, stamp))
+            self.pub_path.publish(convert.path_msg(ex.trajectory, frame, stamp))
+
+    def publish_map(self, _event=None):
+        with self.lock:
+            if self.explorer is None:
+                return
+            msg = convert.grid_msg(self.explorer.grid, self.p["odom_frame"], rospy.Time.now())
+        self.pub_map.publish(msg)
+
+
+def read_params():
+    """The node's own parameters, checked (ParameterError names the bad one)."""
+    goal = rospy.get_param("~goal", None)
+    if goal is not None and (not isinstance(goal, list) or len(goal) != 2):
+        raise CaeError("~goal: expected [x, y] in m, got %r" % (goal,))
+    return {
+        "goal": None if goal is None else [check_number("~goal", v) for v in goal],
+        "controller": check_choice("~controller", rospy.get_param("~controller", "simple"),
+                                   {"simple", "external"}),
+        "odom_frame": str(rospy.get_param("~odom_frame", "odom")),
+        "status_rate": check_number("~status_rate", rospy.get_param("~status_rate", 2.0), 0, 100,
+                                    "Hz", low_open=True),
+        "candidates_rate": check_number("~candidates_rate",
+                                        rospy.get_param("~candidates_rate", 2.0), 0, 100, "Hz",
+                                        low_open=True),
+        "map_rate": check_number("~map_rate", rospy.get_param("~map_rate", 1.0), 0, 100, "Hz",
+                                 low_open=True),
+        "time_limit": check_number("~time_limit", rospy.get_param("~time_limit", 0.0), 0, 1e7,
+                                   "s"),
+        "max_odom_jump": check_number("~max_odom_jump", rospy.get_param("~max_odom_jump", 1.0),
+                                      0, 1000, "m", low_open=True),
+        "shutdown_on_done": bool(rospy.get_param("~shutdown_on_done", False)),
+        "laser_x": check_number("~laser_x", rospy.get_param("~laser_x", 0.0), -5, 5, "m"),
+        "laser_y": check_number("~laser_y", rospy.get_param("~laser_y", 0.0), -5, 5, "m"),
+        "laser_yaw": check_number("~laser_yaw", rospy.get_param("~laser_yaw", 0.0), -7, 7, "rad"),
+    }
+
+
+def main():
+    rospy.init_node("cae_explorer")
+    try:
+        ExplorerNode()
+    except CaeError as exc:
+        rospy.logfatal("cae_explorer cannot start: %s", exc)
+        raise SystemExit(1)
+    rospy.spin()
