@@ -50,7 +50,7 @@ grid:
   clamp: 5.0
   occupied_logodds: 0.6
   free_threshold_logodds: -0.6
-  max_clear_range: 10.0     # m
+  max_clear_range: 8.0      # m
   grow_margin: 10.0         # m
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8}

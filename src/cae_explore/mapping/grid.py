@@ -43,7 +43,7 @@ class GridParams:
     clamp: float = 5.0
     occupied_logodds: float = 0.6
     free_threshold_logodds: float = -0.6
-    max_clear_range: float = 10.0
+    max_clear_range: float = 8.0
     grow_margin: float = 10.0
 
     def __post_init__(self):
@@ -102,15 +102,16 @@ class OccupancyGrid:
         # Free cells: samples along each beam from the laser to just short of its hit,
         # and the whole way along each open beam.
         # One mark per cell and scan: 1 crossed, 2 hit (a hit wins over a crossing). Rays
-        # for clearing are thinned to about one per cell at max_clear_range.
+        # for clearing are thinned (see _thin); every hit is marked.
         mark = np.zeros(self.logodds.size, np.int8)
         mark[self._ray_cells(ox, oy, self._thin(world, ox, oy), stop_short=True)] = 1
         mark[self._ray_cells(ox, oy, self._thin(ends, ox, oy), stop_short=False)] = 1
         mark[self._cells(world)] = 2
-        mark = mark.reshape(self.logodds.shape)
-        self.logodds += self._delta[mark]
-        self.observed |= mark > 0
-        np.clip(self.logodds, -self.params.clamp, self.params.clamp, out=self.logodds)
+        touched = np.flatnonzero(mark)
+        flat_lo, flat_seen = self.logodds.reshape(-1), self.observed.reshape(-1)
+        flat_lo[touched] = np.clip(flat_lo[touched] + self._delta[mark[touched]],
+                                   -self.params.clamp, self.params.clamp)
+        flat_seen[touched] = True
 
     def _cells(self, world_xy):
         idx = np.floor((world_xy - self.origin) / self.resolution).astype(np.int64)
@@ -119,27 +120,36 @@ class OccupancyGrid:
         return idx[:, 1] * w + idx[:, 0]
 
     def _thin(self, ends, ox, oy):
-        """Every k-th ray end, so rays stay about a cell apart at max_clear_range."""
+        """Every k-th ray end, so rays stay at most 1.5 cells apart at max_clear_range (the
+        cells a scan skips far away are filled by the next scans, from other poses)."""
         if len(ends) < 3:
             return ends
         a = np.unwrap(np.arctan2(ends[:, 1] - oy, ends[:, 0] - ox))
         spacing = np.median(np.abs(np.diff(a)))
-        k = int(max(1, (self.resolution / self.params.max_clear_range) // max(spacing, 1e-9)))
+        k = int(max(1, (1.5 * self.resolution / self.params.max_clear_range)
+                    // max(spacing, 1e-9)))
         return ends[::k] if k > 1 else ends
 
     def _ray_cells(self, ox, oy, ends, stop_short):
+        """Flat indices of the cells along the rays from (ox, oy) to ``ends`` ``(K, 2)``.
+
+        Samples every cell length along each ray and at its far end; ``stop_short`` stops
+        half a cell before the end (the hit cell is left to the hit update). Rays longer
+        than max_clear_range are sampled only that far.
+        """
         if len(ends) == 0:
             return np.zeros(0, np.int64)
         d = ends - [ox, oy]
         length = np.hypot(d[:, 0], d[:, 1])
-        step = 0.7 * self.resolution  # dense enough that a ray misses no cell it crosses far
-        reach = np.minimum(length, self.params.max_clear_range)
-        n = np.maximum(np.ceil(reach / step).astype(np.int64), 1)
-        if stop_short:  # leave the hit cell itself to the hit update
-            n = np.where(length > reach, n, np.maximum(n - 1, 0))
-        owner = np.repeat(np.arange(len(ends)), n)
+        res = self.resolution
+        reach = np.minimum(length - (0.5 * res if stop_short else 0.0), self.params.max_clear_range)
+        keep = reach > 0
+        d, length, reach = d[keep], length[keep], reach[keep]
+        n = np.floor(reach / res).astype(np.int64) + 2  # k * res for k <= reach / res, and reach
+        owner = np.repeat(np.arange(len(d)), n)
         k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
-        frac = (k * step / np.maximum(length[owner], 1e-12))[:, None]
+        along = np.minimum(k * res, reach[owner])
+        frac = (along / np.maximum(length[owner], 1e-12))[:, None]
         return self._cells(np.array([ox, oy]) + frac * d[owner])
 
     def _grow(self, world_xy):

@@ -94,7 +94,9 @@ def cluster_candidates(beams, params=ClusterParams()):
     keep = (state == 1) & (norm >= params.window_min) & (norm <= params.window_max)
     if keep.sum() >= params.min_samples:
         pts = np.stack([rng[keep] * np.cos(centre[keep]), rng[keep] * np.sin(centre[keep])], 1)
-        labels = DBSCAN(eps=params.eps, min_samples=params.min_samples).fit(pts).labels_
+        # Brute force: a scan gives at most a few hundred bins, where trees cost more.
+        labels = DBSCAN(eps=params.eps, min_samples=params.min_samples,
+                        algorithm="brute").fit(pts).labels_
         for label in range(labels.max() + 1):
             out.append(params.scale * pts[labels == label].mean(axis=0))
             kinds.append(0)
