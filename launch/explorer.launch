@@ -4,9 +4,8 @@
   <arg name="controller" default="simple"/>
   <arg name="goal" default=""/>
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen">
-    <rosparam command="load" file="$(find cae_explore)/params/explorer_node.yaml"/>
-    <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml" ns="explorer"/>
-    <param name="explorer/method" value="$(arg method)"/>
+    <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <param name="method" value="$(arg method)"/>
     <param name="controller" value="$(arg controller)"/>
     <rosparam param="goal" if="$(eval arg('goal') != '')" subst_value="true">$(arg goal)</rosparam>
   </node>

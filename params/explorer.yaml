@@ -1,7 +1,21 @@
-# Parameters of the explorer node (cae_explorer). Units: m, s, rad unless said.
+# Parameters of the explorer node (cae_explorer), all private. Units: m, s, rad unless said.
 # Where the CAE paper gives no value the choice is ours (see the docstrings of
 # cae_explore.perception.clusters, cae_explore.planning.*); GDAE's values come from
 # reference/anchors.md.
+# --- the node
+controller: simple          # simple: publish cmd_vel (go-to-point) | external: only ~waypoint
+odom_frame: odom
+status_rate: 2.0            # Hz, ~status (ExplorationStatus)
+candidates_rate: 2.0        # Hz, ~candidates, ~candidate_markers, ~trajectory
+map_rate: 1.0               # Hz, map (nav_msgs/OccupancyGrid)
+time_limit: 0.0             # s of ROS time after the goal, 0 = none (then outcome timeout)
+max_odom_jump: 1.0          # m: odometry moving farther in one message is refused
+shutdown_on_done: false     # end the node (and a required launch) with the outcome
+laser_x: 0.0                # laser mount on base_link, m
+laser_y: 0.0                # m
+laser_yaw: 0.0              # rad
+# goal: [x, y]              # in odom_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)
+# --- the exploration (cae_explore.planning.ExplorerParams)
 method: cae                 # cae (cluster points + CAE heuristic) | gdae (POIs + GDAE heuristic)
 goal_tolerance: 1.0         # the goal counts as reached this near, m (GDAE 1.5)
 reach_radius: 0.75          # a waypoint counts as reached this near, m

@@ -5,8 +5,9 @@ Subscribes ``scan`` (LaserScan) and ``odom`` (Odometry); the goal comes from ``~
 frames are transformed with TF). Publishes ``~waypoint`` (PoseStamped), ``~candidates``
 (cae_explore/CandidateArray), ``~candidate_markers`` (MarkerArray), ``map``
 (OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus) and,
-with ``~controller: simple``, ``cmd_vel``. Exploration parameters: ``~explorer`` (a
-mapping, defaults in params/explorer.yaml); node parameters: params/explorer_node.yaml.
+with ``~controller: simple``, ``cmd_vel``. All parameters are private and documented in
+params/explorer.yaml: the node's own (NODE_DEFAULTS below) and the exploration's
+(:class:`~cae_explore.planning.ExplorerParams`, ``~method`` choosing cae or gdae).
 Bad scans, NaN or jumping odometry and goals in unknown frames are refused with a
 throttled warning; nothing bad becomes a candidate or a command.
 """
@@ -33,8 +34,10 @@ from cae_explore.ros import convert
 
 class ExplorerNode:
     def __init__(self):
-        self.p = read_params()
-        self.explorer_params = explorer_params_from_dict(rospy.get_param("~explorer", {}))
+        private = rospy.get_param("~", {})
+        self.p = read_params(private)
+        self.explorer_params = explorer_params_from_dict(
+            {k: v for k, v in private.items() if k not in NODE_DEFAULTS})
         self.controller = GoToPointParams(robot_radius=self.explorer_params.clusters.robot_radius)
         self.lock = threading.Lock()
         self.explorer = None
@@ -189,31 +192,44 @@ class ExplorerNode:
         self.pub_map.publish(msg)
 
 
-def read_params():
-    """The node's own parameters, checked (ParameterError names the bad one)."""
-    goal = rospy.get_param("~goal", None)
+NODE_DEFAULTS = {
+    "goal": None,             # [x, y] in odom_frame, m; else /move_base_simple/goal
+    "controller": "simple",   # simple: publish cmd_vel; external: only ~waypoint (policy node)
+    "odom_frame": "odom",
+    "status_rate": 2.0,       # Hz
+    "candidates_rate": 2.0,   # Hz
+    "map_rate": 1.0,          # Hz
+    "time_limit": 0.0,        # s after the goal, 0 = none
+    "max_odom_jump": 1.0,     # m in one odometry message
+    "shutdown_on_done": False,
+    "laser_x": 0.0, "laser_y": 0.0, "laser_yaw": 0.0,  # laser mount on base_link, m, rad
+}
+
+
+def read_params(private):
+    """The node's own parameters from the private namespace, checked (CaeError names the
+    bad one); the other private keys are the exploration's."""
+    g = dict(NODE_DEFAULTS)
+    g.update({k: v for k, v in private.items() if k in NODE_DEFAULTS})
+    goal = g["goal"]
     if goal is not None and (not isinstance(goal, list) or len(goal) != 2):
         raise CaeError("~goal: expected [x, y] in m, got %r" % (goal,))
     return {
         "goal": None if goal is None else [check_number("~goal", v) for v in goal],
-        "controller": check_choice("~controller", rospy.get_param("~controller", "simple"),
-                                   {"simple", "external"}),
-        "odom_frame": str(rospy.get_param("~odom_frame", "odom")),
-        "status_rate": check_number("~status_rate", rospy.get_param("~status_rate", 2.0), 0, 100,
-                                    "Hz", low_open=True),
-        "candidates_rate": check_number("~candidates_rate",
-                                        rospy.get_param("~candidates_rate", 2.0), 0, 100, "Hz",
+        "controller": check_choice("~controller", g["controller"], {"simple", "external"}),
+        "odom_frame": str(g["odom_frame"]),
+        "status_rate": check_number("~status_rate", g["status_rate"], 0, 100, "Hz",
+                                    low_open=True),
+        "candidates_rate": check_number("~candidates_rate", g["candidates_rate"], 0, 100, "Hz",
                                         low_open=True),
-        "map_rate": check_number("~map_rate", rospy.get_param("~map_rate", 1.0), 0, 100, "Hz",
-                                 low_open=True),
-        "time_limit": check_number("~time_limit", rospy.get_param("~time_limit", 0.0), 0, 1e7,
-                                   "s"),
-        "max_odom_jump": check_number("~max_odom_jump", rospy.get_param("~max_odom_jump", 1.0),
-                                      0, 1000, "m", low_open=True),
-        "shutdown_on_done": bool(rospy.get_param("~shutdown_on_done", False)),
-        "laser_x": check_number("~laser_x", rospy.get_param("~laser_x", 0.0), -5, 5, "m"),
-        "laser_y": check_number("~laser_y", rospy.get_param("~laser_y", 0.0), -5, 5, "m"),
-        "laser_yaw": check_number("~laser_yaw", rospy.get_param("~laser_yaw", 0.0), -7, 7, "rad"),
+        "map_rate": check_number("~map_rate", g["map_rate"], 0, 100, "Hz", low_open=True),
+        "time_limit": check_number("~time_limit", g["time_limit"], 0, 1e7, "s"),
+        "max_odom_jump": check_number("~max_odom_jump", g["max_odom_jump"], 0, 1000, "m",
+                                      low_open=True),
+        "shutdown_on_done": bool(g["shutdown_on_done"]),
+        "laser_x": check_number("~laser_x", g["laser_x"], -5, 5, "m"),
+        "laser_y": check_number("~laser_y", g["laser_y"], -5, 5, "m"),
+        "laser_yaw": check_number("~laser_yaw", g["laser_yaw"], -7, 7, "rad"),
     }
 
 
