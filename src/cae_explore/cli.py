@@ -1,0 +1,50 @@
+"""The ``cae-explore`` command: ``python -m cae_explore COMMAND ...`` (or ``bin/cae-explore``).
+
+Commands:
+    train pretrain --world W --out DIR [--steps N] [--seed S]
+    train transfer --init CHECKPOINT --world W --out DIR [--reward transfer|static] ...
+    run WORLD [--method cae|gdae] [--seed N] [--time-limit S]   (headless trial, one line)
+"""
+import argparse
+import json
+import sys
+from dataclasses import asdict
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="cae-explore", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    tr = sub.add_parser("train", help="train the TD3 policy")
+    tr.add_argument("stage", choices=["pretrain", "transfer"])
+    tr.add_argument("--world", required=True)
+    tr.add_argument("--out", required=True)
+    tr.add_argument("--steps", type=int, default=300_000)
+    tr.add_argument("--seed", type=int, default=0)
+    tr.add_argument("--init", help="checkpoint to start from (transfer)")
+    tr.add_argument("--reward", choices=["static", "transfer"])
+    tr.add_argument("--no-progress", action="store_true")
+    rn = sub.add_parser("run", help="one headless exploration trial")
+    rn.add_argument("world")
+    rn.add_argument("--method", choices=["cae", "gdae"], default="cae")
+    rn.add_argument("--seed", type=int, default=0)
+    rn.add_argument("--time-limit", type=float, default=600.0)
+    args = parser.parse_args(argv)
+
+    if args.command == "train":
+        from .policy.train import TrainConfig, train
+        if args.stage == "transfer" and not args.init:
+            parser.error("train transfer needs --init CHECKPOINT")
+        reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
+        config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
+                             seed=args.seed, init=args.init)
+        print(train(config, progress=not args.no_progress))
+    elif args.command == "run":
+        from .runner import run_trial
+        result, _, _ = run_trial(args.world, method=args.method, seed=args.seed,
+                                 time_limit=args.time_limit)
+        print(json.dumps(asdict(result)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

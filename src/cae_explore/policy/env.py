@@ -1,0 +1,142 @@
+"""A gymnasium environment over the simulator: reach a goal without touching anything.
+
+``reset(seed)`` draws a world layout (training worlds), start and goal; ``step(action)``
+applies the scaled action for ``dt`` and returns the observation of
+:mod:`~cae_explore.policy.observation`, the reward of :mod:`~cae_explore.policy.rewards`
+(``static`` or ``transfer``), ``terminated`` on goal or collision, ``truncated`` after
+``max_steps``. A goal-distance curriculum (``set_goal_range``) limits how far the goal is.
+Training only (gymnasium is not a robot-side dependency).
+"""
+import math
+
+import gymnasium as gym
+import numpy as np
+
+from ..perception import check_scan
+from ..sim import Simulator, load_world
+from .observation import ObservationParams, observe, scale_action
+from .rewards import (RewardParams, repulsive_potential, static_step_reward,
+                      ttc_penalty)
+
+
+class NavigationEnv(gym.Env):
+    """Local navigation among static obstacles (and, in dynamic worlds, people)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, world_path, reward="static", dt=0.1, max_steps=300, goal_tolerance=0.3,
+                 observation=ObservationParams(), rewards=RewardParams(), start=None, goal=None):
+        if reward not in ("static", "transfer"):
+            raise ValueError(f"reward: expected static or transfer, got {reward!r}")
+        self.world = load_world(world_path, start=start, goal=goal)
+        self.sim = Simulator(self.world)
+        self.reward_kind, self.dt, self.max_steps = reward, dt, max_steps
+        self.goal_tolerance = goal_tolerance
+        self.obs_params, self.reward_params = observation, rewards
+        self.goal_range = (0.0, math.inf)
+        # Bins and goal distance in [0, 1], cos/sin and the previous turn in [-1, 1].
+        low = np.concatenate([np.zeros(observation.bins + 1), [-1, -1, 0, -1]])
+        high = np.ones(observation.size)
+        self.observation_space = gym.spaces.Box(low.astype(np.float32), high.astype(np.float32),
+                                                dtype=np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
+        lp = self.sim.laser
+        self._mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
+
+    def set_goal_range(self, low, high):
+        """Curriculum: goals are drawn (re-drawn) until their distance is in [low, high] m."""
+        self.goal_range = (float(low), float(high))
+
+    def reset(self, seed=None, options=None):
+        super().reset(seed=seed)
+        if seed is None:
+            seed = int(self.np_random.integers(0, 2 ** 31 - 1))
+        for attempt in range(50):
+            result = self.sim.reset(seed=seed + attempt * 7919)
+            d = self._goal_distance(result)
+            if self.goal_range[0] <= d <= self.goal_range[1]:
+                break
+        self.steps, self.action_prev = 0, (0.0, 0.0)
+        self.result = result
+        self.prev_goal_distance = self._goal_distance(result)
+        self.prev_potential = repulsive_potential(self._nearest(result), self.reward_params)
+        return self._observe(result), {"goal_distance": self.prev_goal_distance}
+
+    def step(self, action):
+        v, w = scale_action(action, self.obs_params)
+        result = self.sim.step(v, w, self.dt)
+        self.steps += 1
+        d_goal = self._goal_distance(result)
+        d_min = self._nearest(result)
+        reached = d_goal <= self.goal_tolerance
+        collided = result.collision is not None
+        p = self.reward_params
+        if reached:
+            reward, event = p.goal_reward, "goal"
+        elif collided:
+            reward, event = -p.collision_penalty, "collision"
+        else:
+            reward, event = static_step_reward(v, w, d_min, p), None
+            if self.reward_kind == "transfer":
+                potential = repulsive_potential(d_min, p)
+                reward += p.k_att * (self.prev_goal_distance - d_goal)
+                reward -= potential - self.prev_potential
+                reward -= ttc_penalty(self._robot_xy(result), self._robot_velocity(result),
+                                      self.sim.robot.radius, self._others(result), p)
+                self.prev_potential = potential
+        self.prev_goal_distance = d_goal
+        self.action_prev = (v, w)
+        self.result = result
+        truncated = self.steps >= self.max_steps and event is None
+        info = {"event": event or ("timeout" if truncated else None),
+                "goal_distance": d_goal, "min_distance": d_min}
+        return self._observe(result), float(reward), event is not None, truncated, info
+
+    # ---------------------------------------------------------------- internals
+
+    def _observe(self, result):
+        scan, gt = result.scan, result.ground_truth
+        beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
+                           scan.ranges, scan.angle_max, self._mount)
+        gx, gy = self.sim.goal
+        dx, dy = gx - gt.x, gy - gt.y
+        c, s = math.cos(gt.yaw), math.sin(gt.yaw)
+        self._beams = beams
+        return observe(beams, (c * dx + s * dy, -s * dx + c * dy), self.action_prev,
+                       self.obs_params)
+
+    def _goal_distance(self, result):
+        gx, gy = self.sim.goal
+        return math.hypot(gx - result.ground_truth.x, gy - result.ground_truth.y)
+
+    def _nearest(self, result):
+        """Distance from the robot's edge to the nearest thing (ground truth), m."""
+        gt = result.ground_truth
+        d = float(self.world_clearance(gt.x, gt.y))
+        if len(result.pedestrians):
+            peds = result.pedestrians
+            d = min(d, float(np.min(np.hypot(peds[:, 0] - gt.x, peds[:, 1] - gt.y) - peds[:, 4])))
+        return max(d - self.sim.robot.radius, 0.0)
+
+    def world_clearance(self, x, y):
+        return self.sim.world.clearance([[x, y]], reach=3.0)[0]
+
+    def _robot_xy(self, result):
+        return np.array([result.ground_truth.x, result.ground_truth.y])
+
+    def _robot_velocity(self, result):
+        gt = result.ground_truth
+        return np.array([gt.v * math.cos(gt.yaw), gt.v * math.sin(gt.yaw)])
+
+    def _others(self, result):
+        """Pedestrians and the nearest static surface point, as (x, y, vx, vy, r) discs."""
+        others = [result.pedestrians] if len(result.pedestrians) else []
+        pts = self._beams.points() if hasattr(self, "_beams") else np.zeros((0, 2))
+        if len(pts):
+            gt = result.ground_truth
+            k = int(np.argmin(np.hypot(pts[:, 0], pts[:, 1])))
+            c, s = math.cos(gt.yaw), math.sin(gt.yaw)
+            x = gt.x + c * pts[k, 0] - s * pts[k, 1]
+            y = gt.y + s * pts[k, 0] + c * pts[k, 1]
+            others.append(np.array([[x, y, 0.0, 0.0, 0.0]]))
+        return np.vstack(others) if others else np.zeros((0, 5))

@@ -1,0 +1,138 @@
+"""The training loop: TD3 on :class:`NavigationEnv`, with logs, checkpoints and resume.
+
+Writes into ``out``: ``episodes.csv`` (one row per episode), ``checkpoint.pt`` (networks,
+optimisers, counters, every ``checkpoint_every`` steps and at the end) and ``actor.npz``
+(the numpy actor). Started again with the same ``out``, it resumes from the checkpoint
+(the replay buffer is not saved: it refills; said in the log). One thread per process.
+The goal-distance curriculum grows the goal range from ``curriculum_start`` to
+``curriculum_end`` metres over ``curriculum_steps`` steps (our choice, after
+DRL-robot-navigation's growing goal range).
+"""
+import csv
+import json
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..params import check_choice, check_int, check_number
+from .env import NavigationEnv
+from .td3 import TD3, ReplayBuffer, TD3Config
+
+CSV_FIELDS = ["episode", "steps", "return", "length", "event", "wall_s"]
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    world: str
+    out: str
+    reward: str = "static"
+    steps: int = 300_000
+    seed: int = 0
+    init: str = None                 # checkpoint to start from (transfer learning)
+    checkpoint_every: int = 10_000
+    curriculum_start: float = 2.0
+    curriculum_end: float = 8.0
+    curriculum_steps: int = 100_000
+    td3: TD3Config = field(default_factory=TD3Config)
+
+    def __post_init__(self):
+        check_choice("train.reward", self.reward, {"static", "transfer"})
+        check_int("train.steps", self.steps, 1, 10 ** 9)
+        check_int("train.seed", self.seed, 0, 2 ** 31)
+        check_int("train.checkpoint_every", self.checkpoint_every, 1, 10 ** 9)
+        check_number("train.curriculum_start", self.curriculum_start, 0, 1000, "m")
+        check_number("train.curriculum_end", self.curriculum_end, self.curriculum_start, 1000, "m")
+        check_int("train.curriculum_steps", self.curriculum_steps, 1, 10 ** 9)
+
+
+def train(config, progress=True):
+    """Run (or resume) a training job; returns the path of the numpy actor."""
+    torch.set_num_threads(1)
+    out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    env = NavigationEnv(config.world, reward=config.reward)
+    agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
+    buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
+    rng = np.random.default_rng(config.seed)
+    steps, episode, wall_before = 0, 0, 0.0
+    checkpoint = out / "checkpoint.pt"
+    if checkpoint.exists():
+        state = torch.load(checkpoint, weights_only=False)
+        agent.load_state_dict(state["agent"])
+        steps, episode, wall_before = state["steps"], state["episode"], state["wall_s"]
+        rng = np.random.default_rng([config.seed, steps])
+        print(f"resuming {out} at step {steps} (episode {episode}); the replay buffer refills")
+    elif config.init:
+        state = torch.load(config.init, weights_only=False)
+        agent.load_state_dict(state["agent"], networks_only=True)
+        print(f"starting from {config.init} (networks only)")
+    (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
+    log_new = not (out / "episodes.csv").exists()
+    log_file = open(out / "episodes.csv", "a", newline="")
+    log = csv.DictWriter(log_file, CSV_FIELDS)
+    if log_new:
+        log.writeheader()
+    bar = _progress(config.steps, steps) if progress else None
+    wall0 = time.perf_counter()
+    obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
+    ep_return, ep_len, recent = 0.0, 0, []
+    warm = steps < config.td3.learning_starts and config.init is None
+    while steps < config.steps:
+        frac = min(1.0, steps / config.curriculum_steps)
+        env.set_goal_range(0.0, config.curriculum_start
+                           + frac * (config.curriculum_end - config.curriculum_start))
+        if warm and steps < config.td3.learning_starts:
+            action = rng.uniform(-1.0, 1.0, 2).astype(np.float32)
+        else:
+            action = agent.act(obs) + rng.normal(0.0, config.td3.exploration_noise, 2)
+            action = np.clip(action, -1.0, 1.0).astype(np.float32)
+        next_obs, reward, terminated, truncated, info = env.step(action)
+        index = buffer.add(obs, action, reward, next_obs, terminated)
+        recent.append(index)
+        recent = recent[-(env.reward_params.attribution_steps + 1):]
+        if terminated and config.reward == "transfer" and env.reward_params.attribution_steps:
+            # Delayed attributed reward: the steps that led here share the terminal reward.
+            earlier = np.array(recent[:-1][::-1], np.int64)
+            decay = env.reward_params.attribution_decay ** np.arange(1, len(earlier) + 1)
+            buffer.credit(earlier, (reward * decay).astype(np.float32))
+        obs = next_obs
+        ep_return += reward
+        ep_len += 1
+        steps += 1
+        if buffer.count >= config.td3.batch_size and steps >= config.td3.learning_starts:
+            agent.update(buffer.sample(config.td3.batch_size))
+        if terminated or truncated:
+            episode += 1
+            log.writerow({"episode": episode, "steps": steps, "return": round(ep_return, 3),
+                          "length": ep_len, "event": info["event"],
+                          "wall_s": round(wall_before + time.perf_counter() - wall0, 1)})
+            obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
+            ep_return, ep_len, recent = 0.0, 0, []
+        if bar is not None:
+            bar.update(1)
+        if steps % config.checkpoint_every == 0 or steps == config.steps:
+            log_file.flush()
+            _save(checkpoint, agent, steps, episode, wall_before + time.perf_counter() - wall0)
+            agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(out / "actor.npz")
+    log_file.close()
+    if bar is not None:
+        bar.close()
+    return out / "actor.npz"
+
+
+def _save(path, agent, steps, episode, wall_s):
+    tmp = path.with_suffix(".tmp")
+    torch.save({"agent": agent.state_dict(), "steps": steps, "episode": episode,
+                "wall_s": wall_s}, tmp)
+    tmp.replace(path)  # never a half-written checkpoint
+
+
+def _progress(total, done):
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, initial=done, unit="step", smoothing=0.05, mininterval=5.0)

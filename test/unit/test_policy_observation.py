@@ -1,0 +1,102 @@
+"""The policy's observation and actor on the robot side (numpy only)."""
+import math
+
+import numpy as np
+import pytest
+
+from cae_explore.perception import check_scan
+from cae_explore.policy import NumpyActor, ObservationParams, PolicyModelError, observe, scale_action
+from cae_explore.policy.observation import laser_bins
+from cae_explore.policy.rewards import (RewardParams, repulsive_potential, static_step_reward,
+                                        time_to_collision, ttc_penalty)
+from cae_explore.sim import LaserParams, Simulator, build_world
+
+ROOM = {"walls": [[[-3, -2], [6, -2], [6, 2], [-3, 2], [-3, -2]]],
+        "boxes": [{"center": [2.0, 0.5], "size": [0.6, 0.6]}], "start": [0, 0, 0]}
+
+
+def beams_for(fov_deg, n, reverse=False):
+    half = math.radians(fov_deg) / 2
+    lo, hi = (half, -half) if reverse else (-half, half)
+    laser = LaserParams(beams=n, angle_min=lo, angle_max=hi, range_max=5.6)
+    sim = Simulator(build_world(ROOM, "r.yaml", "."), laser=laser)
+    s = sim.reset(seed=0).scan
+    return check_scan(s.angle_min, s.angle_increment, s.range_min, s.range_max, s.ranges,
+                      s.angle_max)
+
+
+def test_bins_are_the_same_for_any_scan_geometry():
+    ref = laser_bins(beams_for(180, 721), ObservationParams())
+    for fov, n, rev in ((240, 961, True), (270, 1081, False), (360, 1440, True)):
+        np.testing.assert_allclose(laser_bins(beams_for(fov, n, rev), ObservationParams()), ref,
+                                   atol=0.01)
+    assert ref.shape == (20,) and ref.min() < 0.4 and ref.max() <= 1.0
+
+
+def test_bearing_has_no_jump_at_pi():
+    params = ObservationParams()
+    beams = beams_for(180, 181)
+    just_left = observe(beams, (-3.0, 1e-9), (0, 0), params)
+    just_right = observe(beams, (-3.0, -1e-9), (0, 0), params)
+    np.testing.assert_allclose(just_left, just_right, atol=1e-6)
+    assert just_left[21] == pytest.approx(-1.0)  # cos of the bearing
+
+
+def test_action_scaling():
+    p = ObservationParams(v_max=0.5, w_max=1.0)
+    assert scale_action([-1, -1], p) == (0.0, -1.0)
+    assert scale_action([1, 1], p) == (0.5, 1.0)
+    assert scale_action([5, 0], p) == (0.5, 0.0)
+
+
+def test_ttc_closed_form_matches_numerical_integration():
+    rng = np.random.default_rng(1)
+    for _ in range(200):
+        p, v, r = rng.uniform(-5, 5, 2), rng.uniform(-2, 2, 2), rng.uniform(0.2, 1.0)
+        t = float(time_to_collision(p, v, r))
+        ts = np.arange(0, 20, 1e-3)
+        gaps = np.hypot(p[0] + v[0] * ts, p[1] + v[1] * ts) - r
+        touching = np.nonzero(gaps <= 0)[0]
+        if len(touching) == 0:
+            assert t == math.inf or t > 19.99
+        else:
+            assert t == pytest.approx(ts[touching[0]], abs=2e-3)
+
+
+def test_reward_region_boundaries():
+    p = RewardParams(t_danger=1.0, t_warning=2.5, c_danger=3.0, c_warning=1.0)
+    robot, vel, radius = np.zeros(2), np.array([0.5, 0.0]), 0.2
+    # Head-on person at 1 m/s: closing at 1.5 m/s.
+    def at(x):
+        return ttc_penalty(robot, vel, radius, np.array([[x, 0.0, -1.0, 0.0, 0.25]]), p)
+    # Danger zone radius 0.2 + 0.5 * 1.0 = 0.7 m of gap; warning 0.2 + 0.5 * 2.5 = 1.45 m.
+    gap_to_x = lambda gap: gap + 0.25
+    assert at(gap_to_x(1.46)) == 0.0
+    ttc = (gap_to_x(1.40) - 0.45) / 1.5
+    assert at(gap_to_x(1.40)) == pytest.approx(1.0 * (1 - ttc / 2.5))
+    ttc = (gap_to_x(0.69) - 0.45) / 1.5
+    assert at(gap_to_x(0.69)) == pytest.approx(3.0 * (1 - ttc / 1.0))
+    # Moving apart: no time to collision, no penalty even when near.
+    assert ttc_penalty(robot, vel, radius, np.array([[0.8, 0.0, 2.0, 0.0, 0.25]]), p) == 0.0
+    assert repulsive_potential(p.rho0) == 0.0 and repulsive_potential(0.1) > 0.0
+    assert static_step_reward(0.5, 0.0, 2.0) == pytest.approx(0.25)
+    assert static_step_reward(0.5, 0.0, 0.4) == pytest.approx(0.25 - 0.3)
+
+
+def test_numpy_actor_file_checks(tmp_path):
+    rng = np.random.default_rng(0)
+    layers = [(rng.normal(size=(8, 25)), rng.normal(size=8)), (rng.normal(size=(2, 8)),
+                                                                 rng.normal(size=2))]
+    actor = NumpyActor(layers, ObservationParams())
+    actor.save(tmp_path / "a.npz")
+    back = NumpyActor.load(tmp_path / "a.npz")
+    obs = rng.normal(size=25)
+    np.testing.assert_allclose(back(obs), actor(obs), rtol=1e-6)
+    with pytest.raises(PolicyModelError, match="not found"):
+        NumpyActor.load(tmp_path / "none.npz")
+    (tmp_path / "cut.npz").write_bytes((tmp_path / "a.npz").read_bytes()[:200])
+    with pytest.raises(PolicyModelError, match="cut.npz"):
+        NumpyActor.load(tmp_path / "cut.npz")
+    with pytest.raises(PolicyModelError, match="inputs"):
+        NumpyActor([(np.zeros((8, 24)), np.zeros(8)), (np.zeros((2, 8)), np.zeros(2))],
+                   ObservationParams())
