@@ -29,6 +29,7 @@ catkin_package(
 catkin_install_python(PROGRAMS
   nodes/sim_node
   nodes/explorer_node
+  nodes/policy_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

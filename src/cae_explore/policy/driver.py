@@ -1,0 +1,75 @@
+"""From a scan, the odometry and a local goal to a safe velocity command, with the actor.
+
+The policy node calls :meth:`PolicyDriver.command` once per scan. It returns zero when
+there is no goal, when the scan or odometry is older than ``stale_after``, or when the
+goal is reached; otherwise the actor's action, scaled, limited to the robot's speeds and
+to its accelerations since the last command, and never NaN or infinite.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..params import check_number
+from .observation import observe, scale_action
+
+
+@dataclass(frozen=True)
+class DriverParams:
+    """Attributes: stale_after (s), goal_tolerance (m, stop this near the local goal),
+    v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): TurtleBot2 limits."""
+
+    stale_after: float = 0.5
+    goal_tolerance: float = 0.3
+    v_max: float = 0.7
+    w_max: float = math.pi
+    a_max: float = 1.0
+    alpha_max: float = 2.0
+
+    def __post_init__(self):
+        check_number("policy.stale_after", self.stale_after, 0, 10, "s", low_open=True)
+        check_number("policy.goal_tolerance", self.goal_tolerance, 0, 10, "m")
+        check_number("policy.v_max", self.v_max, 0, 10, "m/s", low_open=True)
+        check_number("policy.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
+        check_number("policy.a_max", self.a_max, 0, 100, "m/s^2", low_open=True)
+        check_number("policy.alpha_max", self.alpha_max, 0, 100, "rad/s^2", low_open=True)
+
+
+class PolicyDriver:
+    """State between commands: the previous command and when it was sent."""
+
+    def __init__(self, actor, params=DriverParams()):
+        self.actor, self.params = actor, params
+        self.previous = (0.0, 0.0)
+        self.sent_at = None
+
+    def command(self, now, beams, scan_time, pose, odom_time, goal_xy):
+        """``(v, w)`` for now (s); pose and goal in the odom frame, beams from the scan."""
+        p = self.params
+        fresh = (scan_time is not None and odom_time is not None
+                 and now - scan_time <= p.stale_after and now - odom_time <= p.stale_after)
+        if goal_xy is None or not fresh or beams is None:
+            return self._send(now, 0.0, 0.0, hard_stop=True)
+        x, y, yaw = pose
+        dx, dy = goal_xy[0] - x, goal_xy[1] - y
+        if math.hypot(dx, dy) <= p.goal_tolerance:
+            return self._send(now, 0.0, 0.0, hard_stop=False)
+        c, s = math.cos(yaw), math.sin(yaw)
+        obs = observe(beams, (c * dx + s * dy, -s * dx + c * dy), self.previous,
+                      self.actor.observation)
+        v, w = scale_action(self.actor(obs), self.actor.observation)
+        return self._send(now, v, w, hard_stop=False)
+
+    def _send(self, now, v, w, hard_stop):
+        p = self.params
+        if not (math.isfinite(v) and math.isfinite(w)):
+            v, w = 0.0, 0.0
+        v = min(max(v, -p.v_max), p.v_max)
+        w = min(max(w, -p.w_max), p.w_max)
+        if not hard_stop and self.sent_at is not None:
+            dt = max(now - self.sent_at, 1e-3)
+            v0, w0 = self.previous
+            v = v0 + float(np.clip(v - v0, -p.a_max * dt, p.a_max * dt))
+            w = w0 + float(np.clip(w - w0, -p.alpha_max * dt, p.alpha_max * dt))
+        self.previous, self.sent_at = (v, w), now
+        return v, w

@@ -1,0 +1,105 @@
+"""The TD3 policy as a ROS node: drives to the explorer's local goal.
+
+Subscribes ``scan``, ``odom``, ``waypoint`` (PoseStamped, the explorer's ``~waypoint``) and
+``status`` (the explorer's ExplorationStatus); publishes ``cmd_vel`` once per scan (and
+zero from a 10 Hz watchdog when scans stop). Stops when there is no goal, when scan or
+odometry is older than ``~stale_after``, and when the explorer's run is over. Refuses to
+start on a missing or mismatched model. Parameters: params/policy.yaml.
+"""
+import math
+import threading
+
+import rospy
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
+
+from cae_explore.errors import CaeError
+from cae_explore.msg import ExplorationStatus
+from cae_explore.params import check_number
+from cae_explore.perception import ScanError, check_scan
+from cae_explore.policy import NumpyActor
+from cae_explore.policy.driver import DriverParams, PolicyDriver
+
+
+class PolicyNode:
+    def __init__(self):
+        model = rospy.get_param("~model", "")
+        if not model:
+            raise CaeError("~model: required: the path of an actor .npz (see models/)")
+        actor = NumpyActor.load(model)  # PolicyModelError names the file and the problem
+        limits = {k: rospy.get_param("~" + k, v) for k, v in DriverParams().__dict__.items()}
+        self.driver = PolicyDriver(actor, DriverParams(**limits))
+        self.mount = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
+                                        -7, 7) for k in ("x", "y", "yaw"))
+        self.lock = threading.Lock()
+        self.pose = self.odom_time = self.goal = None
+        self.scan_time = None
+        self.finished = False
+        self.pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
+        rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=1)
+        rospy.Subscriber("waypoint", PoseStamped, self.on_goal, queue_size=1)
+        rospy.Subscriber("status", ExplorationStatus, self.on_status, queue_size=1)
+        rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
+        rospy.Timer(rospy.Duration(0.1), self.watchdog)
+        rospy.loginfo("cae_policy: model %s (%s)", model, actor.meta.get("layout", "")[:40])
+
+    def on_odom(self, msg):
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        pose = (p.x, p.y, 2 * math.atan2(q.z, q.w))
+        if all(math.isfinite(v) for v in pose):
+            with self.lock:
+                self.pose, self.odom_time = pose, rospy.get_time()
+        else:
+            rospy.logwarn_throttle(5.0, "odom ignored: non-finite pose")
+
+    def on_goal(self, msg):
+        x, y = msg.pose.position.x, msg.pose.position.y
+        if math.isfinite(x) and math.isfinite(y):
+            with self.lock:
+                self.goal = (x, y)
+
+    def on_status(self, msg):
+        with self.lock:
+            self.finished = msg.outcome != ""
+            if self.finished or not msg.has_waypoint:
+                self.goal = None
+
+    def on_scan(self, msg):
+        try:
+            beams = check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
+                               msg.ranges, msg.angle_max, self.mount)
+        except ScanError as exc:
+            rospy.logwarn_throttle(5.0, "scan ignored: %s" % exc)
+            return
+        now = rospy.get_time()
+        with self.lock:
+            self.scan_time = now
+            goal = None if self.finished else self.goal
+            v, w = self.driver.command(now, beams, now, self.pose, self.odom_time, goal)
+        self.publish(v, w)
+
+    def watchdog(self, _event):
+        """Zero the robot when scans stop arriving (the scan callback no longer runs)."""
+        with self.lock:
+            stale = self.scan_time is None or rospy.get_time() - self.scan_time > \
+                self.driver.params.stale_after
+            if stale:
+                self.driver.command(rospy.get_time(), None, None, self.pose, None, None)
+        if stale:
+            self.publish(0.0, 0.0)
+
+    def publish(self, v, w):
+        cmd = Twist()
+        cmd.linear.x, cmd.angular.z = v, w
+        self.pub.publish(cmd)
+
+
+def main():
+    rospy.init_node("cae_policy")
+    try:
+        PolicyNode()
+    except CaeError as exc:
+        rospy.logfatal("cae_policy cannot start: %s", exc)
+        raise SystemExit(1)
+    rospy.spin()
