@@ -4,6 +4,8 @@ Commands:
     train pretrain --world W --out DIR [--steps N] [--seed S]
     train transfer --init CHECKPOINT --world W --out DIR [--reward transfer|static] ...
     run WORLD [--method cae|gdae] [--seed N] [--time-limit S]   (headless trial, one line)
+    eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
+    eval-avoid MODEL... [--episodes N] --out DIR         (env1 and env2, table and bar chart)
 """
 import argparse
 import json
@@ -28,6 +30,15 @@ def main(argv=None):
     rn.add_argument("--method", choices=["cae", "gdae"], default="cae")
     rn.add_argument("--seed", type=int, default=0)
     rn.add_argument("--time-limit", type=float, default=600.0)
+    ev = sub.add_parser("eval", help="seeded evaluation of actors in one world")
+    ev.add_argument("models", nargs="+")
+    ev.add_argument("--world", required=True)
+    ev.add_argument("--episodes", type=int, default=200)
+    ev.add_argument("--out")
+    av = sub.add_parser("eval-avoid", help="the avoidance scenes env1 and env2 (paper Fig. 8)")
+    av.add_argument("models", nargs="+")
+    av.add_argument("--episodes", type=int, default=100)
+    av.add_argument("--out", required=True)
     args = parser.parse_args(argv)
 
     if args.command == "train":
@@ -43,6 +54,27 @@ def main(argv=None):
         result, _, _ = run_trial(args.world, method=args.method, seed=args.seed,
                                  time_limit=args.time_limit)
         print(json.dumps(asdict(result)))
+    elif args.command in ("eval", "eval-avoid"):
+        from pathlib import Path
+        from .policy.evaluate import bar_chart, evaluate, summaries_table
+        repo = Path(__file__).resolve().parents[2]
+        worlds = ([args.world] if args.command == "eval" else
+                  [repo / "worlds" / "env1.yaml", repo / "worlds" / "env2.yaml"])
+        out = Path(args.out) if args.out else None
+        if out:
+            out.mkdir(parents=True, exist_ok=True)
+        summaries = []
+        for world in worlds:
+            for model in args.models:
+                csv_path = out / f"{Path(model).stem}_{Path(world).stem}.csv" if out else None
+                summaries.append(evaluate(model, world, args.episodes,
+                                          per_episode_csv=csv_path))
+                print(json.dumps(asdict(summaries[-1])), flush=True)
+        table = summaries_table(summaries)
+        print(table)
+        if out:
+            (out / "table.md").write_text(table + "\n")
+            bar_chart(summaries, out / "outcomes.png", f"{args.command}: {args.episodes} episodes")
     return 0
 
 

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Policy inference time on one core: observation + numpy actor for a 1081-beam scan.
+
+Prints the median and p99 of (scan check + observation + actor) per scan, against the
+0.3 ms target, and the torch actor measured in the same run as the baseline.
+Run: tools/env.sh python bench/bench_policy.py [--model models/pretrained.npz]
+"""
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "src"))
+
+import numpy as np  # noqa: E402
+
+from cae_explore.perception import check_scan  # noqa: E402
+from cae_explore.policy import NumpyActor, ObservationParams, observe  # noqa: E402
+from cae_explore.sim import PROFILES, Simulator, load_world  # noqa: E402
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--model", default=str(REPO / "models" / "pretrained.npz"))
+    parser.add_argument("--scans", type=int, default=2000)
+    args = parser.parse_args()
+    if Path(args.model).exists():
+        actor = NumpyActor.load(args.model)
+    else:  # same sizes, random weights: the time does not depend on the values
+        rng = np.random.default_rng(0)
+        sizes = [25, 400, 300, 2]
+        actor = NumpyActor([(rng.normal(size=(o, i)) * 0.05, np.zeros(o))
+                            for i, o in zip(sizes[:-1], sizes[1:])], ObservationParams())
+        print(f"({args.model} not found: timing an actor of the same sizes)")
+    sim = Simulator(load_world(REPO / "worlds" / "cafeteria.yaml"), laser=PROFILES["utm30lx"])
+    result = sim.reset(seed=0)
+    scans = []
+    for _ in range(200):
+        result = sim.step(0.3, 0.2, 0.1)
+        scans.append(result.scan)
+    times = []
+    for k in range(args.scans):
+        s = scans[k % len(scans)]
+        start = time.perf_counter()
+        beams = check_scan(s.angle_min, s.angle_increment, s.range_min, s.range_max, s.ranges,
+                           s.angle_max)
+        actor(observe(beams, (3.0, 1.0), (0.2, 0.1), actor.observation))
+        times.append(time.perf_counter() - start)
+    ms = np.array(times) * 1e3
+    import torch
+    torch.set_num_threads(1)
+    from cae_explore.policy.td3 import Actor, TD3Config
+    net = Actor(25, TD3Config())
+    obs = torch.zeros(1, 25)
+    with torch.no_grad():
+        t0 = time.perf_counter()
+        for _ in range(args.scans):
+            net(obs)
+        torch_ms = (time.perf_counter() - t0) / args.scans * 1e3
+    t0 = time.perf_counter()
+    o = np.zeros(25, np.float32)
+    for _ in range(args.scans):
+        actor(o)
+    numpy_ms = (time.perf_counter() - t0) / args.scans * 1e3
+    print(f"1081-beam scan -> observation -> numpy actor: median {np.median(ms):.3f} ms, "
+          f"p99 {np.percentile(ms, 99):.3f} ms (target median <= 0.3 ms: "
+          f"{'met' if np.median(ms) <= 0.3 else 'MISSED'})")
+    print(f"actor alone, same run: numpy {numpy_ms:.3f} ms, torch {torch_ms:.3f} ms per call "
+          f"(numpy {torch_ms / numpy_ms:.1f}x faster)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,104 @@
+"""Seeded evaluation of an actor: success, collision and timeout rates, closeness to people.
+
+``evaluate(model, world, episodes)`` runs the numpy actor (what the robot runs) in
+:class:`~cae_explore.policy.env.NavigationEnv` for seeded episodes. Seeds start at
+``UNSEEN_SEED`` = 2^31, above every seed the trainer draws (it draws below 2^31 - 1), so
+training worlds evaluated here are layouts the policy never saw.
+"""
+import csv
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .actor import NumpyActor
+from .env import NavigationEnv
+
+UNSEEN_SEED = 2 ** 31
+
+
+@dataclass
+class EvalSummary:
+    model: str
+    world: str
+    episodes: int
+    success: float
+    collision: float
+    timeout: float
+    min_pedestrian_distance_m: float  # over all episodes (edge to edge), nan without people
+    mean_time_s: float                 # of the successful episodes
+
+
+def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=300,
+             goal_range=None, per_episode_csv=None):
+    actor = NumpyActor.load(model_path)
+    env = NavigationEnv(world_path, observation=actor.observation, max_steps=max_steps)
+    if goal_range is not None:
+        env.set_goal_range(*goal_range)
+    events, times, closest = [], [], math.inf
+    rows = []
+    for k in range(episodes):
+        obs, _ = env.reset(seed=seed + k)
+        ep_closest = math.inf
+        while True:
+            obs, _, terminated, truncated, info = env.step(actor(obs))
+            peds = env.result.pedestrians
+            if len(peds):
+                gt = env.result.ground_truth
+                gap = np.hypot(peds[:, 0] - gt.x, peds[:, 1] - gt.y) - peds[:, 4] \
+                    - env.sim.robot.radius
+                ep_closest = min(ep_closest, float(gap.min()))
+            if terminated or truncated:
+                break
+        event = info["event"]
+        events.append(event)
+        closest = min(closest, ep_closest)
+        if event == "goal":
+            times.append(env.steps * env.dt)
+        rows.append({"episode": k, "seed": seed + k, "event": event,
+                     "time_s": round(env.steps * env.dt, 2),
+                     "min_pedestrian_distance_m": round(ep_closest, 3)})
+    if per_episode_csv:
+        with open(per_episode_csv, "w", newline="") as f:
+            writer = csv.DictWriter(f, list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+    n = len(events)
+    return EvalSummary(model=Path(model_path).name, world=Path(world_path).stem, episodes=n,
+                       success=events.count("goal") / n, collision=events.count("collision") / n,
+                       timeout=events.count("timeout") / n,
+                       min_pedestrian_distance_m=closest if math.isfinite(closest) else float("nan"),
+                       mean_time_s=float(np.mean(times)) if times else float("nan"))
+
+
+def bar_chart(summaries, path, title):
+    """Success / collision / timeout bars per (model, world) as a PNG (the paper's Fig. 8c)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    labels = [f"{s.model}\n{s.world}" for s in summaries]
+    x = np.arange(len(summaries))
+    fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(summaries)), 4))
+    for k, (key, colour) in enumerate((("success", "tab:green"), ("collision", "tab:red"),
+                                       ("timeout", "tab:grey"))):
+        ax.bar(x + (k - 1) * 0.27, [getattr(s, key) for s in summaries], 0.27, label=key,
+               color=colour)
+    ax.set_xticks(x, labels, fontsize=8)
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("fraction of episodes")
+    ax.set_title(title)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def summaries_table(summaries):
+    """A Markdown table of the summaries."""
+    keys = list(asdict(summaries[0]))
+    lines = ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+    for s in summaries:
+        vals = [f"{v:.3f}" if isinstance(v, float) else str(v) for v in asdict(s).values()]
+        lines.append("| " + " | ".join(vals) + " |")
+    return "\n".join(lines)

@@ -1,0 +1,45 @@
+"""The policy driver: stops on stale input or no goal, limits, never a non-finite command."""
+import math
+
+import numpy as np
+
+from cae_explore.perception import check_scan
+from cae_explore.policy import NumpyActor, ObservationParams
+from cae_explore.policy.driver import DriverParams, PolicyDriver
+
+
+class ConstantActor(NumpyActor):
+    def __init__(self, action):
+        super().__init__([(np.zeros((2, 25)), np.zeros(2))], ObservationParams())
+        self.action = np.asarray(action, np.float32)
+
+    def __call__(self, obs):
+        return self.action
+
+
+BEAMS = check_scan(-math.pi / 2, math.pi / 180, 0.05, 5.6, np.full(181, 3.0), math.pi / 2)
+
+
+def test_stops_without_goal_or_with_stale_input():
+    d = PolicyDriver(ConstantActor([1.0, 0.0]))
+    assert d.command(10.0, BEAMS, 10.0, (0, 0, 0), 10.0, None) == (0.0, 0.0)
+    assert d.command(10.0, BEAMS, 9.4, (0, 0, 0), 10.0, (5, 0)) == (0.0, 0.0)  # scan 0.6 s old
+    assert d.command(10.0, BEAMS, 10.0, (0, 0, 0), 9.4, (5, 0)) == (0.0, 0.0)  # odom 0.6 s old
+    assert d.command(10.0, BEAMS, 10.0, (4.9, 0, 0), 10.0, (5, 0)) == (0.0, 0.0)  # at the goal
+
+
+def test_acceleration_and_speed_limits():
+    d = PolicyDriver(ConstantActor([1.0, 1.0]), DriverParams(a_max=1.0, alpha_max=2.0))
+    d.command(0.0, BEAMS, 0.0, (0, 0, 0), 0.0, (5, 0))          # first command: no history
+    d.previous, d.sent_at = (0.0, 0.0), 0.0
+    v, w = d.command(0.1, BEAMS, 0.1, (0, 0, 0), 0.1, (5, 0))
+    assert abs(v - 0.1) < 1e-9 and abs(w - 0.2) < 1e-9            # 1 m/s^2, 2 rad/s^2 for 0.1 s
+    for k in range(2, 40):
+        v, w = d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (5, 0))
+    assert v <= ObservationParams().v_max + 1e-9 and w <= ObservationParams().w_max + 1e-9
+
+
+def test_never_a_non_finite_command():
+    d = PolicyDriver(ConstantActor([np.nan, np.inf]))
+    v, w = d.command(0.0, BEAMS, 0.0, (0, 0, 0), 0.0, (5, 0))
+    assert math.isfinite(v) and math.isfinite(w)
