@@ -6,6 +6,7 @@ Commands:
     run WORLD [--method cae|gdae] [--seed N] [--time-limit S]   (headless trial, one line)
     eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
     eval-avoid MODEL... [--episodes N] --out DIR         (env1 and env2, table and bar chart)
+    plot-training LABEL=RUN_DIR... --out PNG             (average-reward curves)
 """
 import argparse
 import json
@@ -39,6 +40,10 @@ def main(argv=None):
     av.add_argument("models", nargs="+")
     av.add_argument("--episodes", type=int, default=100)
     av.add_argument("--out", required=True)
+    pt = sub.add_parser("plot-training", help="average-reward curves from training logs")
+    pt.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
+    pt.add_argument("--out", required=True)
+    pt.add_argument("--window", type=int, default=100)
     args = parser.parse_args(argv)
 
     if args.command == "train":
@@ -75,6 +80,11 @@ def main(argv=None):
         if out:
             (out / "table.md").write_text(table + "\n")
             bar_chart(summaries, out / "outcomes.png", f"{args.command}: {args.episodes} episodes")
+    elif args.command == "plot-training":
+        from .policy.curves import plot_curves
+        runs = dict(r.split("=", 1) for r in args.runs)
+        plot_curves(runs, args.out, window=args.window)
+        print(args.out)
     return 0
 
 

@@ -65,6 +65,7 @@ def train(config, progress=True):
         steps, episode, wall_before = state["steps"], state["episode"], state["wall_s"]
         rng = np.random.default_rng([config.seed, steps])
         print(f"resuming {out} at step {steps} (episode {episode}); the replay buffer refills")
+        _truncate_log(out / "episodes.csv", steps)
     elif config.init:
         state = torch.load(config.init, weights_only=False)
         agent.load_state_dict(state["agent"], networks_only=True)
@@ -121,6 +122,18 @@ def train(config, progress=True):
     if bar is not None:
         bar.close()
     return out / "actor.npz"
+
+
+def _truncate_log(path, steps):
+    """Drop log rows written after the checkpoint (they will be played again)."""
+    if not path.exists():
+        return
+    with open(path, newline="") as f:
+        rows = [r for r in csv.DictReader(f) if int(r["steps"]) <= steps]
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, CSV_FIELDS)
+        writer.writeheader()
+        writer.writerows(rows)
 
 
 def _save(path, agent, steps, episode, wall_s):

@@ -1,0 +1,43 @@
+"""Average-reward curves against environment steps, from training logs (the paper's Fig. 7c)."""
+import csv
+from pathlib import Path
+
+import numpy as np
+
+
+def read_episodes(run_dir):
+    """``(steps (E,), returns (E,), events (E,))`` from a run's episodes.csv."""
+    path = Path(run_dir) / "episodes.csv"
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise ValueError(f"{path}: no episodes logged yet")
+    return (np.array([int(r["steps"]) for r in rows]), np.array([float(r["return"]) for r in rows]),
+            [r["event"] for r in rows])
+
+
+def moving_average(values, window):
+    """Trailing mean over ``window`` episodes (shorter at the start)."""
+    cumsum = np.cumsum(np.insert(np.asarray(values, np.float64), 0, 0.0))
+    idx = np.arange(1, len(values) + 1)
+    lo = np.maximum(idx - window, 0)
+    return (cumsum[idx] - cumsum[lo]) / (idx - lo)
+
+
+def plot_curves(runs, path, window=100, title="average episode reward"):
+    """One line per ``{label: run_dir}``, moving-average return against steps, as a PNG."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for label, run_dir in runs.items():
+        steps, returns, _ = read_episodes(run_dir)
+        ax.plot(steps, moving_average(returns, window), label=label)
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel(f"mean return of the last {window} episodes")
+    ax.set_title(title)
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

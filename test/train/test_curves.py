@@ -1,0 +1,32 @@
+"""Training-log curves: moving average and the plot from a real (short) training run."""
+from pathlib import Path
+
+import numpy as np
+
+from cae_explore.policy.curves import moving_average, plot_curves, read_episodes
+from cae_explore.policy.train import TrainConfig, train
+from cae_explore.policy.td3 import TD3Config
+from cae_explore.sim.image_io import read_image
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_moving_average():
+    np.testing.assert_allclose(moving_average([1, 2, 3, 4], 2), [1, 1.5, 2.5, 3.5])
+
+
+def test_short_training_run_logs_checkpoints_resumes_and_plots(tmp_path):
+    small = TD3Config(hidden1=32, hidden2=32, learning_starts=200, buffer_size=5000)
+    cfg = TrainConfig(world=str(REPO / "worlds" / "train_static.yaml"), out=str(tmp_path / "run"),
+                      steps=700, checkpoint_every=350, td3=small)
+    actor = train(cfg, progress=False)
+    assert actor.exists() and (tmp_path / "run" / "checkpoint.pt").exists()
+    steps, returns, events = read_episodes(tmp_path / "run")
+    assert len(steps) >= 2 and set(events) <= {"goal", "collision", "timeout"}
+    # Resume: a longer job in the same directory continues from step 700.
+    cfg2 = TrainConfig(world=cfg.world, out=cfg.out, steps=1000, checkpoint_every=350, td3=small)
+    train(cfg2, progress=False)
+    steps2, _, _ = read_episodes(tmp_path / "run")
+    assert steps2[-1] > steps[-1] and np.all(np.diff(steps2) > 0)
+    plot_curves({"short": tmp_path / "run"}, tmp_path / "c.png", window=3)
+    assert read_image(tmp_path / "c.png").shape[0] > 100
