@@ -13,6 +13,7 @@ import numpy as np
 from .params import check_number
 from .perception import check_scan
 from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
+from .planning.dijkstra import DijkstraFollower
 from .sim import Simulator, load_world
 
 
@@ -48,7 +49,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
 
     Args:
         world: a World or a path to a world file.
-        method: ``cae`` or ``gdae``.
+        method: ``cae``, ``gdae`` or ``dijkstra`` (plans on the full map: the baseline).
         start, goal: override the world's, world frame.
         time_limit: simulated seconds before ``timeout``.
         dt: control period, s (one scan per step).
@@ -65,8 +66,11 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     start_pose = (result.ground_truth.x, result.ground_truth.y, result.ground_truth.yaw)
     if sim.goal is None:
         raise ValueError(f"{world.path}: the world has no goal: pass one")
-    params = explorer_params or ExplorerParams(method=method)
-    explorer = Explorer(world_to_odom(start_pose, sim.goal), params)
+    if method == "dijkstra":
+        explorer = DijkstraFollower(world, start_pose, sim.goal)
+    else:
+        params = explorer_params or ExplorerParams(method=method)
+        explorer = Explorer(world_to_odom(start_pose, sim.goal), params)
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf
@@ -98,7 +102,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         min_clear = min(min_clear, float(world.clearance([[gt.x, gt.y]], reach=1.0)[0])
                         - sim.robot.radius)
     summary = TrialResult(
-        world=world.name, method=params.method, seed=seed, outcome=explorer.outcome,
+        world=world.name, method=method, seed=seed, outcome=explorer.outcome,
         reached=int(explorer.outcome == "reached"), time_s=round(result.time, 3),
         distance_m=round(explorer.distance, 3), candidates=explorer.store.generated,
         map_area_m2=round(explorer.grid.known_area(), 3), collisions=collisions,

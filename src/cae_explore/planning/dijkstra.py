@@ -1,0 +1,131 @@
+"""The paper's "Dijkstra on a constructed map" baseline: plan on the full map, then follow.
+
+The world's static geometry is rasterised (through its distance field) into a grid whose
+cells closer than ``robot_radius + inflation`` to an obstacle are blocked; Dijkstra's
+algorithm (scipy's csgraph, 8-connected, Euclidean step costs) gives the shortest path from
+start to goal, whose length is the reference for the shortest way. A follower then feeds
+the local controller a carrot ``lookahead`` metres along the path. It knows the map in
+advance, so it is an upper bound on what mapless exploration can do, not a competitor.
+The interface matches :class:`~cae_explore.planning.explorer.Explorer` (``update``,
+``finish``, ``distance``, ``store``, ``grid``), so the same runner drives it.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from ..mapping import GridParams, OccupancyGrid
+from ..params import check_number
+from .explorer import DONE, DRIVE, Decision
+from .store import CandidateStore
+
+
+@dataclass(frozen=True)
+class DijkstraParams:
+    """Attributes (m): resolution of the planning grid, inflation beyond the robot radius,
+    robot_radius, lookahead of the carrot, goal_tolerance (as the explorer's)."""
+
+    resolution: float = 0.1
+    inflation: float = 0.1
+    robot_radius: float = 0.177
+    lookahead: float = 0.8
+    goal_tolerance: float = 1.0
+
+    def __post_init__(self):
+        for name in ("resolution", "robot_radius", "lookahead", "goal_tolerance"):
+            check_number(f"dijkstra.{name}", getattr(self, name), 0, 100, "m", low_open=True)
+        check_number("dijkstra.inflation", self.inflation, 0, 10, "m")
+
+
+def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
+    """Shortest collision-free path on the inflated map, ``(K, 2)`` world points, or None.
+
+    Returns ``(path, length_m)``; ``(None, inf)`` when the goal cannot be reached.
+    """
+    res = params.resolution
+    x0, y0, x1, y1 = world.bounds
+    nx, ny = int(math.ceil((x1 - x0) / res)) + 1, int(math.ceil((y1 - y0) / res)) + 1
+    gx, gy = np.meshgrid(x0 + (np.arange(nx) + 0.5) * res, y0 + (np.arange(ny) + 0.5) * res)
+    centres = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    dist, _ = world.field.lookup(centres)
+    free = dist > params.robot_radius + params.inflation + world.field.error
+    idx = np.arange(nx * ny).reshape(ny, nx)
+    rows, cols, costs = [], [], []
+    for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        # Every cell a with its neighbour b = a + (dy, dx); dy >= 0, so each edge once.
+        a = idx[0:ny - dy, max(0, -dx):nx - max(0, dx)].ravel()
+        b = idx[dy:ny, max(0, dx):nx - max(0, -dx)].ravel()
+        ok = free.ravel()[a] & free.ravel()[b]
+        rows.append(a[ok])
+        cols.append(b[ok])
+        costs.append(np.full(ok.sum(), res * math.hypot(dx, dy)))
+    rows, cols, costs = np.concatenate(rows), np.concatenate(cols), np.concatenate(costs)
+    graph = coo_matrix((costs, (rows, cols)), shape=(nx * ny, nx * ny)).tocsr()
+
+    def cell(p):
+        ix = int(np.clip((p[0] - x0) / res, 0, nx - 1))
+        iy = int(np.clip((p[1] - y0) / res, 0, ny - 1))
+        return iy * nx + ix
+
+    s, g = cell(start_xy), cell(goal_xy)
+    if not free.ravel()[s]:
+        # Start cell inside the inflation (a tight spot): plan from the nearest free cell.
+        near = np.flatnonzero(free.ravel())
+        s = near[np.argmin(np.hypot(*(centres[near] - start_xy).T))]
+    lengths, pred = dijkstra(graph, directed=False, indices=s, return_predecessors=True)
+    if not math.isfinite(lengths[g]):
+        return None, math.inf
+    path = [g]
+    while path[-1] != s:
+        path.append(pred[path[-1]])
+    points = centres[np.array(path[::-1])]
+    return points, float(lengths[g])
+
+
+class DijkstraFollower:
+    """Follows the planned path; the same interface as the explorer (for the runner)."""
+
+    def __init__(self, world, start_pose, goal_xy_world, params=DijkstraParams(),
+                 grid_params=GridParams()):
+        self.params = params
+        path, self.path_length = shortest_path(world, np.array(start_pose[:2]),
+                                               np.array(goal_xy_world), params)
+        x0, y0, yaw0 = start_pose
+        c, s = math.cos(yaw0), math.sin(yaw0)
+        to_odom = lambda p: np.stack([c * (p[:, 0] - x0) + s * (p[:, 1] - y0),  # noqa: E731
+                                      -s * (p[:, 0] - x0) + c * (p[:, 1] - y0)], axis=1)
+        self.path = None if path is None else to_odom(path)
+        self.goal = to_odom(np.array([goal_xy_world]))[0]
+        self.store = CandidateStore()  # plans, generates no candidates
+        self.grid = OccupancyGrid(grid_params)
+        self.state, self.outcome, self.waypoint = DRIVE, None, None
+        self.trajectory, self.distance, self._progress = [], 0.0, 0
+        self.blacklist = []
+
+    def update(self, time, pose, beams):
+        if self.state == DONE:
+            return Decision(DONE, outcome=self.outcome)
+        robot = np.array(pose[:2])
+        if self.trajectory:
+            self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
+        self.trajectory.append((time, robot[0], robot[1]))
+        self.grid.update(pose, beams.points(), beams.angle[beams.open], laser_xy=beams.origin)
+        if self.path is None:
+            return self.finish("unreachable")
+        if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
+            return self.finish("reached")
+        # Carrot: the first path point lookahead beyond the closest one (never going back).
+        window = self.path[self._progress:self._progress + 200]
+        nearest = self._progress + int(np.argmin(np.hypot(*(window - robot).T)))
+        self._progress = nearest
+        ahead = np.hypot(*(self.path[nearest:] - robot).T)
+        beyond = np.nonzero(ahead >= self.params.lookahead)[0]
+        target = self.path[nearest + beyond[0]] if len(beyond) else self.path[-1]
+        self.waypoint = target
+        return Decision(DRIVE, waypoint=target.copy())
+
+    def finish(self, outcome):
+        self.state, self.outcome = DONE, outcome
+        return Decision(DONE, outcome=outcome)

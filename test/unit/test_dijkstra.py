@@ -1,0 +1,39 @@
+"""The Dijkstra baseline: shortest paths on the inflated full map, and following them."""
+from pathlib import Path
+
+import numpy as np
+
+from cae_explore.planning.dijkstra import DijkstraParams, shortest_path
+from cae_explore.runner import run_trial
+from cae_explore.sim import build_world, load_world
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_open_room_path_is_the_straight_line():
+    world = build_world({"walls": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]]],
+                         "start": [-3, 0, 0]}, "room.yaml", ".")
+    path, length = shortest_path(world, np.array([-3.0, 0.0]), np.array([3.0, 0.0]))
+    assert abs(length - 6.0) < 0.15  # within a cell of the straight line
+    assert np.all(np.abs(path[:, 1]) < 0.1)
+
+
+def test_path_keeps_clear_of_walls_and_goes_round_the_trap():
+    world = load_world(REPO / "test" / "data" / "u_trap.yaml")
+    params = DijkstraParams()
+    path, length = shortest_path(world, np.array(world.start[:2]), np.array(world.goal), params)
+    assert 9.0 < length < 12.0  # straight line 8 m, the U forces a detour round its end
+    assert world.clearance(path).min() > params.robot_radius + params.inflation - 0.01
+
+
+def test_sealed_goal_has_no_path():
+    world = load_world(REPO / "test" / "data" / "sealed_room.yaml")
+    path, length = shortest_path(world, np.array(world.start[:2]), np.array(world.goal))
+    assert path is None and length == float("inf")
+
+
+def test_follower_reaches_the_goal_through_the_runner():
+    result, agent, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="dijkstra",
+                                 time_limit=120)
+    assert result.outcome == "reached" and result.collisions == 0
+    assert result.candidates == 0 and result.distance_m < agent.path_length + 0.5
