@@ -7,11 +7,13 @@ Commands:
     eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
     eval-avoid MODEL... [--episodes N] --out DIR         (env1 and env2, table and bar chart)
     plot-training LABEL=RUN_DIR... --out PNG             (average-reward curves)
+    bench WORLD... --methods cae gdae dijkstra --trials N --workers K --out DIR
 """
 import argparse
 import json
 import sys
 from dataclasses import asdict
+from pathlib import Path
 
 
 def main(argv=None):
@@ -44,6 +46,14 @@ def main(argv=None):
     pt.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
     pt.add_argument("--out", required=True)
     pt.add_argument("--window", type=int, default=100)
+    bn = sub.add_parser("bench", help="every world x method x seed, in parallel")
+    bn.add_argument("worlds", nargs="+")
+    bn.add_argument("--methods", nargs="+", default=["cae", "gdae", "dijkstra"],
+                    choices=["cae", "gdae", "dijkstra"])
+    bn.add_argument("--trials", type=int, default=5)
+    bn.add_argument("--workers", type=int, default=2)
+    bn.add_argument("--time-limit", type=float, default=600.0)
+    bn.add_argument("--out", required=True)
     args = parser.parse_args(argv)
 
     if args.command == "train":
@@ -60,7 +70,6 @@ def main(argv=None):
                                  time_limit=args.time_limit)
         print(json.dumps(asdict(result)))
     elif args.command in ("eval", "eval-avoid"):
-        from pathlib import Path
         from .policy.evaluate import bar_chart, evaluate, summaries_table
         repo = Path(__file__).resolve().parents[2]
         worlds = ([args.world] if args.command == "eval" else
@@ -80,6 +89,11 @@ def main(argv=None):
         if out:
             (out / "table.md").write_text(table + "\n")
             bar_chart(summaries, out / "outcomes.png", f"{args.command}: {args.episodes} episodes")
+    elif args.command == "bench":
+        from .analysis.benchmark import run_benchmark
+        run_benchmark(args.worlds, args.methods, args.trials, args.workers, args.out,
+                      time_limit=args.time_limit)
+        print((Path(args.out) / "table.md").read_text())
     elif args.command == "plot-training":
         from .policy.curves import plot_curves
         runs = dict(r.split("=", 1) for r in args.runs)

@@ -1,0 +1,1 @@
+"""Analysis: benchmark tables from trial results (and, later, from bags)."""
