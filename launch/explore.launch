@@ -1,0 +1,39 @@
+<launch>
+  <!-- The whole system: simulator, explorer (CAE or GDAE) and the TD3 policy driving to the
+       explorer's local goals. Ends by itself when the exploration ends (required explorer
+       with shutdown_on_done). The goal is in the odom frame, which starts at the robot's
+       start pose: the default is the cafeteria's goal, (27.5, 13.5) from (1.5, 1.5). -->
+  <arg name="world" default="$(find cae_explore)/worlds/cafeteria.yaml"/>
+  <arg name="goal" default="[26.0, 12.0]"/>
+  <arg name="method" default="cae"/>
+  <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="seed" default="0"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(env ROS_HOME)/explore.bag"/>
+  <arg name="time_limit" default="0.0"/>
+
+  <include file="$(find cae_explore)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+
+  <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen"
+        required="true">
+    <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="controller" value="external"/>
+    <param name="shutdown_on_done" value="true"/>
+    <param name="time_limit" value="$(arg time_limit)"/>
+    <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
+  </node>
+
+  <include file="$(find cae_explore)/launch/policy.launch">
+    <arg name="model" value="$(arg model)"/>
+  </include>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-O $(arg bag) /odom /scan /base_pose_ground_truth /pedestrians /map
+              /cae_explorer/status /cae_explorer/candidates /cae_explorer/waypoint /cmd_vel"/>
+</launch>

@@ -1,0 +1,22 @@
+<launch>
+  <!-- The system on a real robot (no simulator): a TurtleBot2 with a Hokuyo provides /scan,
+       /odom and TF; Kobuki listens on /mobile_base/commands/velocity. -->
+  <arg name="goal"/>
+  <arg name="method" default="cae"/>
+  <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
+  <arg name="cmd_vel" default="/mobile_base/commands/velocity"/>
+
+  <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen">
+    <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <param name="method" value="$(arg method)"/>
+    <param name="controller" value="external"/>
+    <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
+  </node>
+  <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen">
+    <rosparam command="load" file="$(find cae_explore)/params/policy.yaml"/>
+    <param name="model" value="$(arg model)"/>
+    <remap from="waypoint" to="cae_explorer/waypoint"/>
+    <remap from="status" to="cae_explorer/status"/>
+    <remap from="cmd_vel" to="$(arg cmd_vel)"/>
+  </node>
+</launch>
