@@ -10,7 +10,7 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="seed" default="0"/>
   <arg name="record" default="false"/>
-  <arg name="bag" default="$(env ROS_HOME)/explore.bag"/>
+  <arg name="bag" default="$(optenv ROS_HOME /tmp)/explore.bag"/>
   <arg name="time_limit" default="0.0"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">

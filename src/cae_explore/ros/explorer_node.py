@@ -137,6 +137,11 @@ class ExplorerNode:
                                                           decision.waypoint, beams)
         elif decision.state == "look_around":
             cmd.angular.z = decision.turn
+            if self.p["controller"] == "external":
+                # The policy turns only toward a goal: give it one beside the robot.
+                x, y, yaw = pose
+                side = (x + math.cos(yaw + math.pi / 2), y + math.sin(yaw + math.pi / 2))
+                self.pub_waypoint.publish(convert.pose_stamped(side, self.p["odom_frame"], stamp))
         if self.p["controller"] == "simple" or decision.state == "done":
             self.pub_cmd.publish(cmd)
         if decision.state == "done":
