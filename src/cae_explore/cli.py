@@ -3,7 +3,9 @@
 Commands:
     train pretrain --world W --out DIR [--steps N] [--seed S]
     train transfer --init CHECKPOINT --world W --out DIR [--reward transfer|static] ...
-    run WORLD [--method cae|gdae] [--seed N] [--time-limit S]   (headless trial, one line)
+    run WORLD [--method cae|gdae|dijkstra] [--seed N] [--time-limit S] [--out DIR]
+        (headless trial: one JSON line; with --out: the bag, the map, a picture, summary.json)
+    analyze BAG... --out DIR      (results.csv and table.md from bags; bad bags are named)
     eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
     eval-avoid MODEL... [--episodes N] --out DIR         (env1 and env2, table and bar chart)
     plot-training LABEL=RUN_DIR... --out PNG             (average-reward curves)
@@ -30,9 +32,13 @@ def main(argv=None):
     tr.add_argument("--no-progress", action="store_true")
     rn = sub.add_parser("run", help="one headless exploration trial")
     rn.add_argument("world")
-    rn.add_argument("--method", choices=["cae", "gdae"], default="cae")
+    rn.add_argument("--method", choices=["cae", "gdae", "dijkstra"], default="cae")
     rn.add_argument("--seed", type=int, default=0)
     rn.add_argument("--time-limit", type=float, default=600.0)
+    rn.add_argument("--out", help="directory for the bag, map, picture and summary.json")
+    an = sub.add_parser("analyze", help="results rows and tables from bags")
+    an.add_argument("bags", nargs="+")
+    an.add_argument("--out", required=True)
     ev = sub.add_parser("eval", help="seeded evaluation of actors in one world")
     ev.add_argument("models", nargs="+")
     ev.add_argument("--world", required=True)
@@ -66,9 +72,28 @@ def main(argv=None):
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial
-        result, _, _ = run_trial(args.world, method=args.method, seed=args.seed,
-                                 time_limit=args.time_limit)
+        out = Path(args.out) if args.out else None
+        if out:
+            out.mkdir(parents=True, exist_ok=True)
+        result, explorer, sim = run_trial(args.world, method=args.method, seed=args.seed,
+                                          time_limit=args.time_limit,
+                                          bag=out / "run.bag" if out else None)
+        if out:
+            _save_run_files(out, result, explorer, sim)
         print(json.dumps(asdict(result)))
+    elif args.command == "analyze":
+        from .analysis.bags import analyze_bags
+        from .analysis.tables import world_tables, write_results
+        rows, errors = analyze_bags(args.bags)
+        for path, message in errors:
+            print(f"skipped: {message}", file=sys.stderr)
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        if rows:
+            write_results(rows, out / "results.csv")
+            (out / "table.md").write_text(world_tables(rows))
+            print(world_tables(rows))
+        return 1 if errors and not rows else 0
     elif args.command in ("eval", "eval-avoid"):
         from .policy.evaluate import bar_chart, evaluate, summaries_table
         repo = Path(__file__).resolve().parents[2]
@@ -100,6 +125,25 @@ def main(argv=None):
         plot_curves(runs, args.out, window=args.window)
         print(args.out)
     return 0
+
+
+def _save_run_files(out, result, explorer, sim):
+    """The built map (PGM + YAML), a picture of the run, and summary.json."""
+    import numpy as np
+    from .sim.picture import draw_world
+    explorer.grid.save(out / "map.yaml")
+    canvas = draw_world(sim.world, scale=12)
+    x0, y0, yaw0 = sim.world.start if sim.world.start else (0.0, 0.0, 0.0)
+    c, s = np.cos(yaw0), np.sin(yaw0)
+
+    def to_world(p):
+        p = np.asarray(p, np.float64).reshape(-1, 2)
+        return np.stack([x0 + c * p[:, 0] - s * p[:, 1], y0 + s * p[:, 0] + c * p[:, 1]], 1)
+    canvas.polyline(to_world([t[1:] for t in explorer.trajectory]), "path", 2)
+    if len(explorer.store):
+        canvas.dots(to_world(explorer.store.xy), (0, 170, 0), 3)
+    canvas.save(out / "trajectory.png")
+    (out / "summary.json").write_text(json.dumps(asdict(result), indent=2))
 
 
 if __name__ == "__main__":

@@ -44,7 +44,7 @@ def world_to_odom(start, point):
 
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
-              explorer_params=None, controller=GoToPointParams(), on_step=None):
+              explorer_params=None, controller=GoToPointParams(), on_step=None, bag=None):
     """Run one exploration trial to its outcome.
 
     Args:
@@ -54,6 +54,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         time_limit: simulated seconds before ``timeout``.
         dt: control period, s (one scan per step).
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
+        bag: optional path: write /odom (every step) and /cae_explorer/status (2 Hz and at
+            the end) there, as ``rosbag record`` would (needs rosbags).
     Returns:
         ``(TrialResult, explorer, simulator)``.
     """
@@ -76,6 +78,11 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     collisions, min_clear = 0, math.inf
     wall0 = wallclock.perf_counter()
     decision = None
+    writer = None
+    if bag is not None:
+        from .analysis.bags import RunBagWriter
+        writer = RunBagWriter(bag, {"world": world.name, "method": method, "seed": seed})
+    next_status = 0.0
     while True:
         scan = result.scan
         beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
@@ -91,6 +98,11 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             decision = explorer.update(result.time, pose, beams)
         if on_step is not None:
             on_step(sim, explorer, decision)
+        if writer is not None:
+            writer.write_odom(result.time, pose)
+            if result.time >= next_status or decision.state == "done":
+                writer.write_status(result.time, explorer, method)
+                next_status += 0.5
         if decision.state == "done":
             break
         if decision.waypoint is not None:
@@ -108,4 +120,6 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         map_area_m2=round(explorer.grid.known_area(), 3), collisions=collisions,
         min_clearance_m=round(min_clear, 3) if math.isfinite(min_clear) else float("nan"),
         wall_s=round(wallclock.perf_counter() - wall0, 3))
+    if writer is not None:
+        writer.close()
     return summary, explorer, sim

@@ -1,0 +1,148 @@
+"""Bags: the headless runner writes ROS 1 bags like ``rosbag record`` would, and
+:func:`analyze_bag` turns any such bag (headless or recorded from ROS) into a results row.
+
+Topics used: ``/odom`` (nav_msgs/Odometry: the distance travelled), and
+``/cae_explorer/status`` (cae_explore/ExplorationStatus: outcome, elapsed time, candidates,
+map area). ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed"}``)
+names the run when present. Offline analysis needs rosbags (Python >= 3.10); the robot side
+never imports this module.
+"""
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+from rosbags.highlevel import AnyReader
+from rosbags.rosbag1 import Writer
+from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+
+from ..errors import CaeError
+
+MSG_DIR = Path(__file__).resolve().parents[3] / "msg"
+STATUS_TOPIC, ODOM_TOPIC, INFO_TOPIC = "/cae_explorer/status", "/odom", "/cae_explore/run_info"
+
+
+class BagError(CaeError, ValueError):
+    """A bag cannot be analysed: unreadable, truncated, or without the needed topics."""
+
+
+def typestore():
+    """ROS 1 Noetic types plus cae_explore's own messages."""
+    store = get_typestore(Stores.ROS1_NOETIC)
+    types = {}
+    for path in sorted(MSG_DIR.glob("*.msg")):
+        types.update(get_types_from_msg(path.read_text(), f"cae_explore/msg/{path.stem}"))
+    store.register(types)
+    return store
+
+
+class RunBagWriter:
+    """Writes a headless run's odometry and status as a ROS 1 bag."""
+
+    def __init__(self, path, run_info):
+        self.store = typestore()
+        self.writer = Writer(Path(path))
+        self.writer.open()
+        t = self.store.types
+        self._t = t
+        self.odom = self.writer.add_connection(ODOM_TOPIC, "nav_msgs/msg/Odometry",
+                                               typestore=self.store)
+        self.status = self.writer.add_connection(STATUS_TOPIC, "cae_explore/msg/ExplorationStatus",
+                                                 typestore=self.store)
+        info = self.writer.add_connection(INFO_TOPIC, "std_msgs/msg/String", typestore=self.store)
+        self._write(info, 0.0, t["std_msgs/msg/String"](data=json.dumps(run_info)))
+
+    def _write(self, conn, time_s, msg):
+        ns = int(round(time_s * 1e9))
+        self.writer.write(conn, ns, self.store.serialize_ros1(msg, conn.msgtype))
+
+    def _header(self, time_s, frame):
+        t = self._t
+        sec = int(time_s)
+        stamp = t["builtin_interfaces/msg/Time"](sec=sec, nanosec=int(round((time_s - sec) * 1e9)))
+        return t["std_msgs/msg/Header"](seq=0, stamp=stamp, frame_id=frame)
+
+    def write_odom(self, time_s, pose):
+        t = self._t
+        x, y, yaw = pose
+        point = t["geometry_msgs/msg/Point"](x=float(x), y=float(y), z=0.0)
+        quat = t["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=math.sin(yaw / 2),
+                                                 w=math.cos(yaw / 2))
+        cov = np.zeros(36)
+        pose_msg = t["geometry_msgs/msg/PoseWithCovariance"](
+            pose=t["geometry_msgs/msg/Pose"](position=point, orientation=quat), covariance=cov)
+        zero = t["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0)
+        twist = t["geometry_msgs/msg/TwistWithCovariance"](
+            twist=t["geometry_msgs/msg/Twist"](linear=zero, angular=zero), covariance=cov)
+        msg = t["nav_msgs/msg/Odometry"](header=self._header(time_s, "odom"),
+                                         child_frame_id="base_footprint", pose=pose_msg,
+                                         twist=twist)
+        self._write(self.odom, time_s, msg)
+
+    def write_status(self, time_s, explorer, method):
+        t = self._t
+        point = lambda xy: t["geometry_msgs/msg/Point"](  # noqa: E731
+            x=float(xy[0]), y=float(xy[1]), z=0.0)
+        wp = explorer.waypoint
+        msg = t["cae_explore/msg/ExplorationStatus"](
+            header=self._header(time_s, "odom"), method=method, state=explorer.state,
+            outcome=explorer.outcome or "", goal=point(explorer.goal),
+            has_waypoint=wp is not None, waypoint=point(wp if wp is not None else (0, 0)),
+            distance_travelled=float(explorer.distance), elapsed=float(time_s),
+            candidates_generated=int(explorer.store.generated),
+            candidates_open=int(len(explorer.store.open_indices())),
+            map_area=float(explorer.grid.known_area()))
+        self._write(self.status, time_s, msg)
+
+    def close(self):
+        self.writer.close()
+
+
+def analyze_bag(path):
+    """One results row from a bag; raises :class:`BagError` naming the file and the problem."""
+    path = Path(path)
+    if not path.is_file():
+        raise BagError(f"{path}: no such bag")
+    try:
+        with AnyReader([path]) as reader:
+            topics = {c.topic for c in reader.connections}
+            missing = {ODOM_TOPIC, STATUS_TOPIC} - topics
+            if missing:
+                raise BagError(f"{path}: lacks the topics {sorted(missing)}")
+            info, odom, status = {}, [], None
+            for conn, _, raw in reader.messages():
+                msg = reader.deserialize(raw, conn.msgtype)
+                if conn.topic == ODOM_TOPIC:
+                    odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
+                elif conn.topic == STATUS_TOPIC:
+                    status = msg
+                elif conn.topic == INFO_TOPIC:
+                    info = json.loads(msg.data)
+    except BagError:
+        raise
+    except Exception as exc:  # rosbags raises several types for truncated or corrupt files
+        raise BagError(f"{path}: unreadable or truncated bag ({type(exc).__name__}: {exc})") \
+            from None
+    if status is None or len(odom) < 2:
+        raise BagError(f"{path}: no exploration status or too little odometry recorded")
+    xy = np.array(odom)
+    distance = float(np.sum(np.hypot(*np.diff(xy, axis=0).T)))
+    outcome = status.outcome or "unfinished"
+    return {"world": info.get("world", path.stem), "method": info.get("method", status.method),
+            "seed": info.get("seed", 0), "outcome": outcome, "reached": int(outcome == "reached"),
+            "time_s": round(float(status.elapsed), 3), "distance_m": round(distance, 3),
+            "candidates": int(status.candidates_generated),
+            "map_area_m2": round(float(status.map_area), 3),
+            "collisions": int(outcome == "collision"), "min_clearance_m": float("nan"),
+            "wall_s": float("nan")}
+
+
+def analyze_bags(paths):
+    """Rows for every readable bag, and ``(path, message)`` for every bag that was not."""
+    rows, errors = [], []
+    for p in paths:
+        try:
+            rows.append(analyze_bag(p))
+        except BagError as exc:
+            errors.append((str(p), str(exc)))
+    return rows, errors

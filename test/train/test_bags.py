@@ -1,0 +1,40 @@
+"""Bags: a headless run's bag analyses to the run's own numbers; bad bags are named."""
+from pathlib import Path
+
+import pytest
+
+from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags
+from cae_explore.runner import run_trial
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run")
+    result, _, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="cae", seed=0,
+                             time_limit=200, bag=out / "u.bag")
+    return result, out / "u.bag"
+
+
+def test_bag_gives_the_runs_row(run):
+    result, bag = run
+    row = analyze_bag(bag)
+    assert (row["world"], row["method"], row["outcome"], row["reached"]) == \
+        ("u_trap", "cae", "reached", 1)
+    assert row["distance_m"] == pytest.approx(result.distance_m, rel=0.02)
+    assert row["candidates"] == result.candidates
+    assert row["time_s"] == pytest.approx(result.time_s, abs=0.11)
+
+
+def test_truncated_and_missing_bags_are_named_and_others_still_analysed(run, tmp_path):
+    _, bag = run
+    cut = tmp_path / "cut.bag"
+    cut.write_bytes(bag.read_bytes()[: bag.stat().st_size // 3])
+    junk = tmp_path / "junk.bag"
+    junk.write_bytes(b"not a bag at all")
+    with pytest.raises(BagError, match="cut.bag"):
+        analyze_bag(cut)
+    rows, errors = analyze_bags([junk, bag, tmp_path / "none.bag", cut])
+    assert len(rows) == 1 and rows[0]["reached"] == 1
+    assert [Path(p).name for p, _ in errors] == ["junk.bag", "none.bag", "cut.bag"]
