@@ -10,10 +10,31 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from cae_explore.msg import Candidate, CandidateArray, Pedestrian, PedestrianArray
+from cae_explore.perception import ScanError, check_scan
 
 # RViz colours of candidate states: open green, visited blue, failed red, deleted grey.
 STATE_COLOURS = {0: (0.1, 0.8, 0.2), 1: (0.2, 0.4, 1.0), 2: (1.0, 0.1, 0.1), 3: (0.6, 0.6, 0.6)}
 STATE_NAMESPACES = {0: "open", 1: "visited", 2: "failed", 3: "deleted"}
+
+
+def beams_from_msg(msg, mount):
+    """sensor_msgs/LaserScan -> checked Beams, or None with a throttled warning naming why."""
+    try:
+        return check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
+                          msg.ranges, msg.angle_max, mount)
+    except ScanError as exc:
+        rospy.logwarn_throttle(5.0, "scan ignored: %s" % exc)
+        return None
+
+
+def pose_from_odometry(msg):
+    """nav_msgs/Odometry -> ``(x, y, yaw)``, or None with a throttled warning if not finite."""
+    p, q = msg.pose.pose.position, msg.pose.pose.orientation
+    pose = (p.x, p.y, 2 * math.atan2(q.z, q.w))
+    if all(math.isfinite(v) for v in pose):
+        return pose
+    rospy.logwarn_throttle(5.0, "odom ignored: non-finite pose")
+    return None
 
 
 def yaw_to_quaternion(yaw):

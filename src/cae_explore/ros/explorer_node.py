@@ -25,7 +25,6 @@ from visualization_msgs.msg import MarkerArray
 from cae_explore.errors import CaeError
 from cae_explore.msg import CandidateArray, ExplorationStatus
 from cae_explore.params import check_choice, check_number
-from cae_explore.perception import ScanError, check_scan
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.planning.selection import candidate_costs
@@ -93,26 +92,21 @@ class ExplorerNode:
         self.start((x, y))
 
     def on_odom(self, msg):
-        p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        pose = (p.x, p.y, 2 * math.atan2(q.z, q.w))
-        if not all(math.isfinite(v) for v in pose + (q.w,)):
-            rospy.logwarn_throttle(5.0, "odom ignored: non-finite pose")
+        pose = convert.pose_from_odometry(msg)
+        if pose is None:
             return
         with self.lock:
-            if self.odom is not None and math.hypot(pose[0] - self.odom[0],
-                                                    pose[1] - self.odom[1]) > self.p["max_odom_jump"]:
-                rospy.logwarn_throttle(5.0, "odom ignored: jumped %.2f m in one message (more "
-                                       "than ~max_odom_jump)" % math.hypot(
-                                           pose[0] - self.odom[0], pose[1] - self.odom[1]))
-                return
+            if self.odom is not None:
+                jump = math.hypot(pose[0] - self.odom[0], pose[1] - self.odom[1])
+                if jump > self.p["max_odom_jump"]:
+                    rospy.logwarn_throttle(5.0, "odom ignored: jumped %.2f m in one message "
+                                           "(more than ~max_odom_jump)" % jump)
+                    return
             self.odom = pose
 
     def on_scan(self, msg):
-        try:
-            beams = check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
-                               msg.ranges, msg.angle_max, self.mount)
-        except ScanError as exc:
-            rospy.logwarn_throttle(5.0, "scan ignored: %s" % exc)
+        beams = convert.beams_from_msg(msg, self.mount)
+        if beams is None:
             return
         with self.lock:
             if self.explorer is None or self.odom is None:

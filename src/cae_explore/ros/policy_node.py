@@ -17,9 +17,9 @@ from sensor_msgs.msg import LaserScan
 from cae_explore.errors import CaeError
 from cae_explore.msg import ExplorationStatus
 from cae_explore.params import check_number
-from cae_explore.perception import ScanError, check_scan
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import DriverParams, PolicyDriver
+from cae_explore.ros import convert
 
 
 class PolicyNode:
@@ -45,13 +45,10 @@ class PolicyNode:
         rospy.loginfo("cae_policy: model %s (%s)", model, actor.meta.get("layout", "")[:40])
 
     def on_odom(self, msg):
-        p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        pose = (p.x, p.y, 2 * math.atan2(q.z, q.w))
-        if all(math.isfinite(v) for v in pose):
+        pose = convert.pose_from_odometry(msg)
+        if pose is not None:
             with self.lock:
                 self.pose, self.odom_time = pose, rospy.get_time()
-        else:
-            rospy.logwarn_throttle(5.0, "odom ignored: non-finite pose")
 
     def on_goal(self, msg):
         x, y = msg.pose.position.x, msg.pose.position.y
@@ -66,11 +63,8 @@ class PolicyNode:
                 self.goal = None
 
     def on_scan(self, msg):
-        try:
-            beams = check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
-                               msg.ranges, msg.angle_max, self.mount)
-        except ScanError as exc:
-            rospy.logwarn_throttle(5.0, "scan ignored: %s" % exc)
+        beams = convert.beams_from_msg(msg, self.mount)
+        if beams is None:
             return
         now = rospy.get_time()
         with self.lock:
