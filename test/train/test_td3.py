@@ -97,3 +97,18 @@ def test_environment_passes_gymnasium_checker(world, reward):
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
         if terminated or truncated:
             break
+
+
+def test_transfer_rewards_stay_bounded_under_random_actions():
+    env = NavigationEnv(REPO / "worlds" / "train_dynamic.yaml", reward="transfer")
+    rng = np.random.default_rng(0)
+    env.reset(seed=1)
+    p = env.reward_params
+    for k in range(400):
+        _, r, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        if terminated:
+            assert abs(r) == p.goal_reward or abs(r) == p.collision_penalty
+        else:  # step terms: speed/turn/near, APF (progress and capped potential), TTC
+            assert abs(r) < 5 + p.u_max + p.c_danger
+        if terminated or truncated:
+            env.reset(seed=k)

@@ -78,7 +78,8 @@ def test_reward_region_boundaries():
     assert at(gap_to_x(0.69)) == pytest.approx(3.0 * (1 - ttc / 1.0))
     # Moving apart: no time to collision, no penalty even when near.
     assert ttc_penalty(robot, vel, radius, np.array([[0.8, 0.0, 2.0, 0.0, 0.25]]), p) == 0.0
-    assert repulsive_potential(p.rho0) == 0.0 and repulsive_potential(0.1) > 0.0
+    assert repulsive_potential(p.rho0) == 0.0 and repulsive_potential(0.3) > 0.0
+    assert repulsive_potential(0.0) == repulsive_potential(p.rho_min) <= p.u_max
     assert static_step_reward(0.5, 0.0, 2.0) == pytest.approx(0.25)
     assert static_step_reward(0.5, 0.0, 0.4) == pytest.approx(0.25 - 0.3)
 

@@ -5,7 +5,9 @@
 * Transfer: the static step terms, plus
   1. an artificial potential field as a potential difference per step: attraction
      ``k_att (d_goal_before - d_goal_after)`` and repulsion ``-(U_after - U_before)`` with
-     ``U = eta / 2 (1 / rho - 1 / rho0)^2`` inside ``rho0`` of the nearest obstacle;
+     ``U = eta / 2 (1 / rho - 1 / rho0)^2`` inside ``rho0`` of the nearest obstacle, with
+     rho no smaller than ``rho_min`` and U no larger than ``u_max`` (so a step's reward
+     stays bounded next to a wall);
   2. time-to-collision danger regions: a danger zone of radius ``R + v t_danger`` and a
      warning zone of radius ``R + v t_warning`` round the robot (R its radius, v its speed);
      a pedestrian or obstacle inside a zone costs ``c_danger (1 - ttc / t_danger)`` or
@@ -31,8 +33,10 @@ class RewardParams:
     collision_penalty: float = 100.0
     near_distance: float = 1.0     # m: r3 starts below this
     k_att: float = 2.0             # per m of progress toward the goal
-    eta: float = 0.5               # repulsion strength, m
+    eta: float = 0.05              # repulsion strength, m
     rho0: float = 0.8              # m: repulsion reach
+    rho_min: float = 0.05          # m: closer counts as this close
+    u_max: float = 2.0             # cap of the repulsive potential
     t_danger: float = 1.0          # s
     t_warning: float = 2.5         # s
     c_danger: float = 3.0
@@ -44,7 +48,7 @@ class RewardParams:
         for name in ("goal_reward", "collision_penalty", "k_att", "eta", "c_danger",
                      "c_warning"):
             check_number(f"reward.{name}", getattr(self, name), 0, 1e4)
-        for name in ("near_distance", "rho0", "t_danger", "t_warning"):
+        for name in ("near_distance", "rho0", "rho_min", "u_max", "t_danger", "t_warning"):
             check_number(f"reward.{name}", getattr(self, name), 0, 100, low_open=True)
         if self.t_warning < self.t_danger:
             from ..errors import ParameterError
@@ -77,11 +81,12 @@ def static_step_reward(v, w, d_min, params=RewardParams()):
 
 
 def repulsive_potential(rho, params=RewardParams()):
-    """``eta / 2 (1 / rho - 1 / rho0)^2`` inside rho0 of an obstacle, else 0."""
+    """``eta / 2 (1 / rho - 1 / rho0)^2`` inside rho0 of an obstacle (rho >= rho_min, capped
+    at u_max), else 0."""
     if rho >= params.rho0:
         return 0.0
-    rho = max(rho, 1e-3)
-    return 0.5 * params.eta * (1.0 / rho - 1.0 / params.rho0) ** 2
+    rho = max(rho, params.rho_min)
+    return min(params.u_max, 0.5 * params.eta * (1.0 / rho - 1.0 / params.rho0) ** 2)
 
 
 def ttc_penalty(robot_xy, robot_vel, robot_radius, others, params=RewardParams()):
