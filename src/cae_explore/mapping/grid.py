@@ -74,6 +74,7 @@ class OccupancyGrid:
         self.logodds = np.zeros((h, w), np.float32)
         self.observed = np.zeros((h, w), bool)
         self._delta = np.array([0.0, params.free_logodds, params.hit_logodds], np.float32)
+        self._data = None  # to_msg_data() of the current contents, built on demand
 
     @property
     def resolution(self):
@@ -112,6 +113,7 @@ class OccupancyGrid:
         flat_lo[touched] = np.clip(flat_lo[touched] + self._delta[mark[touched]],
                                    -self.params.clamp, self.params.clamp)
         flat_seen[touched] = True
+        self._data = None
 
     def _cells(self, world_xy):
         idx = np.floor((world_xy - self.origin) / self.resolution).astype(np.int64)
@@ -171,16 +173,20 @@ class OccupancyGrid:
             new[add_lo[1]:add_lo[1] + h, add_lo[0]:add_lo[0] + w] = old
             setattr(self, name, new)
         self.origin = self.origin - add_lo * res
+        self._data = None
 
     def to_msg_data(self):
         """``(H, W)`` int8 in nav_msgs/OccupancyGrid terms: -1 unknown, 0 free, 100 occupied.
 
-        Cells seen but not yet decided (between the thresholds) stay -1.
+        Cells seen but not yet decided (between the thresholds) stay -1. Computed once per
+        map change (selection, status and export all read it); treat it as read-only.
         """
-        out = np.full(self.logodds.shape, -1, np.int8)
-        out[self.observed & (self.logodds <= self.params.free_threshold_logodds)] = 0
-        out[self.observed & (self.logodds >= self.params.occupied_logodds)] = 100
-        return out
+        if self._data is None or self._data.shape != self.logodds.shape:
+            out = np.full(self.logodds.shape, -1, np.int8)
+            out[self.observed & (self.logodds <= self.params.free_threshold_logodds)] = 0
+            out[self.observed & (self.logodds >= self.params.occupied_logodds)] = 100
+            self._data = out
+        return self._data
 
     def known_area(self):
         """Known area in m^2: (free + occupied cells) x resolution^2, as the paper counts."""
@@ -235,4 +241,5 @@ class OccupancyGrid:
         grid.logodds[free] = params.free_threshold_logodds
         grid.logodds[occupied] = params.occupied_logodds
         grid.observed = free | occupied
+        grid._data = None
         return grid

@@ -19,7 +19,6 @@ The paper's region sizes and its equation (5) are lost: every constant is a docu
 parameter and our choice. The rewards may use the simulator's ground truth; the policy
 sees only the laser, the goal and its previous action.
 """
-import math
 from dataclasses import dataclass
 
 import numpy as np

@@ -12,7 +12,6 @@ every beam, exactly the boundary of the first occupied cell it meets.
 import math
 
 import numpy as np
-from scipy.ndimage import distance_transform_edt
 
 
 class OccupancyImage:
@@ -41,14 +40,6 @@ class OccupancyImage:
         self.origin = (float(origin[0]), float(origin[1]), float(origin[2]))
         self.height, self.width = self.occupied.shape
         self._cos0, self._sin0 = math.cos(self.origin[2]), math.sin(self.origin[2])
-        # Distance (cells) from each cell centre to the nearest occupied cell centre.
-        if self.occupied.any():
-            edt = distance_transform_edt(~self.occupied)
-        else:
-            edt = np.full(self.occupied.shape, float(self.width + self.height))
-        gy, gx = np.gradient(edt) if min(edt.shape) > 1 else (np.zeros_like(edt),) * 2
-        self._edt = edt
-        self._grad = (gx, gy)
         self.segments = self._to_world(boundary_segments(self.occupied))
 
     @property
@@ -95,25 +86,6 @@ class OccupancyImage:
         gap_y = np.maximum(np.abs(cy[:, None, None] - (iy + 0.5)) - 0.5, 0.0)
         dist = np.where(occ, np.hypot(gap_x, gap_y), np.inf).reshape(len(points), -1)
         return dist.min(axis=1) * self.resolution
-
-    def repulsion(self, points):
-        """Approximate distance to the nearest wall (m) and the unit direction away from it.
-
-        From the distance transform and its gradient: cheap, within one cell, used only for
-        the pedestrians' wall forces. Returns ``(distance (P,), normal (P, 2))``.
-        """
-        cx, cy = self.to_cells(points[:, 0], points[:, 1])
-        ix = np.clip(np.floor(cx).astype(np.int64), 0, self.width - 1)
-        iy = np.clip(np.floor(cy).astype(np.int64), 0, self.height - 1)
-        dist = np.maximum(self._edt[iy, ix] - 0.5, 0.0) * self.resolution
-        gx, gy = self._grad[0][iy, ix], self._grad[1][iy, ix]
-        norm = np.hypot(gx, gy)
-        norm = np.where(norm > 1e-9, norm, 1.0)
-        nx, ny = gx / norm, gy / norm
-        # Back to the world frame.
-        wx = nx * self._cos0 - ny * self._sin0
-        wy = nx * self._sin0 + ny * self._cos0
-        return dist, np.stack([wx, wy], axis=1)
 
 
 def boundary_segments(occupied):
