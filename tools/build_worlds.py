@@ -160,26 +160,29 @@ Pretraining worlds: a 10 m x 10 m arena with random boxes, walls and pillars; ev
 reset(seed) draws a new layout, start and goal from the seed. Built by tools/build_worlds.py.""",
           {"name": "train_static", "laser": "urg04lx", "generator": dict(base, pedestrians=[0, 0])})
     write("train_dynamic", """
-Transfer-learning worlds: the pretraining arena plus 3-6 wandering pedestrians
-(0.5-1.5 m/s, reacting to the robot). Built by tools/build_worlds.py.""",
+Transfer-learning worlds: the pretraining arena plus 2-4 wandering pedestrians that react
+to the robot and 1-3 that ignore it and walk across or head-on along its way (0.5-1.5 m/s).
+Built by tools/build_worlds.py.""",
           {"name": "train_dynamic", "laser": "urg04lx",
-           "generator": dict(base, pedestrians=[3, 6])})
+           "generator": dict(base, pedestrians=[2, 4], crossers=[1, 3])})
 
 
 def avoidance_scenes():
     walls = [rect(0, 0, 10, 6)]
     write("env1", """
 The paper's Fig. 8 env1: one pedestrian walks head-on at the robot down a 6 m wide hall.
-It ignores the robot, so the robot must avoid it. Built by tools/build_worlds.py.""",
+It ignores the robot, so the robot must avoid it. Each seed varies its speed by up to 20%
+and its start by up to 1 m. Built by tools/build_worlds.py.""",
           {"name": "env1", "laser": "urg04lx", "start": [1.0, 3.0, 0.0], "goal": [9.0, 3.0],
-           "walls": walls,
+           "walls": walls, "pedestrian_jitter": {"speed": 0.2, "start": 1.0},
            "pedestrians": [{"start": [9.0, 3.0], "waypoints": [[1.0, 3.0], [9.0, 3.0]],
                             "mode": "pingpong", "speed": 1.0, "reacts_to_robot": False}]})
     write("env2", """
 The paper's Fig. 8 env2: several pedestrians cross the robot's way from both sides,
-ignoring it. Built by tools/build_worlds.py.""",
+ignoring it. Each seed varies their speeds by up to 20% and starts by up to 1 m. Built by
+tools/build_worlds.py.""",
           {"name": "env2", "laser": "urg04lx", "start": [1.0, 3.0, 0.0], "goal": [9.0, 3.0],
-           "walls": walls,
+           "walls": walls, "pedestrian_jitter": {"speed": 0.2, "start": 1.0},
            "pedestrians": [
                {"start": [3.5, 0.5], "waypoints": [[3.5, 5.5], [3.5, 0.5]], "mode": "pingpong",
                 "speed": 0.8, "reacts_to_robot": False},

@@ -1,5 +1,6 @@
 # The paper's Fig. 8 env1: one pedestrian walks head-on at the robot down a 6 m wide hall.
-# It ignores the robot, so the robot must avoid it. Built by tools/build_worlds.py.
+# It ignores the robot, so the robot must avoid it. Each seed varies its speed by up to 20%
+# and its start by up to 1 m. Built by tools/build_worlds.py.
 name: env1
 laser: urg04lx
 start: [1.0, 3.0, 0.0]
@@ -10,6 +11,7 @@ walls:
   - [10, 6]
   - [0, 6]
   - [0, 0]
+pedestrian_jitter: {speed: 0.2, start: 1.0}
 pedestrians:
 - start: [9.0, 3.0]
   waypoints:

@@ -1,5 +1,6 @@
 # The paper's Fig. 8 env2: several pedestrians cross the robot's way from both sides,
-# ignoring it. Built by tools/build_worlds.py.
+# ignoring it. Each seed varies their speeds by up to 20% and starts by up to 1 m. Built by
+# tools/build_worlds.py.
 name: env2
 laser: urg04lx
 start: [1.0, 3.0, 0.0]
@@ -10,6 +11,7 @@ walls:
   - [10, 6]
   - [0, 6]
   - [0, 0]
+pedestrian_jitter: {speed: 0.2, start: 1.0}
 pedestrians:
 - start: [3.5, 0.5]
   waypoints:

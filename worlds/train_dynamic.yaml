@@ -1,5 +1,6 @@
-# Transfer-learning worlds: the pretraining arena plus 3-6 wandering pedestrians
-# (0.5-1.5 m/s, reacting to the robot). Built by tools/build_worlds.py.
+# Transfer-learning worlds: the pretraining arena plus 2-4 wandering pedestrians that react
+# to the robot and 1-3 that ignore it and walk across or head-on along its way (0.5-1.5 m/s).
+# Built by tools/build_worlds.py.
 name: train_dynamic
 laser: urg04lx
 generator:
@@ -12,4 +13,5 @@ generator:
   circle_radius: [0.15, 0.5]
   goal_distance: [2.0, 8.0]
   clearance: 0.3
-  pedestrians: [3, 6]
+  pedestrians: [2, 4]
+  crossers: [1, 3]

@@ -43,10 +43,14 @@ def main(argv=None):
     ev.add_argument("models", nargs="+")
     ev.add_argument("--world", required=True)
     ev.add_argument("--episodes", type=int, default=200)
+    ev.add_argument("--max-steps", type=int, default=300,
+                    help="episode limit in 0.1 s steps (default 300 = 30 s)")
     ev.add_argument("--out")
     av = sub.add_parser("eval-avoid", help="the avoidance scenes env1 and env2 (paper Fig. 8)")
     av.add_argument("models", nargs="+")
     av.add_argument("--episodes", type=int, default=100)
+    av.add_argument("--max-steps", type=int, default=300,
+                    help="episode limit in 0.1 s steps (default 300 = 30 s)")
     av.add_argument("--out", required=True)
     pt = sub.add_parser("plot-training", help="average-reward curves from training logs")
     pt.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
@@ -107,7 +111,7 @@ def main(argv=None):
             for model in args.models:
                 csv_path = out / f"{Path(model).stem}_{Path(world).stem}.csv" if out else None
                 summaries.append(evaluate(model, world, args.episodes,
-                                          per_episode_csv=csv_path))
+                                          max_steps=args.max_steps, per_episode_csv=csv_path))
                 print(json.dumps(asdict(summaries[-1])), flush=True)
         table = summaries_table(summaries)
         print(table)

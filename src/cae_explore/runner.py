@@ -44,7 +44,8 @@ def world_to_odom(start, point):
 
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
-              explorer_params=None, controller=GoToPointParams(), on_step=None, bag=None):
+              explorer_params=None, controller=GoToPointParams(), on_step=None, bag=None,
+              policy=None):
     """Run one exploration trial to its outcome.
 
     Args:
@@ -53,6 +54,11 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         start, goal: override the world's, world frame.
         time_limit: simulated seconds before ``timeout``.
         dt: control period, s (one scan per step).
+        controller: :class:`GoToPointParams` of the simple go-to-point controller, used
+            when ``policy`` is None.
+        policy: optional path of a numpy actor (``models/*.npz``): the TD3 policy drives
+            to the explorer's waypoints through :class:`PolicyDriver`, as the policy node
+            does. The Dijkstra baseline always uses its own path follower.
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
         bag: optional path: write /odom (every step) and /cae_explorer/status (2 Hz and at
             the end) there, as ``rosbag record`` would (needs rosbags).
@@ -73,6 +79,14 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     else:
         params = explorer_params or ExplorerParams(method=method)
         explorer = Explorer(world_to_odom(start_pose, sim.goal), params)
+    driver = None
+    if policy is not None and method != "dijkstra":
+        from .policy.actor import NumpyActor
+        from .policy.driver import DriverParams, PolicyDriver
+        robot = sim.robot
+        driver = PolicyDriver(NumpyActor.load(policy),
+                              DriverParams(v_max=robot.v_max, w_max=robot.w_max,
+                                           a_max=robot.a_max, alpha_max=robot.alpha_max))
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf
@@ -105,7 +119,10 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
                 next_status += 0.5
         if decision.state == "done":
             break
-        if decision.waypoint is not None:
+        if decision.waypoint is not None and driver is not None:
+            v, w = driver.command(result.time, beams, result.time, pose, result.time,
+                                  decision.waypoint)
+        elif decision.waypoint is not None:
             v, w = go_to_point(controller, pose, decision.waypoint, beams)
         else:
             v, w = 0.0, decision.turn

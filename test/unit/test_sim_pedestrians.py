@@ -58,3 +58,46 @@ def test_pedestrians_react_to_the_robot_or_ignore_it():
     assert hit is None and closest > 0.05
     closest, hit = _closest_approach(reacts=False)
     assert hit is not None and hit.kind == "pedestrian"
+
+
+def test_jitter_varies_a_fixed_scene_by_seed_within_its_bounds():
+    world = load_world(REPO / "worlds" / "env1.yaml")
+    walker = world.pedestrians[0]
+    starts, speeds = [], []
+    sim = Simulator(world)
+    for seed in range(30):
+        sim.reset(seed=seed)
+        starts.append(sim.crowd.pos[0].copy())
+        speeds.append(sim.crowd.speed[0])
+    starts, speeds = np.array(starts), np.array(speeds)
+    # Along the first leg (toward x = 1) by at most 1 m, speed within +-20%.
+    assert np.allclose(starts[:, 1], walker.start[1])
+    assert np.all(starts[:, 0] <= walker.start[0]) and np.all(starts[:, 0] >= walker.start[0] - 1)
+    assert np.all(np.abs(speeds / walker.speed - 1) <= 0.2 + 1e-12)
+    assert starts[:, 0].std() > 0.1 and speeds.std() > 0.02
+    sim.reset(seed=3)
+    again = sim.crowd.pos[0].copy()
+    sim.reset(seed=3)
+    assert np.array_equal(again, sim.crowd.pos[0])
+
+
+def test_generated_crossers_ignore_the_robot_and_cross_its_way():
+    sim = Simulator(load_world(REPO / "worlds" / "train_dynamic.yaml"))
+    crossing = total = 0
+    for seed in range(20):
+        sim.reset(seed=seed)
+        (sx, sy, _), (gx, gy) = sim.world.start, sim.goal
+        crossers = [(i, s) for i, s in enumerate(sim.crowd.specs) if not s.reacts_to_robot]
+        assert 1 <= len(crossers) <= 3
+        for i, spec in crossers:
+            at_end = min(np.hypot(*(sim.crowd.pos[i] - w)) for w in spec.waypoints) < 1e-9
+            assert np.hypot(*(sim.crowd.pos[i] - [sx, sy])) >= 1.5 or at_end
+            a, b = spec.waypoints
+            total += 1
+            # Does its line meet the start-goal segment (or run along it, head-on)?
+            d = np.array([gx - sx, gy - sy])
+            normal = np.array([-d[1], d[0]]) / np.hypot(*d)
+            side_a, side_b = (a - [sx, sy]) @ normal, (b - [sx, sy]) @ normal
+            crossing += side_a * side_b <= 1e-9 or max(abs(side_a), abs(side_b)) < 0.5
+    # Clamping to the arena may pull a line off the robot's way; most still cross it.
+    assert crossing >= 0.8 * total

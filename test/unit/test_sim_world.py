@@ -123,3 +123,12 @@ def test_pedestrian_speed_out_of_range(tmp_path):
     path = write(tmp_path, "start: [0, 0, 0]\npedestrians:\n- {waypoints: [[3, 3]], speed: 2.5}\n")
     with pytest.raises(WorldError, match=r"pedestrians\[0\]\.speed: 2.5 is out of range"):
         load_world(path)
+
+
+def test_pedestrian_jitter_is_checked(tmp_path):
+    path = write(tmp_path, "start: [0, 0, 0]\npedestrian_jitter: {speed: 1.5}\n")
+    with pytest.raises(WorldError, match=r"pedestrian_jitter\.speed: 1\.5 is out of range"):
+        load_world(path)
+    path = write(tmp_path, "start: [0, 0, 0]\npedestrian_jitter: {phase: 1}\n")
+    with pytest.raises(WorldError, match=r"pedestrian_jitter\.phase: unknown key"):
+        load_world(path)

@@ -12,6 +12,7 @@ import math
 import gymnasium as gym
 import numpy as np
 
+from ..params import check_choice, check_int, check_number
 from ..perception import check_scan
 from ..sim import Simulator, load_world
 from .observation import ObservationParams, observe, scale_action
@@ -26,8 +27,10 @@ class NavigationEnv(gym.Env):
 
     def __init__(self, world_path, reward="static", dt=0.1, max_steps=300, goal_tolerance=0.3,
                  observation=ObservationParams(), rewards=RewardParams(), start=None, goal=None):
-        if reward not in ("static", "transfer"):
-            raise ValueError(f"reward: expected static or transfer, got {reward!r}")
+        check_choice("env.reward", reward, {"static", "transfer"})
+        check_number("env.dt", dt, 0.01, 1.0, "s")
+        check_int("env.max_steps", max_steps, 1, 10 ** 6)
+        check_number("env.goal_tolerance", goal_tolerance, 0.01, 5.0, "m")
         self.world = load_world(world_path, start=start, goal=goal)
         self.sim = Simulator(self.world)
         self.reward_kind, self.dt, self.max_steps = reward, dt, max_steps

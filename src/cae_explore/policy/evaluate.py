@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..params import check_int
 from .actor import NumpyActor
 from .env import NavigationEnv
 
@@ -32,6 +33,7 @@ class EvalSummary:
 
 def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=300,
              goal_range=None, per_episode_csv=None):
+    check_int("eval.episodes", episodes, 1, 10 ** 6)
     actor = NumpyActor.load(model_path)
     env = NavigationEnv(world_path, observation=actor.observation, max_steps=max_steps)
     if goal_range is not None:

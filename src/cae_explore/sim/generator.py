@@ -72,7 +72,51 @@ def generate_layout(template, rng, robot_radius):
             PedestrianSpec(None, np.zeros((0, 2)), "loop", (0.0, 0.0, math.hypot(hx, hy)),
                            (-hx + 0.5, -hy + 0.5, hx - 0.5, hy - 0.5), float(s), 0.25, True)
             for s in speeds]
+    n_crossers = count("crossers") if "crossers" in g else 0
+    world.pedestrians = list(world.pedestrians) + [
+        _crosser(world, rng, hx, hy) for _ in range(n_crossers)]
     return world
+
+
+def _crosser(world, rng, hx, hy, radius=0.25):
+    """A pedestrian that ignores the robot and walks across (or head-on along) its way.
+
+    The avoidance scenes' situations drawn at random (our choice): with probability 0.4 it
+    walks from beyond the goal back past the start, head-on; otherwise it walks to and fro
+    on a 4-8 m line that crosses the start-goal segment at 30-90 deg, 30-90% of the way
+    along. It starts at a free point of its line at least 1.5 m from the robot (or at the
+line's end when 50 draws find none).
+    """
+    sx, sy = world.start[0], world.start[1]
+    gx, gy = world.goal
+    length = max(math.hypot(gx - sx, gy - sy), 1e-6)
+    ux, uy = (gx - sx) / length, (gy - sy) / length
+    lim = (hx - 0.5, hy - 0.5)
+
+    def clamp(p):
+        return [min(max(p[0], -lim[0]), lim[0]), min(max(p[1], -lim[1]), lim[1])]
+
+    if rng.uniform() < 0.4:
+        beyond = float(rng.uniform(0.0, 1.5))
+        a = clamp([gx + ux * beyond, gy + uy * beyond])
+        b = clamp([sx - ux, sy - uy])
+    else:
+        along = length * rng.uniform(0.3, 0.9)
+        cx, cy = sx + ux * along, sy + uy * along
+        angle = math.atan2(uy, ux) + rng.choice([-1, 1]) * rng.uniform(math.pi / 6, math.pi / 2)
+        half = float(rng.uniform(2.0, 4.0))
+        a = clamp([cx + half * math.cos(angle), cy + half * math.sin(angle)])
+        b = clamp([cx - half * math.cos(angle), cy - half * math.sin(angle)])
+    a, b = np.array(a), np.array(b)
+    for _ in range(50):
+        p = a + (b - a) * rng.uniform(0.0, 1.0)
+        if math.hypot(p[0] - sx, p[1] - sy) >= 1.5 and world.is_free(p[None], radius)[0]:
+            break
+    else:
+        p = a
+    first, second = (b, a) if rng.uniform() < 0.5 else (a, b)
+    return PedestrianSpec([float(p[0]), float(p[1])], np.array([first, second]), "pingpong",
+                          None, None, float(rng.uniform(0.5, 1.5)), radius, False)
 
 
 def _sample(world, rng, margin, inside, accept, tries=2000):

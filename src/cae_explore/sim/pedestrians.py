@@ -68,6 +68,11 @@ class Crowd:
         n = len(specs)
         self.radius = np.array([s.radius for s in specs], np.float64)
         self.speed = np.array([s.speed for s in specs], np.float64)
+        jitter = getattr(world, "pedestrian_jitter", None) or {}
+        if jitter.get("speed"):
+            s = jitter["speed"]
+            self.speed = np.clip(self.speed * rng.uniform(1 - s, 1 + s, n), 0.5, MAX_SPEED)
+        start_shift = rng.uniform(0.0, jitter.get("start", 0.0), n) if jitter else np.zeros(n)
         self.reacts = np.array([s.reacts_to_robot if reacts_override is None else reacts_override
                                 for s in specs], bool)
         self.pos = np.zeros((n, 2))
@@ -85,6 +90,12 @@ class Crowd:
         for i, spec in enumerate(specs):
             if spec.start is not None:
                 self.pos[i] = spec.start
+                if len(spec.waypoints) and start_shift[i] > 0:
+                    # Along the first leg, never past its end.
+                    leg = np.asarray(spec.waypoints[0], np.float64) - self.pos[i]
+                    length = float(np.hypot(*leg))
+                    if length > 1e-9:
+                        self.pos[i] += leg * min(start_shift[i], length) / length
             else:
                 point = self._sample_free(spec, self.radius[i], placed)
                 if point is None:

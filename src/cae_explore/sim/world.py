@@ -21,14 +21,16 @@ from .occupancy_image import OccupancyImage
 from .image_io import read_image
 
 WORLD_KEYS = {"name", "description", "laser", "robot", "start", "goal", "walls", "polygons",
-              "boxes", "circles", "map", "pedestrians", "pedestrian_defaults", "generator"}
+              "boxes", "circles", "map", "pedestrians", "pedestrian_defaults", "pedestrian_jitter",
+              "generator"}
 MAP_KEYS = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode",
             "unknown_is_occupied"}
 PEDESTRIAN_KEYS = {"start", "waypoints", "mode", "wander", "speed", "radius", "reacts_to_robot",
                    "count", "area"}
 PEDESTRIAN_DEFAULTS = {"speed": 1.0, "radius": 0.25, "reacts_to_robot": True, "mode": "loop"}
 GENERATOR_KEYS = {"size", "boxes", "box_size", "walls", "wall_length", "circles",
-                  "circle_radius", "pedestrians", "goal_distance", "clearance"}
+                  "circle_radius", "pedestrians", "crossers", "goal_distance", "clearance"}
+JITTER_KEYS = {"speed", "start"}
 
 
 @dataclass
@@ -64,6 +66,10 @@ class World:
         laser: :class:`LaserParams` the world asks for.
         pedestrians: list of :class:`PedestrianSpec`.
         generator: dict of random-layout settings (training worlds) or None.
+        pedestrian_jitter: ``{"speed": s, "start": d}``: each reset scales every
+            pedestrian's speed by a factor drawn from ``[1 - s, 1 + s]`` and moves a
+            waypoint walker's start up to ``d`` m along its first leg, so seeded runs of a
+            fixed scene differ (our choice, for the avoidance scenes). None: no jitter.
     """
 
     name: str
@@ -80,6 +86,7 @@ class World:
     robot: dict = field(default_factory=dict)
     pedestrians: list = field(default_factory=list)
     generator: object = None
+    pedestrian_jitter: object = None
     description: str = ""
 
     @cached_property
@@ -201,6 +208,7 @@ def build_world(doc, path, base_dir, start=None, goal=None):
         goal=chk.point(goal if goal is not None else doc.get("goal"), "goal", optional=True),
         laser=laser, robot=robot, description=str(doc.get("description", "")),
         generator=chk.generator(doc.get("generator")),
+        pedestrian_jitter=chk.jitter(doc.get("pedestrian_jitter")),
     )
     defaults = dict(PEDESTRIAN_DEFAULTS)
     if "pedestrian_defaults" in doc:
@@ -386,13 +394,21 @@ class _Checker:
         return [PedestrianSpec(start, waypoints, mode, wander, area, speed, radius, reacts)
                 for _ in range(count)]
 
+    def jitter(self, value):
+        if value is None:
+            return None
+        self.keys(value, JITTER_KEYS, "pedestrian_jitter")
+        return {"speed": self.number(value.get("speed", 0.0), "pedestrian_jitter.speed", 0, 0.9),
+                "start": self.number(value.get("start", 0.0), "pedestrian_jitter.start", 0, 100)}
+
     def generator(self, value):
         if value is None:
             return None
         self.keys(value, GENERATOR_KEYS, "generator")
         out = dict(size=[10.0, 10.0], boxes=[3, 6], box_size=[0.3, 1.5], walls=[0, 2],
                    wall_length=[1.0, 4.0], circles=[0, 3], circle_radius=[0.15, 0.5],
-                   pedestrians=[0, 0], goal_distance=[2.0, 8.0], clearance=0.3)
+                   pedestrians=[0, 0], crossers=[0, 0], goal_distance=[2.0, 8.0],
+                   clearance=0.3)
         for k, v in value.items():
             if k == "clearance":
                 out[k] = self.number(v, f"generator.{k}", 0, 10)
