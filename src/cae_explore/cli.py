@@ -4,6 +4,7 @@ Commands:
     train pretrain --world W --out DIR [--steps N] [--seed S]
     train transfer --init CHECKPOINT --world W --out DIR [--reward transfer|static] ...
     run WORLD [--method cae|gdae|dijkstra] [--seed N] [--time-limit S] [--out DIR]
+        [--controller policy|simple] [--model NPZ]
         (headless trial: one JSON line; with --out: the bag, the map, a picture, summary.json)
     analyze BAG... --out DIR      (results.csv and table.md from bags; bad bags are named)
     eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
@@ -16,6 +17,9 @@ import json
 import sys
 from dataclasses import asdict
 from pathlib import Path
+
+# The actor the explorers drive with unless told: the one the launch files use.
+DEFAULT_MODEL = Path(__file__).resolve().parents[2] / "models" / "pretrained.npz"
 
 
 def main(argv=None):
@@ -35,6 +39,7 @@ def main(argv=None):
     rn.add_argument("--method", choices=["cae", "gdae", "dijkstra"], default="cae")
     rn.add_argument("--seed", type=int, default=0)
     rn.add_argument("--time-limit", type=float, default=600.0)
+    _add_controller_args(rn)
     rn.add_argument("--out", help="directory for the bag, map, picture and summary.json")
     an = sub.add_parser("analyze", help="results rows and tables from bags")
     an.add_argument("bags", nargs="+")
@@ -63,6 +68,7 @@ def main(argv=None):
     bn.add_argument("--trials", type=int, default=5)
     bn.add_argument("--workers", type=int, default=2)
     bn.add_argument("--time-limit", type=float, default=600.0)
+    _add_controller_args(bn)
     bn.add_argument("--out", required=True)
     args = parser.parse_args(argv)
 
@@ -81,7 +87,8 @@ def main(argv=None):
             out.mkdir(parents=True, exist_ok=True)
         result, explorer, sim = run_trial(args.world, method=args.method, seed=args.seed,
                                           time_limit=args.time_limit,
-                                          bag=out / "run.bag" if out else None)
+                                          bag=out / "run.bag" if out else None,
+                                          policy=_policy(args, parser))
         if out:
             _save_run_files(out, result, explorer, sim)
         print(json.dumps(asdict(result)))
@@ -121,7 +128,7 @@ def main(argv=None):
     elif args.command == "bench":
         from .analysis.benchmark import run_benchmark
         run_benchmark(args.worlds, args.methods, args.trials, args.workers, args.out,
-                      time_limit=args.time_limit)
+                      time_limit=args.time_limit, policy=_policy(args, parser))
         print((Path(args.out) / "table.md").read_text())
     elif args.command == "plot-training":
         from .policy.curves import plot_curves
@@ -129,6 +136,23 @@ def main(argv=None):
         plot_curves(runs, args.out, window=args.window)
         print(args.out)
     return 0
+
+
+def _add_controller_args(sub):
+    sub.add_argument("--controller", choices=["policy", "simple"], default="policy",
+                     help="local controller: the TD3 policy (default) or the simple "
+                          "go-to-point controller; Dijkstra always follows its path")
+    sub.add_argument("--model", default=str(DEFAULT_MODEL),
+                     help=f"numpy actor for --controller policy (default {DEFAULT_MODEL.name})")
+
+
+def _policy(args, parser):
+    """The model path for the runner, or None for the simple controller."""
+    if args.controller == "simple":
+        return None
+    if not Path(args.model).is_file():
+        parser.error(f"--model {args.model}: no such file")
+    return args.model
 
 
 def _save_run_files(out, result, explorer, sim):

@@ -29,3 +29,11 @@ def test_sealed_goal_ends_unreachable_in_bounded_time():
                              time_limit=300)
     assert result.outcome == "unreachable", result
     assert result.time_s < 300
+
+
+def test_the_td3_policy_drives_the_explorer_out_of_the_u_trap():
+    """The shipped numpy actor as the local controller, as the policy node runs it."""
+    result, _, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="cae", seed=0,
+                             time_limit=300, policy=REPO / "models" / "pretrained.npz")
+    assert result.outcome == "reached", result
+    assert result.collisions == 0

@@ -10,16 +10,21 @@ from .tables import world_tables, write_results
 def _one(job):
     os.environ["OMP_NUM_THREADS"] = "1"
     from ..runner import run_trial
-    world, method, seed, time_limit = job
-    result, _, _ = run_trial(world, method=method, seed=seed, time_limit=time_limit)
+    world, method, seed, time_limit, policy = job
+    result, _, _ = run_trial(world, method=method, seed=seed, time_limit=time_limit,
+                             policy=policy)
     return asdict(result)
 
 
-def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progress=True):
-    """Run the trials, write ``out/results.csv`` and ``out/table.md``; returns the rows."""
+def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progress=True,
+                  policy=None):
+    """Run the trials, write ``out/results.csv`` and ``out/table.md``; returns the rows.
+
+    ``policy``: numpy actor path the explorers drive with (None: the simple controller).
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [(str(w), m, s, time_limit) for w in worlds for m in methods for s in range(trials)]
+    jobs = [(str(w), m, s, time_limit, policy) for w in worlds for m in methods for s in range(trials)]
     rows = []
     bar = None
     if progress:
