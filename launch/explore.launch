@@ -12,6 +12,9 @@
   <arg name="record" default="false"/>
   <arg name="bag" default="$(optenv ROS_HOME /tmp)/explore.bag"/>
   <arg name="time_limit" default="0.0"/>
+  <!-- false keeps the nodes up after the outcome (rostest reads the bag then). -->
+  <arg name="shutdown_on_done" default="true"/>
+  <arg name="run_name" default="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -24,7 +27,9 @@
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="external"/>
-    <param name="shutdown_on_done" value="true"/>
+    <param name="shutdown_on_done" value="$(arg shutdown_on_done)"/>
+    <param name="world" value="$(arg run_name)"/>
+    <param name="seed" value="$(arg seed)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
@@ -35,5 +40,6 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="-O $(arg bag) /odom /scan /base_pose_ground_truth /pedestrians /map
-              /cae_explorer/status /cae_explorer/candidates /cae_explorer/waypoint /cmd_vel"/>
+              /cae_explorer/status /cae_explorer/candidates /cae_explorer/waypoint /cmd_vel
+              /cae_explore/run_info"/>
 </launch>

@@ -11,6 +11,7 @@ params/explorer.yaml: the node's own (NODE_DEFAULTS below) and the exploration's
 Bad scans, NaN or jumping odometry and goals in unknown frames are refused with a
 throttled warning; nothing bad becomes a candidate or a command.
 """
+import json
 import math
 import threading
 
@@ -20,6 +21,7 @@ import tf2_ros
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
 from cae_explore.errors import CaeError
@@ -52,6 +54,11 @@ class ExplorerNode:
         self.pub_map = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         self.pub_path = rospy.Publisher("~trajectory", Path, queue_size=1)
         self.pub_status = rospy.Publisher("~status", ExplorationStatus, queue_size=1)
+        # Names the run in recorded bags (cae-explore analyze reads it), latched.
+        self.pub_info = rospy.Publisher("/cae_explore/run_info", String, queue_size=1, latch=True)
+        self.pub_info.publish(String(data=json.dumps(
+            {"world": self.p["world"], "method": self.explorer_params.method,
+             "seed": self.p["seed"]})))
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
         rospy.Subscriber("/move_base_simple/goal", PoseStamped, self.on_goal, queue_size=1)
@@ -202,6 +209,8 @@ NODE_DEFAULTS = {
     "max_odom_jump": 1.0,     # m in one odometry message
     "shutdown_on_done": False,
     "laser_x": 0.0, "laser_y": 0.0, "laser_yaw": 0.0,  # laser mount on base_link, m, rad
+    "world": "",              # run name for /cae_explore/run_info (bags), e.g. the world
+    "seed": 0,                # recorded in /cae_explore/run_info
 }
 
 
@@ -229,6 +238,8 @@ def read_params(private):
         "laser_x": check_number("~laser_x", g["laser_x"], -5, 5, "m"),
         "laser_y": check_number("~laser_y", g["laser_y"], -5, 5, "m"),
         "laser_yaw": check_number("~laser_yaw", g["laser_yaw"], -7, 7, "rad"),
+        "world": str(g["world"]),
+        "seed": int(check_number("~seed", g["seed"], 0, 2 ** 31)),
     }
 
 
