@@ -33,7 +33,7 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
-install(DIRECTORY launch params models worlds
+install(DIRECTORY launch params models worlds rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 

@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 ENV := tools/env.sh
 
-.PHONY: setup test test-unit test-py38 test-ros bench clean
+.PHONY: setup test test-unit test-py38 test-ros bench demo clean
 
 setup:
 	tools/setup.sh
@@ -18,6 +18,9 @@ test-py38: setup
 
 test-ros: setup
 	tools/run_tests.sh ros
+
+demo: setup
+	tools/demo.sh
 
 bench: setup
 	$(ENV) python bench/bench_sim.py

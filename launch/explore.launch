@@ -14,6 +14,7 @@
   <arg name="time_limit" default="0.0"/>
   <!-- false keeps the nodes up after the outcome (rostest reads the bag then). -->
   <arg name="shutdown_on_done" default="true"/>
+  <arg name="rviz" default="false"/>
   <arg name="run_name" default="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">
@@ -42,4 +43,7 @@
         args="-O $(arg bag) /odom /scan /base_pose_ground_truth /pedestrians /map
               /cae_explorer/status /cae_explorer/candidates /cae_explorer/waypoint /cmd_vel
               /cae_explore/run_info"/>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find cae_explore)/rviz/explore.rviz"/>
 </launch>

@@ -6,7 +6,9 @@ Commands:
     run WORLD [--method cae|gdae|dijkstra] [--seed N] [--time-limit S] [--out DIR]
         [--controller policy|simple] [--model NPZ]
         (headless trial: one JSON line; with --out: the bag, the map, a picture, summary.json)
-    analyze BAG... --out DIR      (results.csv and table.md from bags; bad bags are named)
+    analyze BAG... --out DIR      (results.csv, table.md and figures/WORLD.png from bags;
+                                   bad bags are named, the others still analysed)
+    report BAG --out DIR          (one run: map.pgm/.yaml, trajectory.png, summary.json)
     eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
     eval-avoid MODEL... [--episodes N] --out DIR         (env1 and env2, table and bar chart)
     plot-training LABEL=RUN_DIR... --out PNG             (average-reward curves)
@@ -44,6 +46,9 @@ def main(argv=None):
     an = sub.add_parser("analyze", help="results rows and tables from bags")
     an.add_argument("bags", nargs="+")
     an.add_argument("--out", required=True)
+    rp = sub.add_parser("report", help="one bag's map files, trajectory picture and summary")
+    rp.add_argument("bag")
+    rp.add_argument("--out", required=True)
     ev = sub.add_parser("eval", help="seeded evaluation of actors in one world")
     ev.add_argument("models", nargs="+")
     ev.add_argument("--world", required=True)
@@ -101,10 +106,22 @@ def main(argv=None):
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         if rows:
+            from .analysis.report import world_figures
             write_results(rows, out / "results.csv")
             (out / "table.md").write_text(world_tables(rows))
             print(world_tables(rows))
+            for path in world_figures(args.bags, out / "figures"):
+                print(f"figure: {path}")
         return 1 if errors and not rows else 0
+    elif args.command == "report":
+        from .analysis.bags import BagError
+        from .analysis.report import result_line, write_run_report
+        try:
+            row = write_run_report(args.bag, args.out)
+        except BagError as exc:
+            print(f"cae-explore report: {exc}", file=sys.stderr)
+            return 1
+        print(result_line(row, args.out))
     elif args.command in ("eval", "eval-avoid"):
         from .policy.evaluate import bar_chart, evaluate, summaries_table
         repo = Path(__file__).resolve().parents[2]

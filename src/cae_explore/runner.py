@@ -60,8 +60,9 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             to the explorer's waypoints through :class:`PolicyDriver`, as the policy node
             does. The Dijkstra baseline always uses its own path follower.
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
-        bag: optional path: write /odom (every step) and /cae_explorer/status (2 Hz and at
-            the end) there, as ``rosbag record`` would (needs rosbags).
+        bag: optional path: write /odom (every step), /cae_explorer/status (2 Hz and at
+            the end), and the final /map and /cae_explorer/candidates there, as
+            ``rosbag record`` would (needs rosbags).
     Returns:
         ``(TrialResult, explorer, simulator)``.
     """
@@ -138,5 +139,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         min_clearance_m=round(min_clear, 3) if math.isfinite(min_clear) else float("nan"),
         wall_s=round(wallclock.perf_counter() - wall0, 3))
     if writer is not None:
+        writer.write_map(result.time, explorer.grid)
+        writer.write_candidates(result.time, explorer.store)
         writer.close()
     return summary, explorer, sim

@@ -38,3 +38,29 @@ def test_truncated_and_missing_bags_are_named_and_others_still_analysed(run, tmp
     rows, errors = analyze_bags([junk, bag, tmp_path / "none.bag", cut])
     assert len(rows) == 1 and rows[0]["reached"] == 1
     assert [Path(p).name for p, _ in errors] == ["junk.bag", "none.bag", "cut.bag"]
+
+
+def test_report_writes_the_map_the_picture_and_the_summary(run, tmp_path):
+    from cae_explore.analysis.report import write_run_report
+    from cae_explore.mapping import OccupancyGrid
+    result, bag = run
+    row = write_run_report(bag, tmp_path / "report")
+    files = {p.name for p in (tmp_path / "report").iterdir()}
+    assert files == {"map.pgm", "map.yaml", "trajectory.png", "summary.json"}
+    assert (tmp_path / "report" / "trajectory.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    grid = OccupancyGrid.load(tmp_path / "report" / "map.yaml")
+    # The saved map is the explorer's own: the same known area as the run reported.
+    assert grid.known_area() == pytest.approx(result.map_area_m2, rel=1e-6)
+    assert row["reached"] == 1
+
+
+def test_world_figures_one_per_world_with_a_panel_per_method(run, tmp_path):
+    from cae_explore.analysis.report import world_figures
+    _, bag = run
+    other, _, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="gdae", seed=0,
+                            time_limit=200, bag=tmp_path / "g.bag")
+    paths = world_figures([bag, tmp_path / "g.bag", tmp_path / "missing.bag"], tmp_path / "f")
+    assert [p.name for p in paths] == ["u_trap.png"]
+    # Two panels of 6 in at 110 dpi side by side (one would be 660 px wide).
+    width = int.from_bytes(paths[0].read_bytes()[16:20], "big")
+    assert width == 1320

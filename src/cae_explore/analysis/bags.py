@@ -4,11 +4,14 @@
 Topics used: ``/odom`` (nav_msgs/Odometry: the distance travelled), and
 ``/cae_explorer/status`` (cae_explore/ExplorationStatus: outcome, elapsed time, candidates,
 map area). ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed"}``)
-names the run when present. Offline analysis needs rosbags (Python >= 3.10); the robot side
+names the run when present; ``/map`` (nav_msgs/OccupancyGrid) and
+``/cae_explorer/candidates`` (cae_explore/CandidateArray), when present, give the pictures
+(their last message counts). Offline analysis needs rosbags (Python >= 3.10); the robot side
 never imports this module.
 """
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +23,7 @@ from ..errors import CaeError
 
 MSG_DIR = Path(__file__).resolve().parents[3] / "msg"
 STATUS_TOPIC, ODOM_TOPIC, INFO_TOPIC = "/cae_explorer/status", "/odom", "/cae_explore/run_info"
+MAP_TOPIC, CANDIDATES_TOPIC = "/map", "/cae_explorer/candidates"
 
 
 class BagError(CaeError, ValueError):
@@ -51,6 +55,10 @@ class RunBagWriter:
                                                  typestore=self.store)
         info = self.writer.add_connection(INFO_TOPIC, "std_msgs/msg/String", typestore=self.store)
         self._write(info, 0.0, t["std_msgs/msg/String"](data=json.dumps(run_info)))
+        self.map = self.writer.add_connection(MAP_TOPIC, "nav_msgs/msg/OccupancyGrid",
+                                              typestore=self.store)
+        self.candidates = self.writer.add_connection(
+            CANDIDATES_TOPIC, "cae_explore/msg/CandidateArray", typestore=self.store)
 
     def _write(self, conn, time_s, msg):
         ns = int(round(time_s * 1e9))
@@ -94,12 +102,64 @@ class RunBagWriter:
             map_area=float(explorer.grid.known_area()))
         self._write(self.status, time_s, msg)
 
+    def write_map(self, time_s, grid):
+        """The explorer's map as nav_msgs/OccupancyGrid (the node publishes it on /map)."""
+        t = self._t
+        data = grid.to_msg_data()
+        h, w = data.shape
+        origin = t["geometry_msgs/msg/Pose"](
+            position=t["geometry_msgs/msg/Point"](x=float(grid.origin[0]),
+                                                  y=float(grid.origin[1]), z=0.0),
+            orientation=t["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0))
+        stamp = self._header(time_s, "odom").stamp
+        info = t["nav_msgs/msg/MapMetaData"](map_load_time=stamp,
+                                             resolution=float(grid.resolution), width=w,
+                                             height=h, origin=origin)
+        msg = t["nav_msgs/msg/OccupancyGrid"](header=self._header(time_s, "odom"), info=info,
+                                              data=np.ascontiguousarray(data).ravel())
+        self._write(self.map, time_s, msg)
+
+    def write_candidates(self, time_s, store):
+        """Every stored candidate (cae_explore/CandidateArray; cost NaN: not computed)."""
+        t = self._t
+        items = [t["cae_explore/msg/Candidate"](
+            id=int(cid), position=t["geometry_msgs/msg/Point"](x=float(x), y=float(y), z=0.0),
+            state=int(state), kind=int(kind), cost=float("nan"))
+            for cid, (x, y), state, kind in zip(store.ids, store.xy, store.state, store.kind)]
+        msg = t["cae_explore/msg/CandidateArray"](header=self._header(time_s, "odom"),
+                                                  candidates=items,
+                                                  generated=int(store.generated))
+        self._write(self.candidates, time_s, msg)
+
     def close(self):
         self.writer.close()
 
 
+@dataclass
+class BagRun:
+    """What one bag holds about a run (odom frame, m).
+
+    ``row``: the results row; ``trajectory`` ``(T, 2)``; ``goal`` ``(2,)``; ``map``: None
+    or ``(data (H, W) int8, resolution, origin (x, y))``; ``candidates`` ``(K, 2)`` and
+    ``candidate_states`` ``(K,)`` (empty without the topic).
+    """
+
+    path: Path
+    row: dict
+    trajectory: np.ndarray
+    goal: np.ndarray
+    map: object
+    candidates: np.ndarray
+    candidate_states: np.ndarray
+
+
 def analyze_bag(path):
     """One results row from a bag; raises :class:`BagError` naming the file and the problem."""
+    return read_bag(path).row
+
+
+def read_bag(path):
+    """A :class:`BagRun` from a bag; raises :class:`BagError` naming the file and the problem."""
     path = Path(path)
     if not path.is_file():
         raise BagError(f"{path}: no such bag")
@@ -109,8 +169,10 @@ def analyze_bag(path):
             missing = {ODOM_TOPIC, STATUS_TOPIC} - topics
             if missing:
                 raise BagError(f"{path}: lacks the topics {sorted(missing)}")
-            info, odom, status = {}, [], None
-            for conn, _, raw in reader.messages():
+            info, odom, status, grid, candidates = {}, [], None, None, None
+            wanted = [c for c in reader.connections if c.topic in
+                      (ODOM_TOPIC, STATUS_TOPIC, INFO_TOPIC, MAP_TOPIC, CANDIDATES_TOPIC)]
+            for conn, _, raw in reader.messages(connections=wanted):
                 msg = reader.deserialize(raw, conn.msgtype)
                 if conn.topic == ODOM_TOPIC:
                     odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
@@ -118,6 +180,10 @@ def analyze_bag(path):
                     status = msg
                 elif conn.topic == INFO_TOPIC:
                     info = json.loads(msg.data)
+                elif conn.topic == MAP_TOPIC:
+                    grid = msg
+                else:
+                    candidates = msg
     except BagError:
         raise
     except Exception as exc:  # rosbags raises several types for truncated or corrupt files
@@ -128,13 +194,25 @@ def analyze_bag(path):
     xy = np.array(odom)
     distance = float(np.sum(np.hypot(*np.diff(xy, axis=0).T)))
     outcome = status.outcome or "unfinished"
-    return {"world": info.get("world", path.stem), "method": info.get("method", status.method),
-            "seed": info.get("seed", 0), "outcome": outcome, "reached": int(outcome == "reached"),
-            "time_s": round(float(status.elapsed), 3), "distance_m": round(distance, 3),
-            "candidates": int(status.candidates_generated),
-            "map_area_m2": round(float(status.map_area), 3),
-            "collisions": int(outcome == "collision"), "min_clearance_m": float("nan"),
-            "wall_s": float("nan")}
+    row = {"world": info.get("world") or path.stem, "method": info.get("method", status.method),
+           "seed": info.get("seed", 0), "outcome": outcome, "reached": int(outcome == "reached"),
+           "time_s": round(float(status.elapsed), 3), "distance_m": round(distance, 3),
+           "candidates": int(status.candidates_generated),
+           "map_area_m2": round(float(status.map_area), 3),
+           "collisions": int(outcome == "collision"), "min_clearance_m": float("nan"),
+           "wall_s": float("nan")}
+    built = None
+    if grid is not None and grid.info.width * grid.info.height == len(grid.data) > 0:
+        built = (np.asarray(grid.data, np.int8).reshape(grid.info.height, grid.info.width),
+                 float(grid.info.resolution),
+                 (grid.info.origin.position.x, grid.info.origin.position.y))
+    cand_xy, cand_state = np.zeros((0, 2)), np.zeros(0, np.int64)
+    if candidates is not None and len(candidates.candidates):
+        cand_xy = np.array([(c.position.x, c.position.y) for c in candidates.candidates])
+        cand_state = np.array([c.state for c in candidates.candidates], np.int64)
+    return BagRun(path=path, row=row, trajectory=xy,
+                  goal=np.array([status.goal.x, status.goal.y]), map=built,
+                  candidates=cand_xy, candidate_states=cand_state)
 
 
 def analyze_bags(paths):

@@ -204,19 +204,8 @@ class OccupancyGrid:
         return out
 
     def save(self, yaml_path):
-        """Write map_server's pair: ``NAME.pgm`` (254 free, 0 occupied, 205 unknown) and
-        ``NAME.yaml`` (image, resolution, origin, negate, thresholds)."""
-        yaml_path = Path(yaml_path)
-        data = self.to_msg_data()
-        image = np.full(data.shape, 205, np.uint8)
-        image[data == 0] = 254
-        image[data == 100] = 0
-        pgm = yaml_path.with_suffix(".pgm")
-        write_pgm(pgm, np.flipud(image))  # image row 0 is the top of the map
-        meta = {"image": pgm.name, "resolution": float(self.resolution),
-                "origin": [float(self.origin[0]), float(self.origin[1]), 0.0],
-                "negate": 0, "occupied_thresh": 0.65, "free_thresh": 0.196}
-        yaml_path.write_text(yaml.safe_dump(meta, default_flow_style=None, sort_keys=False))
+        """Write map_server's pair ``NAME.pgm`` + ``NAME.yaml`` (see :func:`save_map_files`)."""
+        save_map_files(yaml_path, self.to_msg_data(), self.resolution, self.origin)
 
     @classmethod
     def load(cls, yaml_path, params=None):
@@ -243,3 +232,24 @@ class OccupancyGrid:
         grid.observed = free | occupied
         grid._data = None
         return grid
+
+
+def save_map_files(yaml_path, data, resolution, origin):
+    """Write map_server's pair: ``NAME.pgm`` (254 free, 0 occupied, 205 unknown) and
+    ``NAME.yaml`` (image, resolution, origin, negate, thresholds).
+
+    Args:
+        data: ``(H, W)`` OccupancyGrid values (-1, 0..100), row 0 at the map's bottom.
+        resolution: m per cell; origin: ``(x, y)`` of the bottom-left cell corner, m.
+    """
+    yaml_path = Path(yaml_path)
+    data = np.asarray(data)
+    image = np.full(data.shape, 205, np.uint8)
+    image[(data >= 0) & (data < 50)] = 254
+    image[data >= 50] = 0
+    pgm = yaml_path.with_suffix(".pgm")
+    write_pgm(pgm, np.flipud(image))  # image row 0 is the top of the map
+    meta = {"image": pgm.name, "resolution": float(resolution),
+            "origin": [float(origin[0]), float(origin[1]), 0.0],
+            "negate": 0, "occupied_thresh": 0.65, "free_thresh": 0.196}
+    yaml_path.write_text(yaml.safe_dump(meta, default_flow_style=None, sort_keys=False))
