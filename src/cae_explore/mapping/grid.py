@@ -75,6 +75,7 @@ class OccupancyGrid:
         self.observed = np.zeros((h, w), bool)
         self._delta = np.array([0.0, params.free_logodds, params.hit_logodds], np.float32)
         self._data = None  # to_msg_data() of the current contents, built on demand
+        self._mark = None  # per-cell scratch of update(), all zero between calls
 
     @property
     def resolution(self):
@@ -104,15 +105,24 @@ class OccupancyGrid:
         # and the whole way along each open beam.
         # One mark per cell and scan: 1 crossed, 2 hit (a hit wins over a crossing). Rays
         # for clearing are thinned (see _thin); every hit is marked.
-        mark = np.zeros(self.logodds.size, np.int8)
-        mark[self._ray_cells(ox, oy, self._thin(world, ox, oy), stop_short=True)] = 1
-        mark[self._ray_cells(ox, oy, self._thin(ends, ox, oy), stop_short=False)] = 1
-        mark[self._cells(world)] = 2
-        touched = np.flatnonzero(mark)
+        if self._mark is None or self._mark.size != self.logodds.size:
+            self._mark = np.zeros(self.logodds.size, np.int8)
+        mark = self._mark
+        hit_rays, open_rays = self._thin(world, ox, oy), self._thin(ends, ox, oy)
+        crossed = self._ray_cells(ox, oy, np.vstack([hit_rays, open_rays]),
+                                  stop_short=np.arange(len(hit_rays) + len(open_rays))
+                                  < len(hit_rays))
+        hit_cells = self._cells(world)
+        mark[crossed] = 1
+        mark[hit_cells] = 2
+        # Each touched cell once in effect: with repeated indices every copy is assigned
+        # the same value (computed before the assignment), so no np.unique is needed.
+        touched = np.concatenate([crossed, hit_cells])
         flat_lo, flat_seen = self.logodds.reshape(-1), self.observed.reshape(-1)
-        flat_lo[touched] = np.clip(flat_lo[touched] + self._delta[mark[touched]],
-                                   -self.params.clamp, self.params.clamp)
+        value = flat_lo[touched] + self._delta[mark[touched]]
+        flat_lo[touched] = np.minimum(np.maximum(value, -self.params.clamp), self.params.clamp)
         flat_seen[touched] = True
+        mark[touched] = 0  # the buffer is reused by the next scan
         self._data = None
 
     def _cells(self, world_xy):
@@ -135,16 +145,17 @@ class OccupancyGrid:
     def _ray_cells(self, ox, oy, ends, stop_short):
         """Flat indices of the cells along the rays from (ox, oy) to ``ends`` ``(K, 2)``.
 
-        Samples every cell length along each ray and at its far end; ``stop_short`` stops
-        half a cell before the end (the hit cell is left to the hit update). Rays longer
-        than max_clear_range are sampled only that far.
+        Samples every cell length along each ray and at its far end; ``stop_short`` (a
+        bool, or ``(K,)`` bools per ray) stops half a cell before the end (the hit cell is
+        left to the hit update). Rays longer than max_clear_range are sampled only that far.
         """
         if len(ends) == 0:
             return np.zeros(0, np.int64)
         d = ends - [ox, oy]
         length = np.hypot(d[:, 0], d[:, 1])
         res = self.resolution
-        reach = np.minimum(length - (0.5 * res if stop_short else 0.0), self.params.max_clear_range)
+        reach = np.minimum(length - 0.5 * res * np.asarray(stop_short, np.float64),
+                           self.params.max_clear_range)
         keep = reach > 0
         d, length, reach = d[keep], length[keep], reach[keep]
         n = np.floor(reach / res).astype(np.int64) + 2  # k * res for k <= reach / res, and reach

@@ -1,7 +1,8 @@
 """CAE's candidate local goals from one scan (the paper's Algorithm 1, reconstructed).
 
 1. Normalise the ranges by range_max and keep the hits inside a range window.
-2. Cluster their points (scikit-learn's DBSCAN); each cluster gives a candidate in the
+2. Cluster their points (DBSCAN: :mod:`.dbscan`, scikit-learn's labels without its
+   per-call overhead); each cluster gives a candidate in the
    direction of its centroid, pulled toward the robot by a scale ratio, so it lies in the
    free space in front of that structure.
 3. Every run of open bins (``inf`` / over range) wider than a threshold gives a candidate
@@ -18,9 +19,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from sklearn.cluster import DBSCAN
 
 from ..params import check_int, check_number
+from .dbscan import dbscan_labels
 from .scan import bin_scan
 
 
@@ -94,9 +95,7 @@ def cluster_candidates(beams, params=ClusterParams()):
     keep = (state == 1) & (norm >= params.window_min) & (norm <= params.window_max)
     if keep.sum() >= params.min_samples:
         pts = np.stack([rng[keep] * np.cos(centre[keep]), rng[keep] * np.sin(centre[keep])], 1)
-        # Brute force: a scan gives at most a few hundred bins, where trees cost more.
-        labels = DBSCAN(eps=params.eps, min_samples=params.min_samples,
-                        algorithm="brute").fit(pts).labels_
+        labels = dbscan_labels(pts, params.eps, params.min_samples)
         for label in range(labels.max() + 1):
             out.append(params.scale * pts[labels == label].mean(axis=0))
             kinds.append(0)

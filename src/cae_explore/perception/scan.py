@@ -42,10 +42,15 @@ class Beams:
     range_max: float
 
     def points(self):
-        """``(H, 2)`` robot-frame points of the hit beams, m."""
-        r = self.range[self.hit]
-        a = self.angle[self.hit]
-        return self.origin + np.stack([r * np.cos(a), r * np.sin(a)], axis=1)
+        """``(H, 2)`` robot-frame points of the hit beams, m (computed once, read-only)."""
+        cached = self.__dict__.get("_points")
+        if cached is None:
+            r = self.range[self.hit]
+            a = self.angle[self.hit]
+            cached = self.origin + np.stack([r * np.cos(a), r * np.sin(a)], axis=1)
+            cached.flags.writeable = False
+            self.__dict__["_points"] = cached  # the explorer asks several times per scan
+        return cached
 
 
 def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_max=None,
