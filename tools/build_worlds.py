@@ -161,10 +161,10 @@ reset(seed) draws a new layout, start and goal from the seed. Built by tools/bui
           {"name": "train_static", "laser": "urg04lx", "generator": dict(base, pedestrians=[0, 0])})
     write("train_dynamic", """
 Transfer-learning worlds: the pretraining arena plus 2-4 wandering pedestrians that react
-to the robot and 1-3 that ignore it and walk across or head-on along its way (0.5-1.5 m/s).
-Built by tools/build_worlds.py.""",
+to the robot (0.5-1.5 m/s) and 0-2 that ignore it and walk across or head-on along its way
+(0.5-1.2 m/s). Built by tools/build_worlds.py.""",
           {"name": "train_dynamic", "laser": "urg04lx",
-           "generator": dict(base, pedestrians=[2, 4], crossers=[1, 3])})
+           "generator": dict(base, pedestrians=[2, 4], crossers=[0, 2])})
 
 
 def avoidance_scenes():

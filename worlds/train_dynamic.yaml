@@ -1,6 +1,6 @@
 # Transfer-learning worlds: the pretraining arena plus 2-4 wandering pedestrians that react
-# to the robot and 1-3 that ignore it and walk across or head-on along its way (0.5-1.5 m/s).
-# Built by tools/build_worlds.py.
+# to the robot (0.5-1.5 m/s) and 0-2 that ignore it and walk across or head-on along its way
+# (0.5-1.2 m/s). Built by tools/build_worlds.py.
 name: train_dynamic
 laser: urg04lx
 generator:
@@ -14,4 +14,4 @@ generator:
   goal_distance: [2.0, 8.0]
   clearance: 0.3
   pedestrians: [2, 4]
-  crossers: [1, 3]
+  crossers: [0, 2]

@@ -14,6 +14,7 @@ from .params import check_number
 from .perception import check_scan
 from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
 from .planning.dijkstra import DijkstraFollower
+from .safety import SafetyLayer, SafetyParams
 from .sim import Simulator, load_world
 
 
@@ -58,7 +59,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             when ``policy`` is None.
         policy: optional path of a numpy actor (``models/*.npz``): the TD3 policy drives
             to the explorer's waypoints through :class:`PolicyDriver`, as the policy node
-            does. The Dijkstra baseline always uses its own path follower.
+            does. Either controller's command passes the :class:`SafetyLayer`, as on the
+            robot. The Dijkstra baseline always uses its own path follower.
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
         bag: optional path: write /odom (every step), /cae_explorer/status (2 Hz and at
             the end), and the final /map and /cae_explorer/candidates there, as
@@ -88,6 +90,10 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         driver = PolicyDriver(NumpyActor.load(policy),
                               DriverParams(v_max=robot.v_max, w_max=robot.w_max,
                                            a_max=robot.a_max, alpha_max=robot.alpha_max))
+    robot = sim.robot
+    safety = SafetyLayer(SafetyParams(robot_radius=robot.radius, v_max=robot.v_max,
+                                      w_max=robot.w_max, a_max=robot.a_max,
+                                      alpha_max=robot.alpha_max))
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf
@@ -127,6 +133,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             v, w = go_to_point(controller, pose, decision.waypoint, beams)
         else:
             v, w = 0.0, decision.turn
+        if method != "dijkstra":  # the baseline follows its planned path as it is
+            v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
         result = sim.step(v, w, dt)
         gt = result.ground_truth
         min_clear = min(min_clear, float(world.clearance([[gt.x, gt.y]], reach=1.0)[0])

@@ -50,6 +50,18 @@ def test_delayed_actor_and_soft_targets():
     assert not all(torch.equal(a, b) for a, b in zip(before, agent.actor_target.parameters()))
 
 
+def test_critic_warmup_leaves_the_actor_alone():
+    agent = TD3(25, SMALL, seed=0)
+    actor = [p.clone() for p in agent.actor.parameters()]
+    critic_target = [p.clone() for p in agent.critic_target.parameters()]
+    for _ in range(4):
+        _, actor_loss = agent.update(fixed_batch(), train_actor=False)
+        assert actor_loss is None
+    assert all(torch.equal(a, b) for a, b in zip(actor, agent.actor.parameters()))
+    assert not all(torch.equal(a, b) for a, b in zip(critic_target,
+                                                     agent.critic_target.parameters()))
+
+
 def test_save_load_round_trip(tmp_path):
     agent = TD3(25, SMALL, seed=3)
     for _ in range(4):

@@ -88,7 +88,7 @@ def test_generated_crossers_ignore_the_robot_and_cross_its_way():
         sim.reset(seed=seed)
         (sx, sy, _), (gx, gy) = sim.world.start, sim.goal
         crossers = [(i, s) for i, s in enumerate(sim.crowd.specs) if not s.reacts_to_robot]
-        assert 1 <= len(crossers) <= 3
+        assert len(crossers) <= 2
         for i, spec in crossers:
             at_end = min(np.hypot(*(sim.crowd.pos[i] - w)) for w in spec.waypoints) < 1e-9
             assert np.hypot(*(sim.crowd.pos[i] - [sx, sy])) >= 1.5 or at_end
@@ -100,4 +100,4 @@ def test_generated_crossers_ignore_the_robot_and_cross_its_way():
             side_a, side_b = (a - [sx, sy]) @ normal, (b - [sx, sy]) @ normal
             crossing += side_a * side_b <= 1e-9 or max(abs(side_a), abs(side_b)) < 0.5
     # Clamping to the arena may pull a line off the robot's way; most still cross it.
-    assert crossing >= 0.8 * total
+    assert total >= 10 and crossing >= 0.8 * total

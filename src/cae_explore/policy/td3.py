@@ -129,8 +129,12 @@ class TD3:
     def act(self, obs):
         return self.actor(torch.as_tensor(obs, dtype=torch.float32)[None])[0].numpy()
 
-    def update(self, batch):
-        """One TD3 step on a batch; returns ``(critic_loss, actor_loss or None)``."""
+    def update(self, batch, train_actor=True):
+        """One TD3 step on a batch; returns ``(critic_loss, actor_loss or None)``.
+
+        ``train_actor=False`` trains the critics only (their targets still follow), for the
+        critic warm-up after a transfer.
+        """
         c = self.config
         obs, action, reward, next_obs, done = batch
         with torch.no_grad():
@@ -146,15 +150,17 @@ class TD3:
         self.updates += 1
         actor_loss = None
         if self.updates % c.policy_delay == 0:
-            actor_loss = -self.critic.q1(obs, self.actor(obs)).mean()
-            self.actor_opt.zero_grad()
-            actor_loss.backward()
-            self.actor_opt.step()
-            for net, target_net in ((self.actor, self.actor_target),
-                                    (self.critic, self.critic_target)):
+            nets = ((self.critic, self.critic_target),)
+            if train_actor:
+                actor_loss = -self.critic.q1(obs, self.actor(obs)).mean()
+                self.actor_opt.zero_grad()
+                actor_loss.backward()
+                self.actor_opt.step()
+                nets = ((self.actor, self.actor_target),) + nets
+            for net, target_net in nets:
                 for p, tp in zip(net.parameters(), target_net.parameters()):
                     tp.data.mul_(1.0 - c.tau).add_(c.tau * p.data)
-            actor_loss = float(actor_loss.detach())
+            actor_loss = None if actor_loss is None else float(actor_loss.detach())
         return float(critic_loss.detach()), actor_loss
 
     def state_dict(self):

@@ -36,6 +36,10 @@ class TrainConfig:
     curriculum_start: float = 2.0
     curriculum_end: float = 8.0
     curriculum_steps: int = 100_000
+    # After a transfer (init set) the critics first re-learn values under the new reward
+    # for this many steps while the actor stays as it was (our choice: stale values would
+    # otherwise pull the pretrained actor off course in the first updates).
+    critic_warmup: int = 10_000
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -46,6 +50,7 @@ class TrainConfig:
         check_number("train.curriculum_start", self.curriculum_start, 0, 1000, "m")
         check_number("train.curriculum_end", self.curriculum_end, self.curriculum_start, 1000, "m")
         check_int("train.curriculum_steps", self.curriculum_steps, 1, 10 ** 9)
+        check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
 
 
 def train(config, progress=True):
@@ -104,7 +109,8 @@ def train(config, progress=True):
         ep_len += 1
         steps += 1
         if buffer.count >= config.td3.batch_size and steps >= config.td3.learning_starts:
-            agent.update(buffer.sample(config.td3.batch_size))
+            agent.update(buffer.sample(config.td3.batch_size),
+                         train_actor=config.init is None or steps > config.critic_warmup)
         if terminated or truncated:
             episode += 1
             log.writerow({"episode": episode, "steps": steps, "return": round(ep_return, 3),

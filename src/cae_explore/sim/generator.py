@@ -81,11 +81,13 @@ def generate_layout(template, rng, robot_radius):
 def _crosser(world, rng, hx, hy, radius=0.25):
     """A pedestrian that ignores the robot and walks across (or head-on along) its way.
 
-    The avoidance scenes' situations drawn at random (our choice): with probability 0.4 it
-    walks from beyond the goal back past the start, head-on; otherwise it walks to and fro
-    on a 4-8 m line that crosses the start-goal segment at 30-90 deg, 30-90% of the way
-    along. It starts at a free point of its line at least 1.5 m from the robot (or at the
-line's end when 50 draws find none).
+    The avoidance scenes' situations drawn at random (our choice): with probability 0.35
+    it walks from beyond the goal back past the start, head-on; otherwise it walks to and
+    fro on a 4-8 m line that crosses the start-goal segment at 30-90 deg, 30-90% of the way
+    along; 0.5-1.2 m/s (faster walkers that ignore the robot and come at it head-on leave
+    a 0.5 m/s robot no way out, and training then only learns to freeze). It starts at a
+    free point of its line at least 1.5 m from the robot (or at the line's end when 50
+    draws find none).
     """
     sx, sy = world.start[0], world.start[1]
     gx, gy = world.goal
@@ -96,7 +98,7 @@ line's end when 50 draws find none).
     def clamp(p):
         return [min(max(p[0], -lim[0]), lim[0]), min(max(p[1], -lim[1]), lim[1])]
 
-    if rng.uniform() < 0.4:
+    if rng.uniform() < 0.35:
         beyond = float(rng.uniform(0.0, 1.5))
         a = clamp([gx + ux * beyond, gy + uy * beyond])
         b = clamp([sx - ux, sy - uy])
@@ -116,7 +118,7 @@ line's end when 50 draws find none).
         p = a
     first, second = (b, a) if rng.uniform() < 0.5 else (a, b)
     return PedestrianSpec([float(p[0]), float(p[1])], np.array([first, second]), "pingpong",
-                          None, None, float(rng.uniform(0.5, 1.5)), radius, False)
+                          None, None, float(rng.uniform(0.5, 1.2)), radius, False)
 
 
 def _sample(world, rng, margin, inside, accept, tries=2000):

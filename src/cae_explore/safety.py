@@ -1,0 +1,152 @@
+"""The safety layer between any local controller (TD3 policy, go-to-point) and ``cmd_vel``.
+
+:meth:`SafetyLayer.filter` takes the controller's ``(v, w)`` and returns what the robot may
+do now:
+
+1. **Stale sensors**: zero when the newest scan or odometry is older than ``stale_after``.
+2. **Bad numbers**: a NaN or infinite command becomes zero; the result is always finite.
+3. **Obstacle in the driving direction**: the robot (a disc of ``robot_radius``) is swept
+   along its arc for the time it needs to brake from ``v`` plus ``reaction_time``; if any
+   laser hit comes within ``robot_radius + margin`` of that swept path, the forward (or
+   backward) speed is cut to zero. A disc turning on the spot touches nothing new, so the
+   turn is kept, and when the controller asked for almost none the layer turns toward the
+   freer side (``escape_turn``) so that the robot turns away instead of freezing.
+4. **Limits**: ``|v| <= v_max``, ``|w| <= w_max``, and the change since the previous
+   command within ``a_max`` and ``alpha_max`` (stops are never delayed by them).
+
+Everything is in the robot frame (x forward, y left), m, s, rad. The values are our choice
+(TurtleBot2 limits; the paper has no safety layer).
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .params import check_number
+
+
+@dataclass(frozen=True)
+class SafetyParams:
+    """Attributes:
+        robot_radius: m. margin: extra clearance the swept path must keep, m.
+        reaction_time: s of motion added to the braking time (one scan period and latency).
+        stale_after: s; scan or odometry older than this stops the robot.
+        escape_turn: rad/s turned toward the freer side when blocked and not turning.
+        v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): Kobuki's limits.
+    """
+
+    robot_radius: float = 0.177
+    margin: float = 0.05
+    reaction_time: float = 0.2
+    stale_after: float = 0.2
+    escape_turn: float = 0.8
+    v_max: float = 0.7
+    w_max: float = math.pi
+    a_max: float = 1.0
+    alpha_max: float = 2.0
+
+    def __post_init__(self):
+        check_number("safety.robot_radius", self.robot_radius, 0, 5, "m", low_open=True)
+        check_number("safety.margin", self.margin, 0, 2, "m")
+        check_number("safety.reaction_time", self.reaction_time, 0, 5, "s")
+        check_number("safety.stale_after", self.stale_after, 0, 10, "s", low_open=True)
+        check_number("safety.escape_turn", self.escape_turn, 0, 20, "rad/s")
+        check_number("safety.v_max", self.v_max, 0, 10, "m/s", low_open=True)
+        check_number("safety.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
+        check_number("safety.a_max", self.a_max, 0, 100, "m/s^2", low_open=True)
+        check_number("safety.alpha_max", self.alpha_max, 0, 100, "rad/s^2", low_open=True)
+
+
+class SafetyLayer:
+    """State between commands: the previous output and its time.
+
+    ``last_reason`` says why the last command was changed: ``None``, ``"stale"``,
+    ``"not finite"`` or ``"blocked"`` (for throttled log messages).
+    """
+
+    def __init__(self, params=SafetyParams()):
+        self.params = params
+        self.previous = (0.0, 0.0)
+        self.sent_at = None
+        self.last_reason = None
+
+    def filter(self, now, v, w, points, scan_time, odom_time):
+        """The command to send now.
+
+        Args:
+            now: s (the caller's clock, the same as the stamps').
+            v, w: the controller's command, m/s and rad/s.
+            points: ``(H, 2)`` laser hits in the robot frame, m (None: no scan).
+            scan_time, odom_time: s when the newest scan and odometry arrived (None: never).
+        Returns:
+            ``(v, w)``, finite and within the limits.
+        """
+        p = self.params
+        self.last_reason = None
+        fresh = (points is not None and scan_time is not None and odom_time is not None
+                 and now - scan_time <= p.stale_after and now - odom_time <= p.stale_after)
+        if not fresh:
+            return self._stop(now, "stale")
+        v, w = float(v), float(w)
+        if not (math.isfinite(v) and math.isfinite(w)):
+            return self._stop(now, "not finite")
+        v = min(max(v, -p.v_max), p.v_max)
+        w = min(max(w, -p.w_max), p.w_max)
+        v, w = self._limit_rates(now, v, w)
+        if v != 0.0 and self.blocked(v, w, points):
+            self.last_reason = "blocked"
+            if abs(w) < 0.5 * p.escape_turn:
+                w = p.escape_turn * self._freer_side(points)
+            v = 0.0
+        self.previous, self.sent_at = (v, w), now
+        return v, w
+
+    def blocked(self, v, w, points):
+        """Whether a hit lies within reach of the robot's swept path while it brakes."""
+        p = self.params
+        points = np.asarray(points, np.float64).reshape(-1, 2)
+        if len(points) == 0:
+            return False
+        horizon = abs(v) / p.a_max + p.reaction_time
+        reach = p.robot_radius + p.margin
+        # Poses along the arc, spaced at most half the clearance apart.
+        steps = max(2, int(math.ceil(abs(v) * horizon / (0.5 * p.margin + 1e-3))) + 1)
+        t = np.linspace(0.0, horizon, steps)[1:]
+        if abs(w) < 1e-6:
+            x, y = v * t, np.zeros_like(t)
+        else:
+            x = v / w * np.sin(w * t)
+            y = v / w * (1.0 - np.cos(w * t))
+        near = points[np.hypot(points[:, 0], points[:, 1]) <= abs(v) * horizon + reach]
+        if len(near) == 0:
+            return False
+        # Only what lies ahead in the direction of travel can be driven into.
+        ahead = near[np.sign(v) * near[:, 0] > 0.0]
+        if len(ahead) == 0:
+            return False
+        dx = ahead[:, 0, None] - x[None, :]
+        dy = ahead[:, 1, None] - y[None, :]
+        return bool(np.any(dx * dx + dy * dy <= reach * reach))
+
+    def _freer_side(self, points):
+        """+1 (left) or -1 (right): the side whose nearest hit ahead is farther."""
+        ahead = points[points[:, 0] > -self.params.robot_radius]
+        left, right = ahead[ahead[:, 1] >= 0], ahead[ahead[:, 1] < 0]
+        d_left = np.hypot(left[:, 0], left[:, 1]).min() if len(left) else np.inf
+        d_right = np.hypot(right[:, 0], right[:, 1]).min() if len(right) else np.inf
+        return 1.0 if d_left >= d_right else -1.0
+
+    def _limit_rates(self, now, v, w):
+        p = self.params
+        if self.sent_at is None:
+            return v, w
+        dt = max(now - self.sent_at, 1e-3)
+        v0, w0 = self.previous
+        dv = min(max(v - v0, -p.a_max * dt), p.a_max * dt)
+        dw = min(max(w - w0, -p.alpha_max * dt), p.alpha_max * dt)
+        return v0 + dv, w0 + dw
+
+    def _stop(self, now, reason):
+        self.last_reason = reason
+        self.previous, self.sent_at = (0.0, 0.0), now
+        return 0.0, 0.0
