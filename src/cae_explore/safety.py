@@ -6,9 +6,9 @@ do now:
 1. **Stale sensors**: zero when the newest scan or odometry is older than ``stale_after``.
 2. **Bad numbers**: a NaN or infinite command becomes zero; the result is always finite.
 3. **Obstacle in the driving direction**: the robot (a disc of ``robot_radius``) is swept
-   along its arc for the time it needs to brake from ``v`` plus ``reaction_time``; if any
-   laser hit comes within ``robot_radius + margin`` of that swept path, the forward (or
-   backward) speed is cut to zero. A disc turning on the spot touches nothing new, so the
+   along its arc for ``reaction_time`` at ``v`` and then while braking at ``a_max``; if
+   any laser hit ahead comes within ``robot_radius + margin`` of that swept path, the
+   forward (or backward) speed is cut to zero. A disc turning on the spot touches nothing new, so the
    turn is kept, and when the controller asked for almost none the layer turns toward the
    freer side (``escape_turn``) so that the robot turns away instead of freezing.
 4. **Limits**: ``|v| <= v_max``, ``|w| <= w_max``, and the change since the previous
@@ -102,28 +102,28 @@ class SafetyLayer:
         return v, w
 
     def blocked(self, v, w, points):
-        """Whether a hit lies within reach of the robot's swept path while it brakes."""
+        """Whether a hit lies within reach of the path the robot sweeps while it reacts
+        (``reaction_time`` at ``v``) and then brakes at ``a_max``, on its current arc."""
         p = self.params
         points = np.asarray(points, np.float64).reshape(-1, 2)
         if len(points) == 0:
             return False
-        horizon = abs(v) / p.a_max + p.reaction_time
+        speed = abs(v)
+        travel = speed * p.reaction_time + speed * speed / (2.0 * p.a_max)
         reach = p.robot_radius + p.margin
-        # Poses along the arc, spaced at most half the clearance apart.
-        steps = max(2, int(math.ceil(abs(v) * horizon / (0.5 * p.margin + 1e-3))) + 1)
-        t = np.linspace(0.0, horizon, steps)[1:]
-        if abs(w) < 1e-6:
-            x, y = v * t, np.zeros_like(t)
-        else:
-            x = v / w * np.sin(w * t)
-            y = v / w * (1.0 - np.cos(w * t))
-        near = points[np.hypot(points[:, 0], points[:, 1]) <= abs(v) * horizon + reach]
-        if len(near) == 0:
-            return False
+        near = points[np.hypot(points[:, 0], points[:, 1]) <= travel + reach]
         # Only what lies ahead in the direction of travel can be driven into.
-        ahead = near[np.sign(v) * near[:, 0] > 0.0]
+        ahead = near[math.copysign(1.0, v) * near[:, 0] > 0.0]
         if len(ahead) == 0:
             return False
+        # Poses along the arc (curvature w / v), at most half the margin apart.
+        s = np.linspace(0.0, travel, max(2, int(math.ceil(travel / (0.5 * p.margin + 1e-3))) + 1))
+        k = w / v
+        if abs(k * travel) < 1e-6:
+            x, y = s, np.zeros_like(s)
+        else:
+            x, y = np.sin(k * s) / k, (1.0 - np.cos(k * s)) / k
+        x = math.copysign(1.0, v) * x  # backwards: the same arc mirrored
         dx = ahead[:, 0, None] - x[None, :]
         dy = ahead[:, 1, None] - y[None, :]
         return bool(np.any(dx * dx + dy * dy <= reach * reach))
