@@ -1,7 +1,7 @@
 # The explorer's state, published at ~status_rate.
 std_msgs/Header header
 string method              # cae | gdae
-string state               # waiting_for_goal | select | drive | look_around | done
+string state               # waiting_for_goal | select | drive | look_around | frontier | done
 string outcome             # "" while running; reached | unreachable | timeout | collision
 geometry_msgs/Point goal   # odom frame, m
 bool has_waypoint

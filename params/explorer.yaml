@@ -68,6 +68,15 @@ grid:
   free_threshold_logodds: -0.6
   max_clear_range: 8.0      # m
   grow_margin: 10.0         # m
+frontier:                   # last resort before "unreachable": a path over the built map
+  resolution: 0.2           # m planning cell (the map is pooled to it)
+  robot_radius: 0.177       # m
+  inflation: 0.08           # m kept beyond the robot radius from occupied cells
+  goal_weight: 1.0          # cost = path length + goal_weight x straight distance to goal
+  min_distance: 1.0         # m: nearer frontiers are not chosen
+  exclusion_radius: 1.5     # m round frontiers reached or given up on
+  lookahead: 1.2            # m along the path: the waypoint
+  replan_period: 2.0        # s
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8}
 #   (by default each method uses its own heuristic)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from cae_explore.errors import ParameterError
-from cae_explore.sim import LaserParams, Simulator, build_world, laser_from_spec
+from cae_explore.sim import LaserParams, Simulator, build_world, laser_from_spec, load_world
 from cae_explore.sim.laser import finish_scan
 
 EXACT = LaserParams(beams=361, angle_min=-math.pi / 2, angle_max=math.pi / 2, range_min=0.05,
@@ -160,3 +160,45 @@ def test_angular_culling_matches_brute_force(seed):
     angles = first + increment * np.arange(n)
     got = cast(ox, oy, first, increment, np.cos(angles), np.sin(angles), segments, circles)
     np.testing.assert_allclose(got, brute_force(ox, oy, angles, segments, circles), rtol=1e-9)
+
+
+def test_box_straight_ahead_reads_its_near_face(tmp_path):
+    # A 1 m box centred 2 m ahead: its near face is 1.5 m away (not its far face at 2.5 m).
+    path = tmp_path / "box.yaml"
+    path.write_text("start: [0, 0, 0]\nlaser: urg04lx\n"
+                    "boxes:\n- {center: [2.0, 0.0], size: [1.0, 1.0], yaw: 0.0}\n")
+    sim = Simulator(load_world(path), laser=LaserParams(beams=181, angle_min=-math.pi / 2,
+                                                        angle_max=math.pi / 2, noise_std=0.0))
+    sim.reset(seed=0)
+    ranges = np.asarray(sim.scan().ranges)
+    assert ranges[90] == pytest.approx(1.5, abs=1e-6)
+    # Every beam as the two-sided brute force of the box's edges says.
+    angles = -math.pi / 2 + math.pi / 180 * np.arange(181)
+    expected = brute_force(0.0, 0.0, angles, sim.world.segments, np.zeros((0, 3)))
+    expected[expected > sim.laser.range_max] = np.inf
+    np.testing.assert_allclose(ranges, expected, rtol=1e-6)  # ranges are float32
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_one_sided_solids_match_two_sided_brute_force_from_outside(seed):
+    """Culling the back faces of solids never changes what a laser outside them sees."""
+    from cae_explore.sim.geometry import cast
+    rng = np.random.default_rng(100 + seed)
+    edges = []
+    for _ in range(12):  # counter-clockwise rotated rectangles away from the origin
+        cx, cy = rng.uniform(-8, 8, 2)
+        if math.hypot(cx, cy) < 1.5:
+            continue
+        hw, hh, yaw = rng.uniform(0.1, 0.6), rng.uniform(0.1, 0.6), rng.uniform(-3, 3)
+        c, s = math.cos(yaw), math.sin(yaw)
+        corners = [(cx + c * x - s * y, cy + s * x + c * y)
+                   for x, y in ((-hw, -hh), (hw, -hh), (hw, hh), (-hw, hh))]
+        edges += [corners[k] + corners[(k + 1) % 4] for k in range(4)]
+    segments = np.array(edges, np.float64)
+    n = 720
+    increment = 2 * math.pi / n
+    angles = -math.pi + increment * np.arange(n)
+    got = cast(0.0, 0.0, angles[0], increment, np.cos(angles), np.sin(angles), segments,
+               np.zeros((0, 3)), np.ones(len(segments), bool))
+    np.testing.assert_allclose(got, brute_force(0.0, 0.0, angles, segments, np.zeros((0, 3))),
+                               rtol=1e-9)

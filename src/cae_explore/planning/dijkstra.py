@@ -13,12 +13,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from ..mapping import GridParams, OccupancyGrid
 from ..params import check_number
 from .explorer import DONE, DRIVE, Decision
+from .graph import grid_graph, trace_path
 from .store import CandidateStore
 
 
@@ -51,18 +51,7 @@ def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
     centres = np.stack([gx.ravel(), gy.ravel()], axis=1)
     dist, _ = world.field.lookup(centres)
     free = dist > params.robot_radius + params.inflation + world.field.error
-    idx = np.arange(nx * ny).reshape(ny, nx)
-    rows, cols, costs = [], [], []
-    for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        # Every cell a with its neighbour b = a + (dy, dx); dy >= 0, so each edge once.
-        a = idx[0:ny - dy, max(0, -dx):nx - max(0, dx)].ravel()
-        b = idx[dy:ny, max(0, dx):nx - max(0, -dx)].ravel()
-        ok = free.ravel()[a] & free.ravel()[b]
-        rows.append(a[ok])
-        cols.append(b[ok])
-        costs.append(np.full(ok.sum(), res * math.hypot(dx, dy)))
-    rows, cols, costs = np.concatenate(rows), np.concatenate(cols), np.concatenate(costs)
-    graph = coo_matrix((costs, (rows, cols)), shape=(nx * ny, nx * ny)).tocsr()
+    graph = grid_graph(free.reshape(ny, nx), res)
 
     def cell(p):
         ix = int(np.clip((p[0] - x0) / res, 0, nx - 1))
@@ -77,11 +66,7 @@ def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
     lengths, pred = dijkstra(graph, directed=False, indices=s, return_predecessors=True)
     if not math.isfinite(lengths[g]):
         return None, math.inf
-    path = [g]
-    while path[-1] != s:
-        path.append(pred[path[-1]])
-    points = centres[np.array(path[::-1])]
-    return points, float(lengths[g])
+    return centres[trace_path(pred, s, g)], float(lengths[g])
 
 
 class DijkstraFollower:

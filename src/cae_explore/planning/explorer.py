@@ -4,7 +4,11 @@ Every scan: update the map, generate candidates (CAE clusters or GDAE POIs), upd
 store (merge, prune, visit), then act on the state:
 
 * ``select``: the goal in sight becomes the waypoint; else the cheapest open candidate;
-  with none open, turn on the spot once to look round; still none: ``unreachable``.
+  with none open, turn on the spot once to look round; still none: ``frontier``.
+* ``frontier``: follow a path over the built map to its best reachable frontier
+  (:mod:`.frontier`), re-planned every ``frontier.replan_period``; back to ``select`` as
+  soon as a scan gives an open candidate or shows the goal; no reachable frontier left:
+  ``unreachable``.
 * ``drive``: the local controller drives to the waypoint. Re-select when it is reached,
   becomes invalid (deleted), after ``reselect_period``, or when a clearly cheaper
   candidate appears.
@@ -27,10 +31,11 @@ import numpy as np
 from ..mapping import GridParams, OccupancyGrid
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
+from .frontier import FrontierParams, carrot, plan_to_frontier
 from .selection import SelectionParams, candidate_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
-SELECT, DRIVE, LOOK_AROUND, DONE = "select", "drive", "look_around", "done"
+SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
 
 
 @dataclass(frozen=True)
@@ -67,6 +72,7 @@ class ExplorerParams:
     store: StoreParams = field(default_factory=StoreParams)
     selection: SelectionParams = None
     grid: GridParams = field(default_factory=GridParams)
+    frontier: FrontierParams = field(default_factory=FrontierParams)
 
     def __post_init__(self):
         check_choice("explorer.method", self.method, {"cae", "gdae"})
@@ -111,6 +117,9 @@ class Explorer:
         self._checked_at = -math.inf
         self._look_started = None
         self._looked = False
+        self.frontier_path = None      # (K, 2) while following a path to a frontier
+        self._frontier_excluded = []   # frontier targets reached or given up on
+        self._frontier_planned = self._frontier_since = -math.inf
 
     # ------------------------------------------------------------------ public
 
@@ -140,6 +149,12 @@ class Explorer:
 
         if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
             return self.finish("reached")
+        if self.state == FRONTIER:
+            if len(self.store.open_indices()) or self._goal_in_sight(robot, beams, pose):
+                self.frontier_path = None
+                self.state = SELECT
+            else:
+                return self._follow_frontier(time, robot)
         if self._stuck(time, robot):
             self._escape(time, robot)
         if self.state == DRIVE and self._must_reselect(time, robot):
@@ -150,9 +165,11 @@ class Explorer:
                 self.state = SELECT
         if self.state in (SELECT, LOOK_AROUND):
             self._select(time, robot, beams, to_odom, pose)
+        if self.state == FRONTIER:
+            return self._follow_frontier(time, robot)
         if self.state == LOOK_AROUND:
             if time - self._look_started > self.params.look_around_time:
-                return self.finish("unreachable")
+                return self._follow_frontier(time, robot)
             return Decision(LOOK_AROUND, turn=1.0)
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
@@ -236,7 +253,7 @@ class Explorer:
         if len(idx) == 0:
             if self.state != LOOK_AROUND:
                 if self._looked:
-                    self.finish("unreachable")
+                    self.state = FRONTIER  # update() plans the path
                     return
                 self.state, self._look_started, self._looked = LOOK_AROUND, time, True
             return
@@ -245,6 +262,32 @@ class Explorer:
         best = idx[int(np.argmin(costs))]
         self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)
+
+    def _follow_frontier(self, time, robot):
+        """Drive along a path to the best frontier of the built map (re-planned), or end
+        ``unreachable`` when no frontier is reachable."""
+        p, fp = self.params, self.params.frontier
+        path = self.frontier_path
+        if path is not None:
+            target = path[-1]
+            arrived = np.hypot(*(target - robot)) < p.reach_radius
+            overdue = time - self._frontier_since > p.waypoint_timeout
+            if arrived or overdue:  # mapped, or cannot be reached: never again
+                self._frontier_excluded.append(target.copy())
+                path = None
+        if path is None or time - self._frontier_planned >= fp.replan_period:
+            new = plan_to_frontier(self.grid, robot, self.goal, fp, self._frontier_excluded)
+            self._frontier_planned = time
+            if new is None:
+                self.frontier_path = None
+                return self.finish("unreachable")
+            if path is None or np.hypot(*(new[-1] - path[-1])) > fp.exclusion_radius:
+                self._frontier_since = time  # a new target: its own time allowance
+            path = new
+        self.frontier_path = path
+        self.state = FRONTIER
+        self.waypoint, self.waypoint_id = carrot(path, robot, fp.lookahead), None
+        return Decision(FRONTIER, waypoint=self.waypoint.copy())
 
     def _begin_drive(self, time):
         if self.state == LOOK_AROUND:

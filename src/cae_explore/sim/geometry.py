@@ -71,11 +71,12 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
     n = len(cos_b)
     # Rows relative to the origin, (4, S) and (3, C): contiguous rows gather fast.
     seg = segments.T - np.array([[ox], [oy], [ox], [oy]])
-    # cross(p1, p2): > 0 when the origin is right of p1 -> p2, where solids face out.
+    # cross(p1 - o, p2 - o) < 0 when the origin o is right of p1 -> p2: outside a
+    # counter-clockwise solid, facing that edge.
     p_cross_q = seg[0] * seg[3] - seg[1] * seg[2]
     if one_sided is not None:
         # Back faces of solids are never the first surface a beam meets from outside.
-        keep = (p_cross_q > 0) | ~one_sided
+        keep = (p_cross_q < 0) | ~one_sided
         seg, p_cross_q = seg[:, keep], p_cross_q[keep]
     cx, cy, r = circles.T - np.array([[ox], [oy], [0.0]])
     dist2 = cx * cx + cy * cy

@@ -1,0 +1,136 @@
+"""The explorer's last resort: a path over the built map to its best reachable frontier.
+
+Scan candidates see only what one scan shows; round a corner, or after every stored
+candidate has been visited, the built map may still hold places where known free space
+meets unknown space (frontiers). Before the explorer declares the goal unreachable it
+plans to one of them (our choice; the paper's Algorithm 2 is lost, and explore_lite works
+from frontiers alone):
+
+1. The map is pooled to ``resolution`` cells: a cell is occupied if any of its map cells
+   is, unknown if all are, free otherwise; free cells closer than ``robot_radius +
+   inflation`` to an occupied cell are not traversable.
+2. Frontier cells are traversable cells with an unknown 4-neighbour.
+3. Dijkstra from the robot's cell over traversable cells (8-connected); among the
+   reachable frontier cells farther than ``min_distance`` from the robot and from every
+   excluded point, the one with the least ``path length + goal_weight x straight
+   distance to the goal`` is chosen.
+
+All in the grid's (odom) frame, m.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.ndimage import distance_transform_edt
+from scipy.sparse.csgraph import dijkstra
+
+from ..params import check_number
+from .graph import grid_graph, trace_path
+
+
+@dataclass(frozen=True)
+class FrontierParams:
+    """Attributes (m unless said):
+        resolution: planning cell (the map is pooled to it).
+        robot_radius, inflation: free cells this near an occupied one are not traversable.
+        goal_weight: weight of a frontier's straight distance to the goal in its cost.
+        min_distance: frontiers nearer the robot than this are not chosen.
+        exclusion_radius: frontiers this near an excluded point are not chosen.
+        lookahead: the waypoint is this far along the path (the carrot the controller
+            drives to).
+        replan_period: s between plans while following a path.
+    """
+
+    resolution: float = 0.2
+    robot_radius: float = 0.177
+    inflation: float = 0.08
+    goal_weight: float = 1.0
+    min_distance: float = 1.0
+    exclusion_radius: float = 1.5
+    lookahead: float = 1.2
+    replan_period: float = 2.0
+
+    def __post_init__(self):
+        for name in ("resolution", "robot_radius", "lookahead", "replan_period"):
+            check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
+        for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius"):
+            check_number(f"frontier.{name}", getattr(self, name), 0, 100)
+
+
+def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
+    """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None."""
+    cells = _pool(grid.to_msg_data(), max(1, int(round(params.resolution / grid.resolution))))
+    if cells is None:
+        return None
+    occupied, unknown, res = cells[0], cells[1], grid.resolution * cells[2]
+    ny, nx = occupied.shape
+    free = ~occupied & ~unknown
+    clearance = distance_transform_edt(~occupied) * res
+    traversable = free & (clearance > params.robot_radius + params.inflation)
+    frontier = traversable & _touches(unknown)
+    centres = _centres(grid.origin, res, ny, nx)
+    start = _nearest_traversable(traversable, centres, robot_xy)
+    if start is None or not frontier.any():
+        return None
+    lengths, pred = dijkstra(grid_graph(traversable, res), directed=False, indices=start,
+                             return_predecessors=True)
+    options = np.flatnonzero(frontier.ravel() & np.isfinite(lengths))
+    if len(options) == 0:
+        return None
+    xy = centres[options]
+    keep = np.hypot(*(xy - robot_xy).T) >= params.min_distance
+    for point in excluded:
+        keep &= np.hypot(*(xy - point).T) >= params.exclusion_radius
+    if not keep.any():
+        return None
+    options, xy = options[keep], xy[keep]
+    cost = lengths[options] + params.goal_weight * np.hypot(*(xy - goal_xy).T)
+    target = options[int(np.argmin(cost))]
+    return centres[trace_path(pred, start, target)]
+
+
+def carrot(path, robot_xy, lookahead):
+    """The point ``lookahead`` m along ``path`` past its point nearest the robot."""
+    nearest = int(np.argmin(np.hypot(*(path - robot_xy).T)))
+    steps = np.hypot(*np.diff(path[nearest:], axis=0).T)
+    along = np.concatenate([[0.0], np.cumsum(steps)])
+    k = int(np.searchsorted(along, lookahead))
+    return path[min(nearest + k, len(path) - 1)].copy()
+
+
+def _pool(data, factor):
+    """``(occupied, unknown, factor)`` bool rasters of ``data`` in blocks of factor^2 cells."""
+    h, w = data.shape
+    if h == 0 or w == 0:
+        return None
+    ph, pw = -h % factor, -w % factor
+    padded = np.pad(data, ((0, ph), (0, pw)), constant_values=-1)
+    blocks = padded.reshape((h + ph) // factor, factor, (w + pw) // factor, factor)
+    occupied = (blocks >= 50).any(axis=(1, 3))
+    unknown = (blocks < 0).all(axis=(1, 3))
+    return occupied, unknown, factor
+
+
+def _touches(mask):
+    """Cells with a 4-neighbour in ``mask``."""
+    out = np.zeros_like(mask)
+    out[1:, :] |= mask[:-1, :]
+    out[:-1, :] |= mask[1:, :]
+    out[:, 1:] |= mask[:, :-1]
+    out[:, :-1] |= mask[:, 1:]
+    return out
+
+
+def _centres(origin, res, ny, nx):
+    gx, gy = np.meshgrid(origin[0] + (np.arange(nx) + 0.5) * res,
+                         origin[1] + (np.arange(ny) + 0.5) * res)
+    return np.stack([gx.ravel(), gy.ravel()], axis=1)
+
+
+def _nearest_traversable(traversable, centres, robot_xy, reach=1.0):
+    """Node of the traversable cell nearest the robot within ``reach`` m, or None."""
+    nodes = np.flatnonzero(traversable.ravel())
+    if len(nodes) == 0:
+        return None
+    d = np.hypot(*(centres[nodes] - robot_xy).T)
+    k = int(np.argmin(d))
+    return int(nodes[k]) if d[k] <= reach else None
