@@ -9,3 +9,10 @@ alpha_max: 2.0            # rad/s^2
 laser_x: 0.0              # laser mount on base_link, m
 laser_y: 0.0
 laser_yaw: 0.0            # rad
+robot_radius: 0.177       # m (Kobuki)
+# The safety layer between the policy and cmd_vel (cae_explore.safety):
+safety_margin: 0.05       # m the swept braking path keeps from any laser hit, [0, 2]
+safety_reaction_time: 0.2 # s of motion before braking starts, [0, 5]
+safety_stale_after: 0.15  # s: scan or odometry older than this zeroes cmd_vel within one
+                          #   20 ms watchdog tick; must exceed the laser's scan period
+safety_escape_turn: 0.8   # rad/s turned toward the freer side when blocked, [0, 20]

@@ -38,7 +38,7 @@ class SafetyParams:
     robot_radius: float = 0.177
     margin: float = 0.05
     reaction_time: float = 0.2
-    stale_after: float = 0.2
+    stale_after: float = 0.15
     escape_turn: float = 0.8
     v_max: float = 0.7
     w_max: float = math.pi

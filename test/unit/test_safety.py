@@ -21,8 +21,8 @@ def test_stale_scan_or_odometry_stops_the_robot():
     assert layer.filter(10.0, 0.3, 0.2, np.zeros((0, 2)), 9.95, 9.75) == (0.0, 0.0)
     assert layer.filter(10.0, 0.3, 0.2, None, 9.95, 9.95) == (0.0, 0.0)
     assert layer.filter(10.0, 0.3, 0.2, np.zeros((0, 2)), None, 9.95) == (0.0, 0.0)
-    # Within 0.2 s: passes (a first command: no rate limit yet).
-    assert SafetyLayer().filter(10.0, 0.3, 0.2, np.zeros((0, 2)), 9.85, 9.85) == (0.3, 0.2)
+    # Within 0.15 s: passes (a first command: no rate limit yet).
+    assert SafetyLayer().filter(10.0, 0.3, 0.2, np.zeros((0, 2)), 9.9, 9.9) == (0.3, 0.2)
     # After the stop, speed comes back at the acceleration limit: 1 m/s^2 over 0.1 s.
     assert layer.filter(10.1, 0.3, 0.2, np.zeros((0, 2)), 10.05, 10.05)[0] == \
         pytest.approx(0.1)

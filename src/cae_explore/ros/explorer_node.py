@@ -31,6 +31,7 @@ from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.planning.selection import candidate_costs
 from cae_explore.ros import convert
+from cae_explore.safety import SafetyLayer, SafetyParams
 
 
 class ExplorerNode:
@@ -40,6 +41,10 @@ class ExplorerNode:
         self.explorer_params = explorer_params_from_dict(
             {k: v for k, v in private.items() if k not in NODE_DEFAULTS})
         self.controller = GoToPointParams(robot_radius=self.explorer_params.clusters.robot_radius)
+        # With ~controller simple this node commands the robot: through the safety layer.
+        self.safety = SafetyLayer(SafetyParams(
+            robot_radius=self.explorer_params.clusters.robot_radius))
+        self.odom_time = None
         self.lock = threading.Lock()
         self.explorer = None
         self.odom = None          # (x, y, yaw) last accepted
@@ -109,7 +114,7 @@ class ExplorerNode:
                     rospy.logwarn_throttle(5.0, "odom ignored: jumped %.2f m in one message "
                                            "(more than ~max_odom_jump)" % jump)
                     return
-            self.odom = pose
+            self.odom, self.odom_time = pose, rospy.get_time()
 
     def on_scan(self, msg):
         beams = convert.beams_from_msg(msg, self.mount)
@@ -134,8 +139,10 @@ class ExplorerNode:
             self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p["odom_frame"],
                                                           stamp))
             if self.p["controller"] == "simple":
-                cmd.linear.x, cmd.angular.z = go_to_point(self.controller, pose,
-                                                          decision.waypoint, beams)
+                v, w = go_to_point(self.controller, pose, decision.waypoint, beams)
+                now = rospy.get_time()
+                cmd.linear.x, cmd.angular.z = self.safety.filter(now, v, w, beams.points(), now,
+                                                                 self.odom_time)
         elif decision.state == "look_around":
             cmd.angular.z = decision.turn
             if self.p["controller"] == "external":

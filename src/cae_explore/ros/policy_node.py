@@ -2,9 +2,12 @@
 
 Subscribes ``scan``, ``odom``, ``waypoint`` (PoseStamped, the explorer's ``~waypoint``) and
 ``status`` (the explorer's ExplorationStatus); publishes ``cmd_vel`` once per scan (and
-zero from a 10 Hz watchdog when scans stop). Stops when there is no goal, when scan or
-odometry is older than ``~stale_after``, and when the explorer's run is over. Refuses to
-start on a missing or mismatched model. Parameters: params/policy.yaml.
+zero from a 50 Hz watchdog when scans stop). Stops when there is no goal, when scan or
+odometry is older than ``~stale_after``, and when the explorer's run is over. Every
+command passes the :class:`~cae_explore.safety.SafetyLayer` (``~safety_*``: stale sensors
+within ``~safety_stale_after``, obstacles in the driving direction, limits). Refuses to
+start on a missing or mismatched model or a parameter out of range. Parameters:
+params/policy.yaml.
 """
 import math
 import threading
@@ -20,6 +23,12 @@ from cae_explore.params import check_number
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import DriverParams, PolicyDriver
 from cae_explore.ros import convert
+from cae_explore.safety import SafetyLayer, SafetyParams
+
+# ~safety_NAME parameters -> SafetyParams fields (the limits are the driver's).
+SAFETY_KEYS = {"safety_margin": "margin", "safety_reaction_time": "reaction_time",
+               "safety_stale_after": "stale_after", "safety_escape_turn": "escape_turn",
+               "robot_radius": "robot_radius"}
 
 
 class PolicyNode:
@@ -30,6 +39,11 @@ class PolicyNode:
         actor = NumpyActor.load(model)  # PolicyModelError names the file and the problem
         limits = {k: rospy.get_param("~" + k, v) for k, v in DriverParams().__dict__.items()}
         self.driver = PolicyDriver(actor, DriverParams(**limits))
+        safety = {field: rospy.get_param("~" + key, getattr(SafetyParams(), field))
+                  for key, field in SAFETY_KEYS.items()}
+        self.safety = SafetyLayer(SafetyParams(
+            v_max=limits["v_max"], w_max=limits["w_max"], a_max=limits["a_max"],
+            alpha_max=limits["alpha_max"], **safety))
         self.mount = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
                                         -7, 7) for k in ("x", "y", "yaw"))
         self.lock = threading.Lock()
@@ -41,7 +55,7 @@ class PolicyNode:
         rospy.Subscriber("waypoint", PoseStamped, self.on_goal, queue_size=1)
         rospy.Subscriber("status", ExplorationStatus, self.on_status, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
-        rospy.Timer(rospy.Duration(0.1), self.watchdog)
+        rospy.Timer(rospy.Duration(0.02), self.watchdog)
         rospy.loginfo("cae_policy: model %s (%s)", model, actor.meta.get("layout", "")[:40])
 
     def on_odom(self, msg):
@@ -71,16 +85,26 @@ class PolicyNode:
             self.scan_time = now
             goal = None if self.finished else self.goal
             v, w = self.driver.command(now, beams, now, self.pose, self.odom_time, goal)
+            v, w = self.safety.filter(now, v, w, beams.points(), now, self.odom_time)
+            reason = self.safety.last_reason
+        if reason is not None:
+            rospy.logwarn_throttle(5.0, "cae_policy: safety layer: %s" % reason)
         self.publish(v, w)
 
     def watchdog(self, _event):
-        """Zero the robot when scans stop arriving (the scan callback no longer runs)."""
+        """Zero the robot when scans or odometry stop arriving (the scan callback no longer
+        runs, or runs on old odometry)."""
+        now = rospy.get_time()
         with self.lock:
-            stale = self.scan_time is None or rospy.get_time() - self.scan_time > \
-                self.driver.params.stale_after
+            limit = min(self.driver.params.stale_after, self.safety.params.stale_after)
+            stale = (self.scan_time is None or now - self.scan_time > limit
+                     or self.odom_time is None or now - self.odom_time > limit)
             if stale:
-                self.driver.command(rospy.get_time(), None, None, self.pose, None, None)
+                self.driver.command(now, None, None, self.pose, None, None)
+                self.safety.filter(now, 0.0, 0.0, None, None, None)
         if stale:
+            if self.scan_time is not None:
+                rospy.logwarn_throttle(5.0, "cae_policy: scan or odometry stale: stopping")
             self.publish(0.0, 0.0)
 
     def publish(self, v, w):
