@@ -30,6 +30,9 @@ frozen_spread: 0.16         # m: std of x and y below this = frozen (GDAE)
 blacklist_radius: 1.5       # m round the robot given up on at a local optimum
 look_around_time: 8.0       # s turning on the spot when no candidate is open
 waypoint_timeout: 60.0      # s on one waypoint before giving up on it
+map_update_distance: 0.0    # m moved since the last map update that triggers one
+map_update_angle: 0.0       # rad turned since then that triggers one
+map_update_period: 0.0      # s since then that triggers one (0, 0, 0: every scan)
 clusters:
   fov_deg: 180.0            # frontal field for candidates, deg
   bin_deg: 1.0              # canonical bin width, deg

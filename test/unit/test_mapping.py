@@ -68,3 +68,27 @@ def test_bad_map_files_are_named(tmp_path):
     (tmp_path / "m.yaml").write_text("image: nope.pgm\nresolution: 0.05\n")
     with pytest.raises(MapFileError, match="nope.pgm"):
         OccupancyGrid.load(tmp_path / "m.yaml")
+
+
+def test_explorer_map_updates_can_be_throttled_by_motion():
+    """map_update_*: a standing robot puts one scan in the map per period, not every scan."""
+    import numpy as np
+
+    from cae_explore.perception import check_scan
+    from cae_explore.planning import Explorer, ExplorerParams
+    ranges = np.full(181, 3.0)
+    beams = check_scan(-np.pi / 2, np.pi / 180, 0.05, 5.6, ranges)
+    counts = {}
+    for period in (0.0, 1.0):
+        explorer = Explorer((20.0, 0.0), ExplorerParams(
+            map_update_distance=0.25 if period else 0.0,
+            map_update_angle=0.25 if period else 0.0, map_update_period=period))
+        calls = []
+        update = explorer.grid.update
+        explorer.grid.update = lambda *a, **k: (calls.append(1), update(*a, **k))
+        for k in range(25):  # 2.4 s standing still at 10 Hz
+            explorer.update(k * 0.1, (0.0, 0.0, 0.0), beams)
+        explorer.update(2.5, (0.3, 0.0, 0.0), beams)  # moved 0.3 m: due at once
+        counts[period] = len(calls)
+    assert counts[0.0] == 26
+    assert counts[1.0] == 4  # t = 0, 1.0, 2.0 s, and the move

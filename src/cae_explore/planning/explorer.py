@@ -1,6 +1,7 @@
 """The exploration loop (the paper's Algorithm 2, reconstructed) as an explicit state machine.
 
-Every scan: update the map, generate candidates (CAE clusters or GDAE POIs), update the
+Every scan: update the map (when the robot has moved or turned enough since the last map
+update: ``map_update_*``), generate candidates (CAE clusters or GDAE POIs), update the
 store (merge, prune, visit), then act on the state:
 
 * ``select``: the goal in sight becomes the waypoint; else the cheapest open candidate;
@@ -53,6 +54,14 @@ class ExplorerParams:
         blacklist_radius: radius of the area given up on at a local optimum.
         look_around_time: how long to turn on the spot when no candidate is open.
         waypoint_timeout: give up on one waypoint after this long (GDAE: 700 steps).
+        map_update_distance, map_update_angle (rad), map_update_period: a scan goes into
+            the map only when the robot has moved or turned this much, or this long has
+            passed, since the last one that did (gmapping's linearUpdate, angularUpdate
+            and temporalUpdate). Candidates come from every scan. All 0 (the default):
+            every scan updates the map. 0.25 m / 0.25 rad / 1 s made the headless
+            cafeteria trial ~25% faster but changed the exploration (the selection reads
+            the map), for the worse in 2 of 5 cafeteria runs; for lasers much faster
+            than 10 Hz.
     """
 
     method: str = "cae"
@@ -67,6 +76,9 @@ class ExplorerParams:
     blacklist_radius: float = 1.5
     look_around_time: float = 8.0
     waypoint_timeout: float = 60.0
+    map_update_distance: float = 0.0
+    map_update_angle: float = 0.0
+    map_update_period: float = 0.0
     clusters: ClusterParams = field(default_factory=ClusterParams)
     poi: PoiParams = field(default_factory=PoiParams)
     store: StoreParams = field(default_factory=StoreParams)
@@ -80,6 +92,9 @@ class ExplorerParams:
                      "progress_timeout", "progress_delta", "frozen_window", "frozen_spread",
                      "blacklist_radius", "look_around_time", "waypoint_timeout"):
             check_number(f"explorer.{name}", getattr(self, name), 0, 1e6, low_open=True)
+        check_number("explorer.map_update_distance", self.map_update_distance, 0, 10, "m")
+        check_number("explorer.map_update_angle", self.map_update_angle, 0, math.pi, "rad")
+        check_number("explorer.map_update_period", self.map_update_period, 0, 60, "s")
         if self.selection is None:  # each method uses its own heuristic unless told
             object.__setattr__(self, "selection", SelectionParams(heuristic=self.method))
 
@@ -117,6 +132,7 @@ class Explorer:
         self._checked_at = -math.inf
         self._look_started = None
         self._looked = False
+        self._mapped_at = None         # (time, x, y, yaw) of the last scan put in the map
         self.frontier_path = None      # (K, 2) while following a path to a frontier
         self._frontier_excluded = []   # frontier targets reached or given up on
         self._frontier_planned = self._frontier_since = -math.inf
@@ -140,7 +156,9 @@ class Explorer:
         self._track(time, robot)
         to_odom = _frame(x, y, yaw)
         hits = beams.points()
-        self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin)
+        if self._map_due(time, pose):
+            self._mapped_at = (time, x, y, yaw)
+            self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin)
         found = (cluster_candidates(beams, self.params.clusters) if self.params.method == "cae"
                  else gdae_points(beams, self.params.poi))
         self.store.add(to_odom(found.xy), found.kind, time)
@@ -181,6 +199,16 @@ class Explorer:
         return Decision(DONE, outcome=outcome)
 
     # ------------------------------------------------------------------ internals
+
+    def _map_due(self, time, pose):
+        """Whether this scan goes into the map (see map_update_*)."""
+        if self._mapped_at is None:
+            return True
+        p = self.params
+        t0, x0, y0, yaw0 = self._mapped_at
+        return (time - t0 >= p.map_update_period
+                or abs(math.remainder(pose[2] - yaw0, math.tau)) >= p.map_update_angle
+                or math.hypot(pose[0] - x0, pose[1] - y0) >= p.map_update_distance)
 
     def _track(self, time, robot):
         if self.trajectory:
