@@ -12,7 +12,7 @@ Commands:
     eval MODEL... --world W [--episodes N] [--out DIR]   (success / collision / timeout)
     eval-avoid MODEL... [--episodes N] --out DIR         (env1 and env2, table and bar chart)
     plot-training LABEL=RUN_DIR... --out PNG             (average-reward curves)
-    bench WORLD... --methods cae gdae dijkstra --trials N --workers K --out DIR
+    bench WORLD... --methods cae gdae dijkstra --trials N --workers K --out DIR [--bags]
 """
 import argparse
 import json
@@ -75,6 +75,8 @@ def main(argv=None):
     bn.add_argument("--time-limit", type=float, default=600.0)
     _add_controller_args(bn)
     bn.add_argument("--out", required=True)
+    bn.add_argument("--bags", action="store_true",
+                    help="also write each trial's bag to OUT/bags/ (for analyze)")
     args = parser.parse_args(argv)
 
     if args.command == "train":
@@ -145,7 +147,8 @@ def main(argv=None):
     elif args.command == "bench":
         from .analysis.benchmark import run_benchmark
         run_benchmark(args.worlds, args.methods, args.trials, args.workers, args.out,
-                      time_limit=args.time_limit, policy=_policy(args, parser))
+                      time_limit=args.time_limit, policy=_policy(args, parser),
+                      bags=args.bags)
         print((Path(args.out) / "table.md").read_text())
     elif args.command == "plot-training":
         from .policy.curves import plot_curves

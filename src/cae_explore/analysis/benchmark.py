@@ -10,21 +10,31 @@ from .tables import world_tables, write_results
 def _one(job):
     os.environ["OMP_NUM_THREADS"] = "1"
     from ..runner import run_trial
-    world, method, seed, time_limit, policy = job
+    world, method, seed, time_limit, policy, bag = job
+    if bag is not None:
+        Path(bag).unlink(missing_ok=True)  # a rerun replaces the trial's bag
     result, _, _ = run_trial(world, method=method, seed=seed, time_limit=time_limit,
-                             policy=policy)
+                             policy=policy, bag=bag)
     return asdict(result)
 
 
 def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progress=True,
-                  policy=None):
+                  policy=None, bags=False):
     """Run the trials, write ``out/results.csv`` and ``out/table.md``; returns the rows.
 
     ``policy``: numpy actor path the explorers drive with (None: the simple controller).
+    ``bags``: also write every trial's bag to ``out/bags/WORLD_METHOD_SEED.bag`` (for
+    ``cae-explore analyze``).
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [(str(w), m, s, time_limit, policy) for w in worlds for m in methods for s in range(trials)]
+    if bags:
+        (out / "bags").mkdir(exist_ok=True)
+
+    def bag(world, method, seed):
+        return str(out / "bags" / f"{Path(world).stem}_{method}_{seed}.bag") if bags else None
+    jobs = [(str(w), m, s, time_limit, policy, bag(w, m, s))
+            for w in worlds for m in methods for s in range(trials)]
     rows = []
     bar = None
     if progress:
