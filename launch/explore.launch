@@ -17,8 +17,11 @@
   <arg name="rviz" default="false"/>
   <arg name="run_name" default="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
 
+  <arg name="laser" default=""/>  <!-- the simulator's laser: "" = the world's (sim.launch) -->
+
   <include file="$(find cae_explore)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
+    <arg name="laser" value="$(arg laser)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """rostest node: explore.launch reaches the corridor goal; its bag analyses to the same run.
 
+With ``~check_bag: false`` only the outcome is checked (the laser-profile tests).
+
 Waits for the explorer's outcome, stops ``rosbag record`` (which closes the bag), then
 reads the bag with ``cae_explore.analysis.bags`` (rosbags), as ``cae-explore analyze`` does.
 """
@@ -28,7 +30,7 @@ class ExploreCorridorTest(unittest.TestCase):
 
     def test_goal_reached_and_bag_agrees(self):
         limit = rospy.get_param("~sim_time_limit")
-        bag = rospy.get_param("~bag")
+        bag = rospy.get_param("~bag", "")
         while not rospy.is_shutdown():
             with self.lock:
                 status = self.status
@@ -40,6 +42,8 @@ class ExploreCorridorTest(unittest.TestCase):
             rospy.sleep(0.5)
         self.assertEqual(status.outcome, "reached", "outcome %r after %.1f s, %.1f m"
                          % (status.outcome, status.elapsed, status.distance_travelled))
+        if not rospy.get_param("~check_bag", True):
+            return
         rospy.sleep(1.0)  # let the record node write the final status messages
         with self.lock:
             reported = self.status.distance_travelled
