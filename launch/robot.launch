@@ -5,15 +5,21 @@
   <arg name="method" default="cae"/>
   <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
   <arg name="cmd_vel" default="/mobile_base/commands/velocity"/>
+  <!-- params/profiles/NAME/{explorer,policy}.yaml: turtlebot2_urg04lx or turtlebot2_utm30lx -->
+  <arg name="profile" default="turtlebot2_urg04lx"/>
 
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen">
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <rosparam command="load"
+              file="$(find cae_explore)/params/profiles/$(arg profile)/explorer.yaml"/>
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="external"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
   <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen">
     <rosparam command="load" file="$(find cae_explore)/params/policy.yaml"/>
+    <rosparam command="load"
+              file="$(find cae_explore)/params/profiles/$(arg profile)/policy.yaml"/>
     <param name="model" value="$(arg model)"/>
     <remap from="waypoint" to="cae_explorer/waypoint"/>
     <remap from="status" to="cae_explorer/status"/>
