@@ -4,9 +4,10 @@ Nothing here is tied to one sensor: the beam count, field of view, sign of the a
 increment, range limits and the laser's mount pose all come from the scan and its
 parameters. Readings are sorted into three kinds, as REP 117 defines them:
 
-* ``hit``: finite and inside [range_min, range_max]: a surface was seen;
+* ``hit``: finite, inside [range_min, range_max] and above 0: a surface was seen;
 * ``open``: ``+inf`` or beyond range_max: nothing within range along that beam;
-* ``invalid``: NaN, negative, ``-inf`` or below range_min: no information.
+* ``invalid``: NaN, negative, zero, ``-inf`` or below range_min: no information (many
+  drivers that predate REP 117 report 0 for "no echo"; it is never a surface at the lens).
 """
 import math
 from dataclasses import dataclass
@@ -96,7 +97,8 @@ def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_m
     order = np.argsort(angle, kind="stable")
     angle, ranges = angle[order], ranges[order]
     with np.errstate(invalid="ignore"):
-        hit = np.isfinite(ranges) & (ranges >= range_min) & (ranges <= range_max)
+        hit = (np.isfinite(ranges) & (ranges >= range_min) & (ranges <= range_max)
+               & (ranges > 0))
         open_ = (ranges == np.inf) | (np.isfinite(ranges) & (ranges > range_max))
     rng = np.where(hit, ranges, np.where(open_, np.inf, np.nan))
     return Beams(angle=angle, range=rng, hit=hit, open=open_, origin=np.array([mx, my]),

@@ -30,6 +30,7 @@ from cae_explore.params import check_choice, check_number
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.planning.selection import candidate_costs
+from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
 from cae_explore.safety import SafetyLayer, SafetyParams
 
@@ -46,6 +47,7 @@ class ExplorerNode:
             robot_radius=self.explorer_params.clusters.robot_radius))
         self.odom_time = None
         self.lock = threading.Lock()
+        self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
         self.explorer = None
         self.odom = None          # (x, y, yaw) last accepted
         self.goal_time = None
@@ -104,6 +106,9 @@ class ExplorerNode:
         self.start((x, y))
 
     def on_odom(self, msg):
+        if not self.odom_order.accept(msg.header.stamp.to_sec()):
+            rospy.logwarn_throttle(5.0, "cae_explorer: odom ignored: %s" % self.odom_order.reason)
+            return
         pose = convert.pose_from_odometry(msg)
         if pose is None:
             return
@@ -117,6 +122,9 @@ class ExplorerNode:
             self.odom, self.odom_time = pose, rospy.get_time()
 
     def on_scan(self, msg):
+        if not self.scan_order.accept(msg.header.stamp.to_sec()):
+            rospy.logwarn_throttle(5.0, "cae_explorer: scan ignored: %s" % self.scan_order.reason)
+            return
         beams = convert.beams_from_msg(msg, self.mount)
         if beams is None:
             return

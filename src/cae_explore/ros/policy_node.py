@@ -22,6 +22,7 @@ from cae_explore.msg import ExplorationStatus
 from cae_explore.params import check_number
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import DriverParams, PolicyDriver
+from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
 from cae_explore.safety import SafetyLayer, SafetyParams
 
@@ -47,6 +48,7 @@ class PolicyNode:
         self.mount = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
                                         -7, 7) for k in ("x", "y", "yaw"))
         self.lock = threading.Lock()
+        self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
         self.pose = self.odom_time = self.goal = None
         self.scan_time = None
         self.finished = False
@@ -59,6 +61,9 @@ class PolicyNode:
         rospy.loginfo("cae_policy: model %s (%s)", model, actor.meta.get("layout", "")[:40])
 
     def on_odom(self, msg):
+        if not self.odom_order.accept(msg.header.stamp.to_sec()):
+            rospy.logwarn_throttle(5.0, "cae_policy: odom ignored: %s" % self.odom_order.reason)
+            return
         pose = convert.pose_from_odometry(msg)
         if pose is not None:
             with self.lock:
@@ -77,6 +82,9 @@ class PolicyNode:
                 self.goal = None
 
     def on_scan(self, msg):
+        if not self.scan_order.accept(msg.header.stamp.to_sec()):
+            rospy.logwarn_throttle(5.0, "cae_policy: scan ignored: %s" % self.scan_order.reason)
+            return
         beams = convert.beams_from_msg(msg, self.mount)
         if beams is None:
             return
