@@ -14,6 +14,7 @@ shutdown_on_done: false     # end the node (and a required launch) with the outc
 laser_x: 0.0                # laser mount on base_link, m
 laser_y: 0.0                # m
 laser_yaw: 0.0              # rad
+laser_upside_down: false    # rolled over (upside down): its beam angles are mirrored
 world: ""                   # run name published on /cae_explore/run_info (latched, for bags)
 seed: 0                     # recorded in /cae_explore/run_info
 # goal: [x, y]              # in odom_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)

@@ -9,6 +9,7 @@ alpha_max: 2.0            # rad/s^2
 laser_x: 0.0              # laser mount on base_link, m
 laser_y: 0.0
 laser_yaw: 0.0            # rad
+laser_upside_down: false  # rolled over (upside down): its beam angles are mirrored
 robot_radius: 0.177       # m (Kobuki)
 # The safety layer between the policy and cmd_vel (cae_explore.safety):
 safety_margin: 0.05       # m the swept braking path keeps from any laser hit, [0, 2]

@@ -138,3 +138,25 @@ def test_bad_readings_never_become_candidates():
     assert not beams.hit.any() and not beams.open.any()
     assert len(cluster_candidates(beams).xy) == 0
     assert len(gdae_points(beams).xy) == 0
+
+
+def test_an_upside_down_laser_sees_the_same_scene_mirrored_back():
+    """Rolled over, a laser's beam at +a looks where a normal one's beam at -a looks; with
+    upside_down set, both give the same robot-frame beams."""
+    import math
+
+    import numpy as np
+
+    from cae_explore.perception import check_scan
+    rng = np.random.default_rng(3)
+    n = 541
+    inc = math.radians(270) / (n - 1)
+    scene = rng.uniform(0.5, 10.0, n)  # robot-frame ranges at angles -135 .. +135 deg
+    normal = check_scan(-math.radians(135), inc, 0.05, 30.0, scene, math.radians(135))
+    flipped = check_scan(-math.radians(135), inc, 0.05, 30.0, scene[::-1], math.radians(135),
+                         mount=(0.0, 0.0, 0.0, True))
+    np.testing.assert_allclose(flipped.angle, normal.angle, atol=1e-12)
+    np.testing.assert_allclose(flipped.range, normal.range)
+    # Without the flag the same readings describe the mirrored scene.
+    wrong = check_scan(-math.radians(135), inc, 0.05, 30.0, scene[::-1], math.radians(135))
+    assert not np.allclose(wrong.range, normal.range)

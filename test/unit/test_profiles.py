@@ -12,7 +12,7 @@ REPO = Path(__file__).resolve().parents[2]
 PROFILES = sorted((REPO / "params" / "profiles").iterdir())
 NODE_ONLY = {"controller", "odom_frame", "status_rate", "candidates_rate", "map_rate",
              "time_limit", "max_odom_jump", "shutdown_on_done", "laser_x", "laser_y",
-             "laser_yaw", "goal", "world", "seed"}
+             "laser_yaw", "laser_upside_down", "goal", "world", "seed"}
 
 
 def test_both_turtlebot_profiles_ship():

@@ -63,8 +63,9 @@ def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_m
         range_min, range_max: valid range, m.
         ranges: ``(N,)`` readings, m.
         angle_max: last beam angle, rad; when given, it must agree with N within one beam.
-        mount: laser pose on the robot ``(x, y, yaw)``, m and rad; ``yaw = pi`` with a
-            mirrored increment describes a laser mounted upside down.
+        mount: laser pose on the robot ``(x, y, yaw)`` or ``(x, y, yaw, upside_down)``, m
+            and rad. ``upside_down`` true: the laser is rolled over (about its own x
+            axis), so its beam angles are mirrored (left becomes right) before the yaw.
     Raises:
         ScanError: naming the field that makes the scan unusable.
     """
@@ -91,8 +92,12 @@ def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_m
             raise ScanError(f"scan has {n} ranges but its angles describe {expected:.1f} beams "
                             f"(angle_min {angle_min}, angle_max {angle_max}, increment "
                             f"{angle_increment})")
-    mx, my, myaw = (float(v) for v in mount)
-    angle = angle_min + angle_increment * np.arange(n) + myaw
+    mx, my, myaw = (float(v) for v in mount[:3])
+    upside_down = len(mount) > 3 and bool(mount[3])
+    angle = angle_min + angle_increment * np.arange(n)
+    if upside_down:
+        angle = -angle
+    angle = angle + myaw
     angle = (angle + math.pi) % TWO_PI - math.pi
     order = np.argsort(angle, kind="stable")
     angle, ranges = angle[order], ranges[order]

@@ -51,7 +51,8 @@ class ExplorerNode:
         self.explorer = None
         self.odom = None          # (x, y, yaw) last accepted
         self.goal_time = None
-        self.mount = (self.p["laser_x"], self.p["laser_y"], self.p["laser_yaw"])
+        self.mount = (self.p["laser_x"], self.p["laser_y"], self.p["laser_yaw"],
+                      self.p["laser_upside_down"])
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.pub_cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
@@ -224,6 +225,7 @@ NODE_DEFAULTS = {
     "max_odom_jump": 1.0,     # m in one odometry message
     "shutdown_on_done": False,
     "laser_x": 0.0, "laser_y": 0.0, "laser_yaw": 0.0,  # laser mount on base_link, m, rad
+    "laser_upside_down": False,  # rolled over: its beam angles are mirrored
     "world": "",              # run name for /cae_explore/run_info (bags), e.g. the world
     "seed": 0,                # recorded in /cae_explore/run_info
 }
@@ -253,9 +255,16 @@ def read_params(private):
         "laser_x": check_number("~laser_x", g["laser_x"], -5, 5, "m"),
         "laser_y": check_number("~laser_y", g["laser_y"], -5, 5, "m"),
         "laser_yaw": check_number("~laser_yaw", g["laser_yaw"], -7, 7, "rad"),
+        "laser_upside_down": _check_bool("~laser_upside_down", g["laser_upside_down"]),
         "world": str(g["world"]),
         "seed": int(check_number("~seed", g["seed"], 0, 2 ** 31)),
     }
+
+
+def _check_bool(name, value):
+    if not isinstance(value, bool):
+        raise CaeError("%s: expected true or false, got %r" % (name, value))
+    return value
 
 
 def main():

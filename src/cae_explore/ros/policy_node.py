@@ -47,6 +47,10 @@ class PolicyNode:
             alpha_max=limits["alpha_max"], **safety))
         self.mount = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
                                         -7, 7) for k in ("x", "y", "yaw"))
+        upside_down = rospy.get_param("~laser_upside_down", False)
+        if not isinstance(upside_down, bool):
+            raise CaeError("~laser_upside_down: expected true or false, got %r" % (upside_down,))
+        self.mount += (upside_down,)
         self.lock = threading.Lock()
         self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
         self.pose = self.odom_time = self.goal = None
