@@ -66,6 +66,9 @@ def main(argv=None):
     pt.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
     pt.add_argument("--out", required=True)
     pt.add_argument("--window", type=int, default=100)
+    pt.add_argument("--transfer-check", nargs=2, metavar=("SCRATCH", "TRANSFER"),
+                    help="labels of a from-scratch and a transferred run: print the steps "
+                         "each needed to reach the scratch run's final average reward")
     bn = sub.add_parser("bench", help="every world x method x seed, in parallel")
     bn.add_argument("worlds", nargs="+")
     bn.add_argument("--methods", nargs="+", default=["cae", "gdae", "dijkstra"],
@@ -155,6 +158,16 @@ def main(argv=None):
         runs = dict(r.split("=", 1) for r in args.runs)
         plot_curves(runs, args.out, window=args.window)
         print(args.out)
+        if args.transfer_check:
+            from .policy.curves import transfer_speedup
+            scratch, transfer = args.transfer_check
+            final, n_scratch, n_transfer = transfer_speedup(runs[scratch], runs[transfer],
+                                                            args.window)
+            verdict = ("pays" if n_transfer is not None and n_transfer <= n_scratch / 2
+                       else "does NOT pay")
+            print(json.dumps({"scratch_final_average": round(final, 3),
+                              "scratch_steps": n_scratch, "transfer_steps": n_transfer,
+                              "transfer": verdict}))
     return 0
 
 

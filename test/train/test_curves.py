@@ -2,6 +2,7 @@
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from cae_explore.policy.curves import moving_average, plot_curves, read_episodes
 from cae_explore.policy.train import TrainConfig, train
@@ -30,3 +31,21 @@ def test_short_training_run_logs_checkpoints_resumes_and_plots(tmp_path):
     assert steps2[-1] > steps[-1] and np.all(np.diff(steps2) > 0)
     plot_curves({"short": tmp_path / "run"}, tmp_path / "c.png", window=3)
     assert read_image(tmp_path / "c.png").shape[0] > 100
+
+
+def test_transfer_speedup_from_two_logs(tmp_path):
+    from cae_explore.policy.curves import transfer_speedup
+    header = "episode,steps,return,length,event,wall_s\n"
+    # Scratch climbs from -100 to 50 over 20 episodes of 1000 steps; transfer starts at 40.
+    scratch = "".join(f"{k},{1000 * (k + 1)},{-100 + 150 * k / 19:.3f},1000,goal,0\n"
+                      for k in range(20))
+    transfer = "".join(f"{k},{1000 * (k + 1)},{40 + k:.3f},1000,goal,0\n" for k in range(20))
+    for name, body in (("a", scratch), ("c", transfer)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "episodes.csv").write_text(header + body)
+    final, n_scratch, n_transfer = transfer_speedup(tmp_path / "a", tmp_path / "c", window=3)
+    # Final level of scratch: the mean of its last 3 returns, reached at its last episode.
+    assert final == pytest.approx((50 + (50 - 150 / 19) + (50 - 300 / 19)) / 3, abs=1e-3)
+    assert n_scratch == 20000
+    # Transfer's 3-episode mean passes 42.1 at its 5th episode: (42 + 43 + 44) / 3 = 43.
+    assert n_transfer == 5000

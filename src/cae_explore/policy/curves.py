@@ -41,3 +41,25 @@ def plot_curves(runs, path, window=100, title="average episode reward"):
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def steps_to_reach(run_dir, level, window=100):
+    """First environment step at which the run's moving-average return reaches ``level``
+    (None if it never does)."""
+    steps, returns, _ = read_episodes(run_dir)
+    reached = np.flatnonzero(moving_average(returns, window) >= level)
+    return int(steps[reached[0]]) if len(reached) else None
+
+
+def transfer_speedup(scratch_dir, transfer_dir, window=100):
+    """The paper's "transfer pays" check, from two training logs.
+
+    The scratch run's final level is the moving average over its last ``window``
+    episodes; it first got there at ``scratch_steps``. Returns ``(final_level,
+    scratch_steps, transfer_steps)``, ``transfer_steps`` None when the transferred run
+    never reached that level. Transfer pays when ``transfer_steps <= scratch_steps / 2``.
+    """
+    _, returns, _ = read_episodes(scratch_dir)
+    final = float(np.mean(returns[-window:]))
+    return final, steps_to_reach(scratch_dir, final, window), steps_to_reach(transfer_dir, final,
+                                                                              window)
