@@ -165,6 +165,14 @@ to the robot (0.5-1.5 m/s) and 0-2 that ignore it and walk across or head-on alo
 (0.5-1.2 m/s). Built by tools/build_worlds.py.""",
           {"name": "train_dynamic", "laser": "urg04lx",
            "generator": dict(base, pedestrians=[2, 4], crossers=[0, 2])})
+    write("train_avoid", """
+Avoidance-focused transfer worlds: the arena with fewer obstacles (0-3 boxes, 0-1 walls,
+0-2 pillars), goals 4-8 m away, 1-3 people who ignore the robot and cross its way or come
+at it head-on (half of them), 0-2 who react to it. Built by tools/build_worlds.py.""",
+          {"name": "train_avoid", "laser": "urg04lx",
+           "generator": dict(base, boxes=[0, 3], walls=[0, 1], circles=[0, 2],
+                             goal_distance=[4.0, 8.0], pedestrians=[0, 2], crossers=[1, 3],
+                             head_on_probability=0.5)})
 
 
 def avoidance_scenes():

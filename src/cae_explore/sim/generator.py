@@ -74,15 +74,16 @@ def generate_layout(template, rng, robot_radius):
             for s in speeds]
     n_crossers = count("crossers") if "crossers" in g else 0
     world.pedestrians = list(world.pedestrians) + [
-        _crosser(world, rng, hx, hy) for _ in range(n_crossers)]
+        _crosser(world, rng, hx, hy, g.get("head_on_probability", 0.35))
+        for _ in range(n_crossers)]
     return world
 
 
-def _crosser(world, rng, hx, hy, radius=0.25):
+def _crosser(world, rng, hx, hy, head_on, radius=0.25):
     """A pedestrian that ignores the robot and walks across (or head-on along) its way.
 
-    The avoidance scenes' situations drawn at random (our choice): with probability 0.35
-    it walks from beyond the goal back past the start, head-on; otherwise it walks to and
+    The avoidance scenes' situations drawn at random (our choice): with probability
+    ``head_on`` it walks from beyond the goal back past the start, head-on; otherwise to and
     fro on a 4-8 m line that crosses the start-goal segment at 30-90 deg, 30-90% of the way
     along; 0.5-1.2 m/s (faster walkers that ignore the robot and come at it head-on leave
     a 0.5 m/s robot no way out, and training then only learns to freeze). It starts at a
@@ -98,7 +99,7 @@ def _crosser(world, rng, hx, hy, radius=0.25):
     def clamp(p):
         return [min(max(p[0], -lim[0]), lim[0]), min(max(p[1], -lim[1]), lim[1])]
 
-    if rng.uniform() < 0.35:
+    if rng.uniform() < head_on:
         beyond = float(rng.uniform(0.0, 1.5))
         a = clamp([gx + ux * beyond, gy + uy * beyond])
         b = clamp([sx - ux, sy - uy])

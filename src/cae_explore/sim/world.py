@@ -29,7 +29,8 @@ PEDESTRIAN_KEYS = {"start", "waypoints", "mode", "wander", "speed", "radius", "r
                    "count", "area"}
 PEDESTRIAN_DEFAULTS = {"speed": 1.0, "radius": 0.25, "reacts_to_robot": True, "mode": "loop"}
 GENERATOR_KEYS = {"size", "boxes", "box_size", "walls", "wall_length", "circles",
-                  "circle_radius", "pedestrians", "crossers", "goal_distance", "clearance"}
+                  "circle_radius", "pedestrians", "crossers", "head_on_probability",
+                  "goal_distance", "clearance"}
 JITTER_KEYS = {"speed", "start"}
 
 
@@ -407,11 +408,14 @@ class _Checker:
         self.keys(value, GENERATOR_KEYS, "generator")
         out = dict(size=[10.0, 10.0], boxes=[3, 6], box_size=[0.3, 1.5], walls=[0, 2],
                    wall_length=[1.0, 4.0], circles=[0, 3], circle_radius=[0.15, 0.5],
-                   pedestrians=[0, 0], crossers=[0, 0], goal_distance=[2.0, 8.0],
-                   clearance=0.3)
+                   pedestrians=[0, 0], crossers=[0, 0], head_on_probability=0.35,
+                   goal_distance=[2.0, 8.0], clearance=0.3)
         for k, v in value.items():
             if k == "clearance":
                 out[k] = self.number(v, f"generator.{k}", 0, 10)
+                continue
+            if k == "head_on_probability":
+                out[k] = self.number(v, f"generator.{k}", 0, 1)
                 continue
             if not isinstance(v, list) or len(v) != 2:
                 self.fail(f"generator.{k}", f"expected [low, high], got {v!r}")
