@@ -1,10 +1,11 @@
 # The paper's third site (Fig. 12): a densely populated underground car park with few static
-# obstacles, goal in an unreachable area. Hall 48 m x 32 m, pillars (r 0.35 m) on a 7 m x 8 m
-# grid, cars 1.9 m x 4.5 m in some bays (fixed seed 7), 14 people. The goal (43, 27) is
-# inside the closed room x 40-46, y 24-30. Built by tools/build_worlds.py.
+# obstacles, goal out of sight behind walls. Hall 48 m x 32 m, pillars (r 0.35 m) on a
+# 7 m x 8 m grid, cars 1.9 m x 4.5 m in some bays (fixed seed 7), 14 people. The goal
+# (43, 27) is inside the room x 40-46, y 24-30, whose only door (x 42.4-43.6) is in its north
+# wall. Built by tools/build_worlds.py.
 name: car_park
-description: Underground car park hall 48 m x 32 m with a pillar grid, parked cars and a crowd; the goal
-  lies inside a closed plant room, out of sight and unreachable, as in the paper.
+description: 'Underground car park hall 48 m x 32 m with a pillar grid, parked cars and a crowd; the goal
+  lies inside a plant room whose only door faces away from the start: out of sight behind walls.'
 laser: utm30lx
 start: [2.0, 2.0, 0.0]
 goal: [43.0, 27.0]
@@ -14,11 +15,12 @@ walls:
   - [48, 32]
   - [0, 32]
   - [0, 0]
-- - [40, 24]
-  - [46, 24]
-  - [46, 30]
+- - [42.4, 30]
   - [40, 30]
   - [40, 24]
+  - [46, 24]
+  - [46, 30]
+  - [43.6, 30]
 boxes:
 - center: [5.75, 1.4]
   size: [1.9, 4.5]

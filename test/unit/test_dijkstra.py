@@ -37,3 +37,14 @@ def test_follower_reaches_the_goal_through_the_runner():
                                  time_limit=120)
     assert result.outcome == "reached" and result.collisions == 0
     assert result.candidates == 0 and result.distance_m < agent.path_length + 0.5
+
+
+def test_the_car_park_goal_is_reachable_only_through_the_plant_room_door():
+    from cae_explore.planning.dijkstra import shortest_path
+    from cae_explore.sim import load_world
+    world = load_world(REPO / "worlds" / "car_park.yaml")
+    path, length = shortest_path(world, np.array(world.start[:2]), np.array(world.goal))
+    assert path is not None
+    # In through the door (x 42.4-43.6 at y = 30): the path passes north of the room.
+    assert path[:, 1].max() > 30.0
+    assert np.hypot(*(world.goal - np.array(world.start[:2]))) < length < 60.0
