@@ -112,9 +112,12 @@ def main(argv=None):
         out.mkdir(parents=True, exist_ok=True)
         if rows:
             from .analysis.report import world_figures
+            from .analysis.tables import paper_targets
             write_results(rows, out / "results.csv")
             (out / "table.md").write_text(world_tables(rows))
+            (out / "targets.md").write_text(paper_targets(rows))
             print(world_tables(rows))
+            print(paper_targets(rows))
             for path in world_figures(args.bags, out / "figures"):
                 print(f"figure: {path}")
         return 1 if errors and not rows else 0

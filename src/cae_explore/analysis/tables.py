@@ -1,5 +1,6 @@
 """Results: one CSV row per trial, and per-world Markdown tables as in the paper."""
 import csv
+import math
 from collections import defaultdict
 
 import numpy as np
@@ -46,3 +47,50 @@ def world_tables(rows):
     return "\n".join(out)
 
 
+
+
+def paper_targets(rows, distance_ratio=1.3):
+    """Markdown: the whole-system targets per world, each ``met`` or ``MISSED``.
+
+    Per world with CAE trials: CAE reaches the goal in every trial; CAE's mean distance
+    (over its successful trials) is at most ``distance_ratio`` x Dijkstra's; CAE generates
+    fewer candidate points than GDAE (means over all trials); and in the cafeteria CAE's
+    mean time is at most GDAE's. A target whose baseline did not run reads ``n/a``.
+    """
+    by = defaultdict(lambda: defaultdict(list))
+    for r in rows:
+        by[r["world"]][r["method"]].append(r)
+
+    def mean(trials, key, successful=True):
+        pick = [t for t in trials if int(t["reached"])] if successful else trials
+        return float(np.mean([float(t[key]) for t in pick])) if pick else float("nan")
+
+    def verdict(ok):
+        return "n/a" if ok is None else ("met" if ok else "MISSED")
+
+    lines = ["| world | target | value | verdict |", "|---|---|---|---|"]
+    for world in sorted(by):
+        m = by[world]
+        if "cae" not in m:
+            continue
+        cae = m["cae"]
+        reached = sum(int(t["reached"]) for t in cae)
+        lines.append(f"| {world} | CAE reaches the goal in every trial | {reached}/{len(cae)} "
+                     f"| {verdict(reached == len(cae))} |")
+        shortest = mean(m["dijkstra"], "distance_m") if "dijkstra" in m else math.nan
+        if not math.isnan(shortest):
+            ratio = mean(cae, "distance_m") / shortest  # NaN when CAE never arrived: missed
+            lines.append(f"| {world} | CAE mean distance <= {distance_ratio:g} x Dijkstra's | "
+                         f"{ratio:.2f} x | {verdict(ratio <= distance_ratio)} |")
+        else:
+            lines.append(f"| {world} | CAE mean distance <= {distance_ratio:g} x Dijkstra's | "
+                         f"no Dijkstra run reached | {verdict(None)} |")
+        if "gdae" in m:
+            c, g = mean(cae, "candidates", False), mean(m["gdae"], "candidates", False)
+            lines.append(f"| {world} | CAE candidates < GDAE's | {c:.0f} vs {g:.0f} | "
+                         f"{verdict(c < g)} |")
+            if world == "cafeteria":
+                tc, tg = mean(cae, "time_s"), mean(m["gdae"], "time_s")
+                lines.append(f"| {world} | CAE mean time <= GDAE's | {tc:.1f} s vs {tg:.1f} s | "
+                             f"{verdict(tc <= tg)} |")
+    return "\n".join(lines) + "\n"
