@@ -81,6 +81,8 @@ frontier:                   # last resort before "unreachable": a path over the 
   exclusion_radius: 1.5     # m round frontiers reached or given up on
   lookahead: 1.2            # m along the path: the waypoint
   replan_period: 2.0        # s
+  stall_distance: 0.3       # m: not moved this far ...
+  stall_time: 10.0          # s ... in this long: the frontier is given up on
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8}
 #   (by default each method uses its own heuristic)

@@ -15,7 +15,10 @@ store (merge, prune, visit), then act on the state:
   candidate appears.
 * local optimum: no progress toward the goal for ``progress_timeout`` or a frozen robot
   (spread of recent positions below ``frozen_spread``): the area round the robot is
-  blacklisted, the waypoint fails, and the robot backtracks to the best stored candidate.
+  blacklisted, the waypoint fails, and the robot follows a path over the built map to the
+  frontier that best leads to the goal (``frontier`` state, candidates ignored until it
+  is reached or given up on), or, with no frontier, backtracks to the best stored
+  candidate.
 
 The run ends with an outcome: ``reached`` (within ``goal_tolerance``), ``unreachable``
 (nothing left to try), ``timeout`` or ``collision`` (the last two decided by the caller,
@@ -136,6 +139,8 @@ class Explorer:
         self.frontier_path = None      # (K, 2) while following a path to a frontier
         self._frontier_excluded = []   # frontier targets reached or given up on
         self._frontier_planned = self._frontier_since = -math.inf
+        self._frontier_committed = False  # escaping a local optimum: follow to the end
+        self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
 
     # ------------------------------------------------------------------ public
 
@@ -168,11 +173,14 @@ class Explorer:
         if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
             return self.finish("reached")
         if self.state == FRONTIER:
-            if len(self.store.open_indices()) or self._goal_in_sight(robot, beams, pose):
-                self.frontier_path = None
+            if self._goal_in_sight(robot, beams, pose) or (
+                    not self._frontier_committed and len(self.store.open_indices())):
+                self.frontier_path, self._frontier_committed = None, False
                 self.state = SELECT
             else:
-                return self._follow_frontier(time, robot)
+                decision = self._follow_frontier(time, robot)
+                if decision is not None:
+                    return decision
         if self._stuck(time, robot):
             self._escape(time, robot)
         if self.state == DRIVE and self._must_reselect(time, robot):
@@ -184,7 +192,12 @@ class Explorer:
         if self.state in (SELECT, LOOK_AROUND):
             self._select(time, robot, beams, to_odom, pose)
         if self.state == FRONTIER:
-            return self._follow_frontier(time, robot)
+            decision = self._follow_frontier(time, robot)
+            if decision is not None:
+                return decision
+            self._select(time, robot, beams, to_odom, pose)
+            if self.state == FRONTIER:  # nothing open: the last resort takes over
+                return self._follow_frontier(time, robot)
         if self.state == LOOK_AROUND:
             if time - self._look_started > self.params.look_around_time:
                 return self._follow_frontier(time, robot)
@@ -244,6 +257,15 @@ class Explorer:
         self._best_goal_distance = float(np.hypot(*(self.goal - robot)))
         self._history.clear()
         self.state = SELECT
+        # Out of the local optimum along the built map, to the frontier that best leads to
+        # the goal, ignoring the candidates round here until it is reached (our choice).
+        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
+                                self._frontier_excluded)
+        if path is not None:
+            self.state, self._frontier_committed = FRONTIER, True
+            self.frontier_path = path
+            self._frontier_since = self._frontier_planned = self._frontier_moved = time
+            self._frontier_anchor = robot.copy()
 
     def _must_reselect(self, time, robot):
         if np.hypot(*(self.waypoint - robot)) < self.params.reach_radius:
@@ -293,16 +315,24 @@ class Explorer:
 
     def _follow_frontier(self, time, robot):
         """Drive along a path to the best frontier of the built map (re-planned), or end
-        ``unreachable`` when no frontier is reachable."""
+        ``unreachable`` when no frontier is reachable. Returns None (state ``select``) when
+        an escape's frontier has been reached or given up on."""
         p, fp = self.params, self.params.frontier
         path = self.frontier_path
         if path is not None:
             target = path[-1]
             arrived = np.hypot(*(target - robot)) < p.reach_radius
+            if np.hypot(*(robot - self._frontier_anchor)) > fp.stall_distance:
+                self._frontier_anchor, self._frontier_moved = robot.copy(), time
+            stalled = time - self._frontier_moved > fp.stall_time
             overdue = time - self._frontier_since > p.waypoint_timeout
-            if arrived or overdue:  # mapped, or cannot be reached: never again
+            if arrived or overdue or stalled:  # mapped, or cannot be reached: never again
                 self._frontier_excluded.append(target.copy())
                 path = None
+                if self._frontier_committed:  # the escape is over: back to the candidates
+                    self.frontier_path, self._frontier_committed = None, False
+                    self.state = SELECT
+                    return None
         if path is None or time - self._frontier_planned >= fp.replan_period:
             new = plan_to_frontier(self.grid, robot, self.goal, fp, self._frontier_excluded)
             self._frontier_planned = time
@@ -311,6 +341,7 @@ class Explorer:
                 return self.finish("unreachable")
             if path is None or np.hypot(*(new[-1] - path[-1])) > fp.exclusion_radius:
                 self._frontier_since = time  # a new target: its own time allowance
+                self._frontier_anchor, self._frontier_moved = robot.copy(), time
             path = new
         self.frontier_path = path
         self.state = FRONTIER

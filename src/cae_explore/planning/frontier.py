@@ -38,6 +38,8 @@ class FrontierParams:
         lookahead: the waypoint is this far along the path (the carrot the controller
             drives to).
         replan_period: s between plans while following a path.
+        stall_distance, stall_time (s): a frontier is given up on when the robot has not
+            moved stall_distance in stall_time while following the path to it.
     """
 
     resolution: float = 0.2
@@ -48,9 +50,12 @@ class FrontierParams:
     exclusion_radius: float = 1.5
     lookahead: float = 1.2
     replan_period: float = 2.0
+    stall_distance: float = 0.3
+    stall_time: float = 10.0
 
     def __post_init__(self):
-        for name in ("resolution", "robot_radius", "lookahead", "replan_period"):
+        for name in ("resolution", "robot_radius", "lookahead", "replan_period",
+                     "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
         for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
