@@ -13,6 +13,7 @@ import numpy as np
 from .params import check_number
 from .perception import check_scan
 from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
+from .planning.controller import pursue
 from .planning.dijkstra import DijkstraFollower
 from .safety import SafetyLayer, SafetyParams
 from .sim import Simulator, load_world
@@ -59,8 +60,12 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             when ``policy`` is None.
         policy: optional path of a numpy actor (``models/*.npz``): the TD3 policy drives
             to the explorer's waypoints through :class:`PolicyDriver`, as the policy node
-            does. Either controller's command passes the :class:`SafetyLayer`, as on the
-            robot. The Dijkstra baseline always uses its own path follower.
+            does, for every method: the Dijkstra baseline's carrot on its planned path
+            too, so that the methods differ only in how they choose where to go. Every
+            command passes the :class:`SafetyLayer`, as on the robot. With the simple
+            controller, Dijkstra's carrot is followed by the go-to-point controller, and
+            by pure pursuit (:func:`~cae_explore.planning.controller.pursue`) where that
+            finds no free heading.
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
         bag: optional path: write /odom (every step), /cae_explorer/status (2 Hz and at
             the end), and the final /map and /cae_explorer/candidates there, as
@@ -83,7 +88,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         params = explorer_params or ExplorerParams(method=method)
         explorer = Explorer(world_to_odom(start_pose, sim.goal), params)
     driver = None
-    if policy is not None and method != "dijkstra":
+    if policy is not None:
         from .policy.actor import NumpyActor
         from .policy.driver import DriverParams, PolicyDriver
         robot = sim.robot
@@ -129,12 +134,17 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         if decision.waypoint is not None and driver is not None:
             v, w = driver.command(result.time, beams, result.time, pose, result.time,
                                   decision.waypoint)
+        elif decision.waypoint is not None and method == "dijkstra":
+            # Round people like the explorers; where the scan leaves no free heading (a
+            # doorway the planned path threads exactly), pure pursuit of the path.
+            v, w = go_to_point(controller, pose, decision.waypoint, beams)
+            if v == 0.0:  # half way to the carrot: cuts the doorway's corner less
+                v, w = pursue(controller, pose, 0.5 * (np.asarray(pose[:2]) + decision.waypoint))
         elif decision.waypoint is not None:
             v, w = go_to_point(controller, pose, decision.waypoint, beams)
         else:
             v, w = 0.0, decision.turn
-        if method != "dijkstra":  # the baseline follows its planned path as it is
-            v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
+        v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
         result = sim.step(v, w, dt)
         gt = result.ground_truth
         min_clear = min(min_clear, float(world.clearance([[gt.x, gt.y]], reach=1.0)[0])

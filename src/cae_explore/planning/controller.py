@@ -75,3 +75,18 @@ def free_distance(points, headings, half_width):
     # The robot's front touches the point when its centre is this far along the heading.
     reach = along - np.sqrt(np.maximum(half_width ** 2 - across ** 2, 0.0))
     return np.where(blocks, reach, np.inf).min(axis=0)
+
+
+def pursue(params, pose, target):
+    """Pure pursuit of ``target`` (odom xy) from ``pose``: ``(v, w)``, no obstacle checks.
+
+    For the Dijkstra baseline, whose path is collision-free by construction (planned on
+    the inflated full map): turn toward the carrot, drive when facing it. The obstacle
+    check of :func:`go_to_point` would stall it in doorways the path threads exactly.
+    """
+    x, y, yaw = pose
+    dx, dy = target[0] - x, target[1] - y
+    heading = (math.atan2(dy, dx) - yaw + math.pi) % (2 * math.pi) - math.pi
+    w = max(-params.w_max, min(params.w_max, params.k_turn * heading))
+    v = params.v_max * max(0.0, math.cos(heading)) ** 2 * min(1.0, math.hypot(dx, dy) / 0.5)
+    return v, w
