@@ -11,6 +11,7 @@ laser_y: 0.0
 laser_yaw: 0.0            # rad
 laser_upside_down: false  # rolled over (upside down): its beam angles are mirrored
 robot_radius: 0.177       # m (Kobuki)
+max_odom_jump: 1.0        # m: odometry moving farther in one message is refused, (0, 1000]
 # The safety layer between the policy and cmd_vel (cae_explore.safety):
 safety_margin: 0.05       # m the swept braking path keeps from any laser hit, [0, 2]
 safety_reaction_time: 0.2 # s of motion before braking starts, [0, 5]

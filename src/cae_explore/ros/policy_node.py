@@ -51,6 +51,9 @@ class PolicyNode:
         if not isinstance(upside_down, bool):
             raise CaeError("~laser_upside_down: expected true or false, got %r" % (upside_down,))
         self.mount += (upside_down,)
+        self.max_odom_jump = check_number(
+            "~max_odom_jump", rospy.get_param("~max_odom_jump", 1.0), 0, 1000, "m",
+            low_open=True)
         self.lock = threading.Lock()
         self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
         self.pose = self.odom_time = self.goal = None
@@ -69,9 +72,17 @@ class PolicyNode:
             rospy.logwarn_throttle(5.0, "cae_policy: odom ignored: %s" % self.odom_order.reason)
             return
         pose = convert.pose_from_odometry(msg)
-        if pose is not None:
-            with self.lock:
-                self.pose, self.odom_time = pose, rospy.get_time()
+        if pose is None:
+            return
+        with self.lock:
+            if self.pose is not None and math.hypot(pose[0] - self.pose[0], pose[1] -
+                                                    self.pose[1]) > self.max_odom_jump:
+                # Not used: the odometry goes stale and the watchdog stops the robot.
+                rospy.logwarn_throttle(5.0, "cae_policy: odom ignored: jumped more than "
+                                       "~max_odom_jump (%.2f m) in one message"
+                                       % self.max_odom_jump)
+                return
+            self.pose, self.odom_time = pose, rospy.get_time()
 
     def on_goal(self, msg):
         x, y = msg.pose.position.x, msg.pose.position.y
