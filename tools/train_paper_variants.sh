@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The paper's training runs, resumable (run again to continue), one thread each:
 #   pretrained  static pretraining on random static worlds       450k + 50k steps (budget 90 min)
-#   c_transfer  pretrained, fine-tuned with the APF + TTC reward   240k steps (budget 60 min)
-#   a_scratch   from scratch, transfer reward, worlds with people  240k steps (the same)
-#   b_static    pretrained, fine-tuned with the original reward    150k steps
+#   c_transfer  pretrained, fine-tuned with the APF + TTC reward   240k steps (budget 60 min;
+#               the shipped run was stopped at 60 min, 140k steps, sharing the cores)
+#   a_scratch   from scratch, transfer reward, worlds with people  240k steps (the same; 140k)
+#   b_static    pretrained, fine-tuned with the original reward    150k steps (43 min)
 # c and a run side by side on this 2-core machine, b after them. The pretraining was
 # resumed for its last 50k steps after the laser fix of 2026-12-12 (boxes had been seen
 # through their near faces); its wall time counts both parts.
