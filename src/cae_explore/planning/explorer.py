@@ -40,6 +40,10 @@ from .selection import SelectionParams, candidate_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
 SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
+# A run is unreachable only after this many frontier plans in a row (frontier.replan_period
+# apart, turning on the spot between them) found nothing: a single plan can fail for a
+# moment (the robot too near a wall for a traversable start cell, a map not yet updated).
+FRONTIER_TRIES = 3
 
 
 @dataclass(frozen=True)
@@ -140,6 +144,7 @@ class Explorer:
         self._frontier_excluded = []   # frontier targets reached or given up on
         self._frontier_planned = self._frontier_since = -math.inf
         self._frontier_committed = False  # escaping a local optimum: follow to the end
+        self._frontier_misses = 0         # plans in a row that found no frontier
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
 
     # ------------------------------------------------------------------ public
@@ -316,7 +321,8 @@ class Explorer:
     def _follow_frontier(self, time, robot):
         """Drive along a path to the best frontier of the built map (re-planned), or end
         ``unreachable`` when no frontier is reachable. Returns None (state ``select``) when
-        an escape's frontier has been reached or given up on."""
+        an escape's frontier has been reached or given up on, or no longer exists: an
+        escape never ends the run."""
         p, fp = self.params, self.params.frontier
         path = self.frontier_path
         if path is not None:
@@ -333,12 +339,24 @@ class Explorer:
                     self.frontier_path, self._frontier_committed = None, False
                     self.state = SELECT
                     return None
+        if path is None and self._frontier_misses and \
+                time - self._frontier_planned < fp.replan_period:
+            return Decision(LOOK_AROUND, turn=1.0)  # turn and look while waiting to retry
         if path is None or time - self._frontier_planned >= fp.replan_period:
             new = plan_to_frontier(self.grid, robot, self.goal, fp, self._frontier_excluded)
             self._frontier_planned = time
+            if new is None and self._frontier_committed:  # the escape has nowhere to go:
+                self.frontier_path, self._frontier_committed = None, False  # candidates
+                self.state = SELECT
+                return None
             if new is None:
                 self.frontier_path = None
+                self._frontier_misses += 1
+                if self._frontier_misses < FRONTIER_TRIES:  # maybe transient: look, retry
+                    self.state = FRONTIER
+                    return Decision(LOOK_AROUND, turn=1.0)
                 return self.finish("unreachable")
+            self._frontier_misses = 0
             if path is None or np.hypot(*(new[-1] - path[-1])) > fp.exclusion_radius:
                 self._frontier_since = time  # a new target: its own time allowance
                 self._frontier_anchor, self._frontier_moved = robot.copy(), time

@@ -131,7 +131,7 @@ def _centres(origin, res, ny, nx):
     return np.stack([gx.ravel(), gy.ravel()], axis=1)
 
 
-def _nearest_traversable(traversable, centres, robot_xy, reach=1.0):
+def _nearest_traversable(traversable, centres, robot_xy, reach=2.0):
     """Node of the traversable cell nearest the robot within ``reach`` m, or None."""
     nodes = np.flatnonzero(traversable.ravel())
     if len(nodes) == 0:
