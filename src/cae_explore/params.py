@@ -46,6 +46,13 @@ def check_choice(name, value, choices):
     return value
 
 
+def check_bool(name, value):
+    """Return ``value`` after checking it is ``True`` or ``False`` (not 0, 1 or a string)."""
+    if not isinstance(value, bool):
+        raise ParameterError(f"{name}: expected true or false, got {value!r}")
+    return value
+
+
 def _unit(unit):
     return f" {unit}" if unit else ""
 

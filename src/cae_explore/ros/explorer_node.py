@@ -26,7 +26,7 @@ from visualization_msgs.msg import MarkerArray
 
 from cae_explore.errors import CaeError
 from cae_explore.msg import CandidateArray, ExplorationStatus
-from cae_explore.params import check_choice, check_number
+from cae_explore.params import check_bool, check_choice, check_number
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.planning.selection import candidate_costs
@@ -255,16 +255,10 @@ def read_params(private):
         "laser_x": check_number("~laser_x", g["laser_x"], -5, 5, "m"),
         "laser_y": check_number("~laser_y", g["laser_y"], -5, 5, "m"),
         "laser_yaw": check_number("~laser_yaw", g["laser_yaw"], -7, 7, "rad"),
-        "laser_upside_down": _check_bool("~laser_upside_down", g["laser_upside_down"]),
+        "laser_upside_down": check_bool("~laser_upside_down", g["laser_upside_down"]),
         "world": str(g["world"]),
         "seed": int(check_number("~seed", g["seed"], 0, 2 ** 31)),
     }
-
-
-def _check_bool(name, value):
-    if not isinstance(value, bool):
-        raise CaeError("%s: expected true or false, got %r" % (name, value))
-    return value
 
 
 def main():

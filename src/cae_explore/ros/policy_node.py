@@ -19,7 +19,7 @@ from sensor_msgs.msg import LaserScan
 
 from cae_explore.errors import CaeError
 from cae_explore.msg import ExplorationStatus
-from cae_explore.params import check_number
+from cae_explore.params import check_bool, check_number
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import DriverParams, PolicyDriver
 from cae_explore.perception.stamps import StampOrder
@@ -47,10 +47,8 @@ class PolicyNode:
             alpha_max=limits["alpha_max"], **safety))
         self.mount = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
                                         -7, 7) for k in ("x", "y", "yaw"))
-        upside_down = rospy.get_param("~laser_upside_down", False)
-        if not isinstance(upside_down, bool):
-            raise CaeError("~laser_upside_down: expected true or false, got %r" % (upside_down,))
-        self.mount += (upside_down,)
+        self.mount += (check_bool("~laser_upside_down",
+                                  rospy.get_param("~laser_upside_down", False)),)
         self.max_odom_jump = check_number(
             "~max_odom_jump", rospy.get_param("~max_odom_jump", 1.0), 0, 1000, "m",
             low_open=True)

@@ -72,9 +72,9 @@ def generate_layout(template, rng, robot_radius):
             PedestrianSpec(None, np.zeros((0, 2)), "loop", (0.0, 0.0, math.hypot(hx, hy)),
                            (-hx + 0.5, -hy + 0.5, hx - 0.5, hy - 0.5), float(s), 0.25, True)
             for s in speeds]
-    n_crossers = count("crossers") if "crossers" in g else 0
+    n_crossers = count("crossers")
     world.pedestrians = list(world.pedestrians) + [
-        _crosser(world, rng, hx, hy, g.get("head_on_probability", 0.35))
+        _crosser(world, rng, hx, hy, g["head_on_probability"])
         for _ in range(n_crossers)]
     return world
 
