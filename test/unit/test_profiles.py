@@ -7,12 +7,11 @@ import yaml
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.policy.driver import DriverParams
 from cae_explore.safety import SafetyParams
+from test_explorer_params import NODE_KEYS
 
 REPO = Path(__file__).resolve().parents[2]
 PROFILES = sorted((REPO / "params" / "profiles").iterdir())
-NODE_ONLY = {"controller", "odom_frame", "status_rate", "candidates_rate", "map_rate",
-             "time_limit", "max_odom_jump", "shutdown_on_done", "laser_x", "laser_y",
-             "laser_yaw", "laser_upside_down", "goal", "world", "seed"}
+NODE_ONLY = NODE_KEYS  # the explorer node's own keys, not the exploration's
 
 
 def test_both_turtlebot_profiles_ship():
