@@ -10,6 +10,9 @@ candidates_rate: 2.0        # Hz, ~candidates, ~candidate_markers, ~trajectory
 map_rate: 1.0               # Hz, map (nav_msgs/OccupancyGrid)
 time_limit: 0.0             # s of ROS time after the goal, 0 = none (then outcome timeout)
 max_odom_jump: 1.0          # m: odometry moving farther in one message is refused
+scan_odom_tolerance: 0.1    # s, [0, 1]: each scan is mapped with the odometry pose at its own
+                            # stamp (interpolated); a stamp this far past the newest odometry is
+                            # extrapolated, farther is skipped with a warning
 shutdown_on_done: false     # end the node (and a required launch) with the outcome
 laser_x: 0.0                # laser mount on base_link, m
 laser_y: 0.0                # m
@@ -83,6 +86,7 @@ frontier:                   # last resort before "unreachable": a path over the 
   replan_period: 2.0        # s
   stall_distance: 0.3       # m: not moved this far ...
   stall_time: 10.0          # s ... in this long: the frontier is given up on
+  give_up_after: 20.0       # s of plans finding no frontier (turning between) before "unreachable"
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8}
 #   (by default each method uses its own heuristic)

@@ -8,8 +8,8 @@ store (merge, prune, visit), then act on the state:
   with none open, turn on the spot once to look round; still none: ``frontier``.
 * ``frontier``: follow a path over the built map to its best reachable frontier
   (:mod:`.frontier`), re-planned every ``frontier.replan_period``; back to ``select`` as
-  soon as a scan gives an open candidate or shows the goal; no reachable frontier left:
-  ``unreachable``.
+  soon as a scan gives an open candidate or shows the goal; no reachable frontier for
+  ``frontier.give_up_after`` (turning on the spot, re-planning): ``unreachable``.
 * ``drive``: the local controller drives to the waypoint. Re-select when it is reached,
   becomes invalid (deleted), after ``reselect_period``, or when a clearly cheaper
   candidate appears.
@@ -40,10 +40,6 @@ from .selection import SelectionParams, candidate_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
 SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
-# A run is unreachable only after this many frontier plans in a row (frontier.replan_period
-# apart, turning on the spot between them) found nothing: a single plan can fail for a
-# moment (the robot too near a wall for a traversable start cell, a map not yet updated).
-FRONTIER_TRIES = 3
 
 
 @dataclass(frozen=True)
@@ -144,7 +140,8 @@ class Explorer:
         self._frontier_excluded = []   # frontier targets reached or given up on
         self._frontier_planned = self._frontier_since = -math.inf
         self._frontier_committed = False  # escaping a local optimum: follow to the end
-        self._frontier_misses = 0         # plans in a row that found no frontier
+        self._frontier_failing_since = None  # time of the first of the plans in a row that
+        # found no frontier (None: the last plan found one)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
 
     # ------------------------------------------------------------------ public
@@ -339,7 +336,7 @@ class Explorer:
                     self.frontier_path, self._frontier_committed = None, False
                     self.state = SELECT
                     return None
-        if path is None and self._frontier_misses and \
+        if path is None and self._frontier_failing_since is not None and \
                 time - self._frontier_planned < fp.replan_period:
             return Decision(LOOK_AROUND, turn=1.0)  # turn and look while waiting to retry
         if path is None or time - self._frontier_planned >= fp.replan_period:
@@ -351,12 +348,15 @@ class Explorer:
                 return None
             if new is None:
                 self.frontier_path = None
-                self._frontier_misses += 1
-                if self._frontier_misses < FRONTIER_TRIES:  # maybe transient: look, retry
+                if self._frontier_failing_since is None:
+                    self._frontier_failing_since = time
+                # Maybe transient (a person in a doorway, the robot too near a wall for a
+                # start cell): keep turning on the spot, so the map can clear, and retry.
+                if time - self._frontier_failing_since < fp.give_up_after:
                     self.state = FRONTIER
                     return Decision(LOOK_AROUND, turn=1.0)
                 return self.finish("unreachable")
-            self._frontier_misses = 0
+            self._frontier_failing_since = None
             if path is None or np.hypot(*(new[-1] - path[-1])) > fp.exclusion_radius:
                 self._frontier_since = time  # a new target: its own time allowance
                 self._frontier_anchor, self._frontier_moved = robot.copy(), time

@@ -40,6 +40,10 @@ class FrontierParams:
         replan_period: s between plans while following a path.
         stall_distance, stall_time (s): a frontier is given up on when the robot has not
             moved stall_distance in stall_time while following the path to it.
+        give_up_after: s; the run ends ``unreachable`` only when every plan for this long
+            (one each replan_period, turning on the spot between them) found no frontier.
+            People standing in a passage mark it occupied until the robot sees them leave;
+            the corridor's bypass pedestrian takes 11 s a leg. Our choice.
     """
 
     resolution: float = 0.2
@@ -52,12 +56,14 @@ class FrontierParams:
     replan_period: float = 2.0
     stall_distance: float = 0.3
     stall_time: float = 10.0
+    give_up_after: float = 20.0
 
     def __post_init__(self):
         for name in ("resolution", "robot_radius", "lookahead", "replan_period",
                      "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
-        for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius"):
+        for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius",
+                     "give_up_after"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
 
 

@@ -30,6 +30,7 @@ from cae_explore.params import check_bool, check_choice, check_number
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.planning.selection import candidate_costs
+from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
 from cae_explore.safety import SafetyLayer, SafetyParams
@@ -50,6 +51,8 @@ class ExplorerNode:
         self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
         self.explorer = None
         self.odom = None          # (x, y, yaw) last accepted
+        # Each scan is mapped with the pose at its own stamp (no smeared walls).
+        self.poses = PoseHistory(max_extrapolation=self.p["scan_odom_tolerance"])
         self.goal_time = None
         self.mount = (self.p["laser_x"], self.p["laser_y"], self.p["laser_yaw"],
                       self.p["laser_upside_down"])
@@ -121,6 +124,7 @@ class ExplorerNode:
                                            "(more than ~max_odom_jump)" % jump)
                     return
             self.odom, self.odom_time = pose, rospy.get_time()
+            self.poses.add(msg.header.stamp.to_sec(), pose)
 
     def on_scan(self, msg):
         if not self.scan_order.accept(msg.header.stamp.to_sec()):
@@ -132,12 +136,17 @@ class ExplorerNode:
         with self.lock:
             if self.explorer is None or self.odom is None:
                 return
+            stamp = msg.header.stamp.to_sec()
+            pose = self.odom if stamp == 0.0 else self.poses.at(stamp)  # 0: driver sets none
+            if pose is None:
+                rospy.logwarn_throttle(5.0, "cae_explorer: scan ignored: no odometry at its "
+                                       "stamp: %s" % self.poses.reason)
+                return
             now = rospy.get_time()
             if self.p["time_limit"] > 0 and now - self.goal_time > self.p["time_limit"]:
                 decision = self.explorer.finish("timeout")
             else:
-                decision = self.explorer.update(now, self.odom, beams)
-            pose = self.odom
+                decision = self.explorer.update(now, pose, beams)
         self.act(decision, pose, beams, msg.header.stamp)
 
     # ------------------------------------------------------------------ outputs
@@ -223,6 +232,7 @@ NODE_DEFAULTS = {
     "map_rate": 1.0,          # Hz
     "time_limit": 0.0,        # s after the goal, 0 = none
     "max_odom_jump": 1.0,     # m in one odometry message
+    "scan_odom_tolerance": 0.1,  # s a scan's stamp may lie outside the odometry received
     "shutdown_on_done": False,
     "laser_x": 0.0, "laser_y": 0.0, "laser_yaw": 0.0,  # laser mount on base_link, m, rad
     "laser_upside_down": False,  # rolled over: its beam angles are mirrored
@@ -251,6 +261,8 @@ def read_params(private):
         "time_limit": check_number("~time_limit", g["time_limit"], 0, 1e7, "s"),
         "max_odom_jump": check_number("~max_odom_jump", g["max_odom_jump"], 0, 1000, "m",
                                       low_open=True),
+        "scan_odom_tolerance": check_number("~scan_odom_tolerance", g["scan_odom_tolerance"],
+                                            0, 1, "s"),
         "shutdown_on_done": bool(g["shutdown_on_done"]),
         "laser_x": check_number("~laser_x", g["laser_x"], -5, 5, "m"),
         "laser_y": check_number("~laser_y", g["laser_y"], -5, 5, "m"),
