@@ -101,3 +101,15 @@ def test_generated_crossers_ignore_the_robot_and_cross_its_way():
             crossing += side_a * side_b <= 1e-9 or max(abs(side_a), abs(side_b)) < 0.5
     # Clamping to the arena may pull a line off the robot's way; most still cross it.
     assert total >= 10 and crossing >= 0.8 * total
+
+
+def test_pedestrians_starting_on_the_same_spot_are_pushed_apart():
+    doc = {"start": [0, -3, 0], "walls": [[[-6, -6], [6, -6], [6, 6], [-6, 6], [-6, -6]]],
+           "pedestrians": [{"start": [1, 2], "waypoints": [[1, 2]], "speed": 1.0},
+                           {"start": [1, 2], "waypoints": [[1, 2]], "speed": 1.0}]}
+    sim = Simulator(build_world(doc, "t.yaml", "."))
+    sim.reset(seed=0)
+    peds = sim.step(0, 0, 0.1, scan=False).pedestrians
+    gap = np.hypot(*(peds[0, :2] - peds[1, :2])) - peds[0, 4] - peds[1, 4]
+    assert gap >= -1e-6
+    assert peds[1, 0] > peds[0, 0]  # the higher index to +x

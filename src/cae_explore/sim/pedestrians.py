@@ -84,7 +84,11 @@ class Crowd:
         # Pair contact distances (diagonal inf: nobody pushes itself) and reacting mask.
         self._reach = self.radius[:, None] + self.radius[None, :]
         np.fill_diagonal(self._reach, -np.inf)
+        self._order_sign = np.sign(np.arange(n)[:, None] - np.arange(n)[None, :])  # i > j: +1
         self._reacts_f = self.reacts.astype(np.float64)[:, None]
+        self._any_reacts = bool(self.reacts.any())
+        self._wall_watch = self.radius + world.field.error  # m: nearer, check walls exactly
+        self._cap = np.minimum(self.speed * params.max_speed_factor, MAX_SPEED)  # m/s
         self._speed = np.zeros(n)
         placed = [np.asarray(p, np.float64) for p in avoid_points]
         for i, spec in enumerate(specs):
@@ -135,29 +139,29 @@ class Crowd:
         sub-step (``_measure``), so each is computed once per sub-step.
         """
         p = self.params
+        # (np.hypot over the two columns: einsum is slow on arrays this small.)
         to_target = self.target - self.pos
-        dist = np.sqrt(np.einsum("ij,ij->i", to_target, to_target))
+        dist = np.hypot(to_target[:, 0], to_target[:, 1])
         if self._update_targets(dt, dist):
             to_target = self.target - self.pos
-            dist = np.sqrt(np.einsum("ij,ij->i", to_target, to_target))
+            dist = np.hypot(to_target[:, 0], to_target[:, 1])
         # Toward the target at the preferred speed, slowing down on arrival.
-        gain = np.minimum(self.speed, dist / p.relax_time) / np.maximum(dist, 1e-9)
-        force = (to_target * gain[:, None] - self.vel) / p.relax_time
+        gain = np.minimum(self.speed, dist * (1.0 / p.relax_time)) / np.maximum(dist, 1e-9)
+        force = (to_target * gain[:, None] - self.vel) * (1.0 / p.relax_time)
         if len(self.specs) > 1:
-            mag = p.ped_strength * np.exp((self._reach - self._pair_dist) / p.ped_range)
-            force += np.einsum("ij,ijk->ik", mag / self._pair_dist, self._pair_diff)
-        force += (p.wall_strength * np.exp((self.radius - self._wall_dist) / p.wall_range)
+            mag = p.ped_strength * np.exp((self._reach - self._pair_dist) * (1.0 / p.ped_range))
+            force += self._pair_sum(mag / self._pair_dist)
+        force += (p.wall_strength * np.exp((self.radius - self._wall_dist) * (1.0 / p.wall_range))
                   )[:, None] * self._wall_normal
-        if robot_xy is not None and self.reacts.any():
+        if robot_xy is not None and self._any_reacts:
             away = self.pos - robot_xy
-            d = np.maximum(np.sqrt(np.einsum("ij,ij->i", away, away)), 1e-9)
-            mag = p.robot_strength * np.exp((self.radius + robot_radius - d) / p.robot_range)
-            force += away * (mag / d)[:, None] * self._reacts_f
+            d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
+            mag = p.robot_strength * np.exp((self.radius + robot_radius - d) * (1.0 / p.robot_range))
+            force += away * ((mag / d)[:, None] * self._reacts_f)
         self.vel += force * dt
-        speed = np.sqrt(np.einsum("ij,ij->i", self.vel, self.vel))
-        cap = np.minimum(self.speed * p.max_speed_factor, MAX_SPEED)
-        self.vel *= np.minimum(1.0, cap / np.maximum(speed, 1e-9))[:, None]
-        self._speed = np.minimum(speed, cap)
+        speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        self.vel *= np.minimum(1.0, self._cap / np.maximum(speed, 1e-9))[:, None]
+        self._speed = np.minimum(speed, self._cap)
         self.pos += self.vel * dt
         # Hard constraints: people apart, then out of walls (walls win a conflict).
         self._measure()
@@ -168,8 +172,8 @@ class Crowd:
         """Pair vectors and distances, and the field's wall distances, at the current pose."""
         if len(self.specs) > 1:
             self._pair_diff = self.pos[:, None, :] - self.pos[None, :, :]
-            self._pair_dist = np.maximum(np.sqrt(np.einsum("ijk,ijk->ij", self._pair_diff,
-                                                           self._pair_diff)), 1e-9)
+            self._pair_dist = np.maximum(np.hypot(self._pair_diff[..., 0],
+                                                  self._pair_diff[..., 1]), 1e-9)
         self._wall_dist, self._wall_normal = self.world.field.lookup(self.pos)
 
     def _exact_walls(self, rows):
@@ -200,20 +204,28 @@ class Crowd:
         if len(self.specs) < 2:
             return False
         overlap = self._reach + 1e-6 - self._pair_dist
-        if not (overlap > 0).any():
+        if overlap.max() <= 0:
             return False
         overlap = np.maximum(overlap, 0.0)
-        unit = self._pair_diff / self._pair_dist[..., None]
-        # Coincident centres: push apart along x (deterministic).
-        unit[self._pair_dist <= 1e-9] = [1.0, 0.0]
-        self.pos += 0.5 * np.einsum("ij,ijk->ik", overlap, unit)
+        push = 0.5 * self._pair_sum(overlap / self._pair_dist)
+        # Coincident centres (pair distance clamped to 1e-9): apart along x instead, the
+        # higher index to +x (deterministic).
+        coincident = (self._pair_dist <= 1e-9) & (overlap > 0)
+        if coincident.any():
+            push[:, 0] += 0.5 * (overlap * coincident * self._order_sign).sum(axis=1)
+        self.pos += push
         return True
+
+    def _pair_sum(self, weight):
+        """``(N, 2)``: for each pedestrian i, sum over j of ``weight[i, j] (pos_i - pos_j)``."""
+        return self.pos * weight.sum(axis=1)[:, None] - weight @ self.pos
 
     def _push_out_of_walls(self):
         """Move pedestrians that overlap a wall out along its normal. True if any moved."""
-        rows = np.nonzero(self._wall_dist < self.radius + self.world.field.error)[0]
-        if len(rows) == 0:
+        near = self._wall_dist < self._wall_watch
+        if not near.any():
             return False
+        rows = np.flatnonzero(near)
         dist, normal = self._exact_walls(rows)
         deficit = self.radius[rows] + 1e-6 - dist
         inside = deficit > 0
