@@ -31,15 +31,17 @@ def _beam_pairs(phi, span, increment, n_beams):
         that follow decide exactly.
     """
     seam = max(TWO_PI - (n_beams - 1) * increment, 0.0) / 2  # beam 0 is this far from it
-    lo = (phi - seam) / increment - 1e-6
-    hi = lo + span / increment + 2e-6
-    start = np.maximum(np.ceil(lo), 0).astype(np.int64)
-    stop = np.minimum(np.floor(hi).astype(np.int64) + 1, n_beams)
+    per_rad = 1.0 / increment
+    lo = phi * per_rad - (seam * per_rad + 1e-6)
+    hi = lo + (span * per_rad + 2e-6)
+    start = np.maximum(np.ceil(lo), 0.0).astype(np.int64)
+    stop = np.minimum(np.floor(hi), n_beams - 1).astype(np.int64) + 1
     owner = np.arange(len(lo))
-    wrapped = phi + span >= TWO_PI
-    if wrapped.any():  # the part past the seam covers the first beams
-        wrap_hi = hi[wrapped] - TWO_PI / increment
-        wrap_stop = np.minimum(np.floor(wrap_hi).astype(np.int64) + 1, n_beams)
+    # Past the seam an interval covers the first beams again, if it reaches beam 0 there.
+    full_turn = TWO_PI * per_rad
+    wrapped = hi >= full_turn
+    if wrapped.any():
+        wrap_stop = np.minimum(np.floor(hi[wrapped] - full_turn), n_beams - 1).astype(np.int64) + 1
         owner = np.concatenate([owner, owner[wrapped]])
         start = np.concatenate([start, np.zeros(len(wrap_stop), np.int64)])
         stop = np.concatenate([stop, wrap_stop])
@@ -48,7 +50,7 @@ def _beam_pairs(phi, span, increment, n_beams):
     counts = np.maximum(stop - start, 0)
     ends = np.cumsum(counts)
     pair_owner = np.repeat(owner, counts)
-    beam = np.arange(ends[-1] if len(ends) else 0) + np.repeat(start - (ends - counts), counts)
+    beam = np.arange(len(pair_owner)) + np.repeat(start - ends + counts, counts)
     return pair_owner, beam
 
 
@@ -67,11 +69,16 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
     Returns:
         ``(N,)`` float64 distances, m. An origin inside a circle reads 0 on every beam (a
         contact, not a measurement).
+
+    A beam inside a primitive's angular interval meets it, so no pair needs an in-segment
+    or in-front test: the ray meets a segment's line at ``cross(p, q) / cross(d, q - p)``
+    (p, q its ends relative to the origin) and a disc at the nearer root. This keeps the
+    numpy calls per scan few, which is what a scan costs at these sizes.
     """
     n = len(cos_b)
     # Rows relative to the origin, (4, S) and (3, C): contiguous rows gather fast.
     seg = segments.T - np.array([[ox], [oy], [ox], [oy]])
-    # cross(p1 - o, p2 - o) < 0 when the origin o is right of p1 -> p2: outside a
+    # cross(p - o, q - o) < 0 when the origin o is right of p -> q: outside a
     # counter-clockwise solid, facing that edge.
     p_cross_q = seg[0] * seg[3] - seg[1] * seg[2]
     if one_sided is not None:
@@ -80,43 +87,36 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
         seg, p_cross_q = seg[:, keep], p_cross_q[keep]
     cx, cy, r = circles.T - np.array([[ox], [oy], [0.0]])
     dist2 = cx * cx + cy * cy
-    if np.any(dist2 <= r * r):
+    reach2 = dist2 - r * r  # squared tangent length; <= 0 inside the disc
+    if len(reach2) and reach2.min() <= 0:
         return np.zeros(n)
     # Angular interval of each primitive, from the seam behind the laser. A segment
     # subtends the shorter arc between its end points (exactly pi when the origin lies on
-    # it: a contact, still tested right).
+    # its line between them: a contact, every beam of that half reads 0).
     seam_angle = first_angle - max(TWO_PI - (n - 1) * increment, 0.0) / 2
     phi1 = np.arctan2(seg[1], seg[0])
     span = (np.arctan2(seg[3], seg[2]) - phi1 + math.pi) % TWO_PI - math.pi
-    half = np.arcsin(r / np.sqrt(dist2))
+    half = np.arcsin(np.sqrt(r * r / dist2))
     phi_lo = np.concatenate([phi1 + np.minimum(span, 0.0), np.arctan2(cy, cx) - half])
     owner, beam = _beam_pairs((phi_lo - seam_angle) % TWO_PI,
                               np.concatenate([np.abs(span), 2 * half]), increment, n)
     n_seg = seg.shape[1]
     split = np.searchsorted(owner, n_seg)  # pairs come sorted by owner: segments first
     dx, dy = np.take(cos_b, beam), np.take(sin_b, beam)
-    # Segments: ray t d against p + u e (e = q - p): t = cross(p, e) / cross(d, e) and
-    # u = cross(p, d) / cross(d, e); cross(p, e) = cross(p, q) per segment.
     s_own = owner[:split]
-    px, py = np.take(seg[0], s_own), np.take(seg[1], s_own)
     ex, ey = np.take(seg[2] - seg[0], s_own), np.take(seg[3] - seg[1], s_own)
-    sdx, sdy = dx[:split], dy[:split]
-    denom = sdx * ey - sdy * ex
-    parallel = denom == 0
-    inv = 1.0 / (denom + parallel)  # parallel beams never hit: masked out below
-    t_seg = np.take(p_cross_q, s_own) * inv
-    u = (px * sdy - py * sdx) * inv
-    hit_seg = (t_seg >= 0) & (u >= 0) & (u <= 1) & ~parallel
-    # Circles: nearer root of |t d - c|^2 = r^2.
+    denom = dx[:split] * ey - dy[:split] * ex
+    # A beam parallel to its segment (seen exactly edge-on) or meeting it behind the
+    # origin (rounding at an interval's end) is no hit.
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_seg = np.take(p_cross_q, s_own) / denom
+    t_seg[~(t_seg >= 0)] = np.inf  # also NaN (0 / 0)
     circ = owner[split:] - n_seg
-    ccx, ccy, reach2 = np.take(cx, circ), np.take(cy, circ), np.take(dist2 - r * r, circ)
-    b = dx[split:] * ccx + dy[split:] * ccy
-    disc = b * b - reach2
-    hit_circ = (disc >= 0) & (b > 0)
-    t_circ = b - np.sqrt(np.maximum(disc, 0.0))
+    b = dx[split:] * np.take(cx, circ) + dy[split:] * np.take(cy, circ)
+    # b^2 - reach2 >= 0 inside the interval; clamped for the rounding at its ends.
+    t_circ = b - np.sqrt(np.maximum(b * b - np.take(reach2, circ), 0.0))
     ranges = np.full(n, np.inf)
-    hit = np.concatenate([hit_seg, hit_circ])
-    np.minimum.at(ranges, beam[hit], np.concatenate([t_seg, t_circ])[hit])
+    np.minimum.at(ranges, beam, np.concatenate([t_seg, t_circ]))
     return ranges
 
 

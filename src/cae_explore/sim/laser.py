@@ -116,13 +116,14 @@ def finish_scan(true_ranges, params, rng):
         ``(beams,)`` float32 ranges: ``inf`` (or range_max) past range_max, ``-inf`` below
         range_min (REP 117's "too close"), NaN for dropped beams.
     """
-    ranges = np.array(true_ranges, np.float64)
     if params.noise_std > 0:
-        ranges = ranges + rng.normal(0.0, params.noise_std, ranges.shape)
-    too_far = ~(ranges <= params.range_max)
+        ranges = rng.normal(true_ranges, params.noise_std).astype(np.float32)
+    else:
+        ranges = np.array(true_ranges, np.float32)
     too_near = ranges < params.range_min
-    ranges[too_far] = np.inf if params.over_range == "inf" else params.range_max
+    ranges[~(ranges <= params.range_max)] = (np.inf if params.over_range == "inf"
+                                             else params.range_max)
     ranges[too_near] = -np.inf
     if params.dropout > 0:
         ranges[rng.random(ranges.shape) < params.dropout] = np.nan
-    return ranges.astype(np.float32)
+    return ranges

@@ -85,7 +85,7 @@ class Crowd:
         self._reach = self.radius[:, None] + self.radius[None, :]
         np.fill_diagonal(self._reach, -np.inf)
         self._order_sign = np.sign(np.arange(n)[:, None] - np.arange(n)[None, :])  # i > j: +1
-        self._reacts_f = self.reacts.astype(np.float64)[:, None]
+        self._robot_gain = params.robot_strength * self.reacts  # m/s^2
         self._any_reacts = bool(self.reacts.any())
         self._wall_watch = self.radius + world.field.error  # m: nearer, check walls exactly
         self._cap = np.minimum(self.speed * params.max_speed_factor, MAX_SPEED)  # m/s
@@ -156,8 +156,9 @@ class Crowd:
         if robot_xy is not None and self._any_reacts:
             away = self.pos - robot_xy
             d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
-            mag = p.robot_strength * np.exp((self.radius + robot_radius - d) * (1.0 / p.robot_range))
-            force += away * ((mag / d)[:, None] * self._reacts_f)
+            # _robot_gain: robot_strength for those who react, 0 for the others.
+            mag = self._robot_gain * np.exp((self.radius + robot_radius - d) / p.robot_range)
+            force += away * (mag / d)[:, None]
         self.vel += force * dt
         speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
         self.vel *= np.minimum(1.0, self._cap / np.maximum(speed, 1e-9))[:, None]
@@ -243,9 +244,9 @@ class Crowd:
 
         Returns True if any target changed."""
         self.slow_time = (self.slow_time + dt) * (self._speed < 0.1)
+        if dist.min() >= self.params.target_tolerance and self.slow_time.max() <= 5.0:
+            return False  # (the usual case, in two cheap reductions)
         due = (dist < self.params.target_tolerance) | (self.slow_time > 5.0)
-        if not due.any():
-            return False
         for i in np.nonzero(due)[0]:
             spec = self.specs[i]
             self.slow_time[i] = 0.0
