@@ -54,6 +54,7 @@ class ExplorerNode:
         # Each scan is mapped with the pose at its own stamp (no smeared walls).
         self.poses = PoseHistory(max_extrapolation=self.p["scan_odom_tolerance"])
         self.goal_time = None
+        self.last_state = None    # the last decision's state (transitions are logged)
         self.mount = (self.p["laser_x"], self.p["laser_y"], self.p["laser_yaw"],
                       self.p["laser_upside_down"])
         self.tf_buffer = tf2_ros.Buffer()
@@ -152,6 +153,12 @@ class ExplorerNode:
     # ------------------------------------------------------------------ outputs
 
     def act(self, decision, pose, beams, stamp):
+        if decision.state != self.last_state:  # what the explorer decided, for the log
+            where = "" if decision.waypoint is None else \
+                ", waypoint (%.2f, %.2f)" % tuple(decision.waypoint)
+            rospy.loginfo("cae_explorer: %s -> %s at (%.2f, %.2f)%s" % (
+                self.last_state, decision.state, pose[0], pose[1], where))
+            self.last_state = decision.state
         cmd = Twist()
         if decision.waypoint is not None:
             self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p["odom_frame"],
