@@ -68,3 +68,49 @@ def test_frontier_fallback_plans_round_a_corner_on_the_built_map():
     # Excluding that frontier leaves none reachable.
     assert plan_to_frontier(grid, np.array([1.0, 2.0]), np.array([7.0, 20.0]),
                             excluded=[path[-1]]) is None
+
+
+def test_a_person_in_the_only_passage_does_not_close_it_for_good():
+    """Scans first see a corridor free, then a person standing in it: planning through
+    the once-free cells finds the frontier behind them; a wall never seen free blocks."""
+    import math
+
+    import numpy as np
+
+    from cae_explore.mapping import GridParams, OccupancyGrid
+    from cae_explore.planning.frontier import FrontierParams, plan_to_frontier
+
+    def scan_from(grid, x, person):
+        """A fan of beams along a corridor y in [-1, 1]: walls at y = +-1, open ahead."""
+        points, open_angles = [], []
+        for a in np.linspace(-1.2, 1.2, 121):
+            t_wall = 1.0 / abs(math.sin(a)) if abs(math.sin(a)) > 1e-6 else math.inf
+            t_person = math.inf
+            if person is not None and math.cos(a) > 0:  # two people side by side, 1.2 m
+                t = (person - x) / math.cos(a)
+                if abs(t * math.sin(a)) <= 0.6:
+                    t_person = t
+            t = min(t_wall, t_person)
+            if t > 6.0:
+                open_angles.append(a)
+            else:
+                points.append((t * math.cos(a), t * math.sin(a)))
+        grid.update((x, 0.0, 0.0), np.array(points), np.array(open_angles))
+
+    grid = OccupancyGrid(GridParams(resolution=0.1), origin=(-2.0, -3.0), size=(20.0, 6.0))
+    for _ in range(5):
+        scan_from(grid, 0.0, None)     # the corridor seen free to 6 m and beyond
+    for _ in range(20):
+        scan_from(grid, 0.0, 2.0)      # then people stand 2 m ahead
+    assert grid.to_msg_data()[30, 40] == 100  # (2.0, 0.0) is occupied now
+    robot, goal = np.array([0.0, 0.0]), np.array([15.0, 0.0])
+    strict = FrontierParams(through_vacated=False, min_distance=3.0)
+    assert plan_to_frontier(grid, robot, goal, strict) is None
+    path = plan_to_frontier(grid, robot, goal, FrontierParams(min_distance=3.0))
+    assert path is not None and path[-1][0] > 3.0  # past the people
+
+    # A wall across the corridor, never seen free, keeps it closed.
+    wall = OccupancyGrid(GridParams(resolution=0.1), origin=(-2.0, -3.0), size=(20.0, 6.0))
+    for _ in range(20):
+        scan_from(wall, 0.0, 2.0)
+    assert plan_to_frontier(wall, robot, goal, FrontierParams(min_distance=3.0)) is None

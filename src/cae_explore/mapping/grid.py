@@ -62,7 +62,9 @@ class OccupancyGrid:
     """Log-odds grid ``[iy, ix]``; cell (ix, iy) covers origin + [ix, ix+1) x [iy, iy+1) cells.
 
     Attributes:
-        logodds: ``(H, W)`` float32; ``observed``: ``(H, W)`` bool (seen at least once).
+        logodds: ``(H, W)`` float32; ``observed``: ``(H, W)`` bool (seen at least once);
+            ``was_free``: ``(H, W)`` bool (free at some scan: where a cell now occupied was
+            free before, something moved in, most often a person).
         origin: ``(x, y)`` of the lower-left corner, m.
     """
 
@@ -73,6 +75,7 @@ class OccupancyGrid:
         w, h = int(math.ceil(size[0] / res)), int(math.ceil(size[1] / res))
         self.logodds = np.zeros((h, w), np.float32)
         self.observed = np.zeros((h, w), bool)
+        self.was_free = np.zeros((h, w), bool)
         self._delta = np.array([0.0, params.free_logodds, params.hit_logodds], np.float32)
         self._data = None  # to_msg_data() of the current contents, built on demand
         self._mark = None  # per-cell scratch of update(), all zero between calls
@@ -122,6 +125,7 @@ class OccupancyGrid:
         value = flat_lo[touched] + self._delta[mark[touched]]
         flat_lo[touched] = np.minimum(np.maximum(value, -self.params.clamp), self.params.clamp)
         flat_seen[touched] = True
+        self.was_free.reshape(-1)[touched[value <= self.params.free_threshold_logodds]] = True
         mark[touched] = 0  # the buffer is reused by the next scan
         self._data = None
 
@@ -178,7 +182,7 @@ class OccupancyGrid:
         add_hi = np.where(hi >= top, np.ceil((hi - top + margin) / res), 0)
         add_lo, add_hi = add_lo.astype(np.int64), add_hi.astype(np.int64)
         new_shape = (h + add_lo[1] + add_hi[1], w + add_lo[0] + add_hi[0])
-        for name in ("logodds", "observed"):
+        for name in ("logodds", "observed", "was_free"):
             old = getattr(self, name)
             new = np.zeros(new_shape, old.dtype)
             new[add_lo[1]:add_lo[1] + h, add_lo[0]:add_lo[0] + w] = old
@@ -241,6 +245,7 @@ class OccupancyGrid:
         grid.logodds[free] = params.free_threshold_logodds
         grid.logodds[occupied] = params.occupied_logodds
         grid.observed = free | occupied
+        grid.was_free = free.copy()
         grid._data = None
         return grid
 

@@ -14,6 +14,11 @@ from frontiers alone):
    reachable frontier cells farther than ``min_distance`` from the robot and from every
    excluded point, the one with the least ``path length + goal_weight x straight
    distance to the goal`` is chosen.
+4. With ``through_vacated`` and no frontier reachable, the plan is made once more with
+   occupied cells that were free at an earlier scan taken as free: in a building full of
+   people those are mostly people seen standing in a passage, or the trace of one walking
+   along the laser's line of sight (where they left is hidden behind them). A path
+   through a real obstacle is given up on by the stall check and excluded.
 
 All in the grid's (odom) frame, m.
 """
@@ -23,7 +28,7 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 from scipy.sparse.csgraph import dijkstra
 
-from ..params import check_number
+from ..params import check_bool, check_number
 from .graph import grid_graph, trace_path
 
 
@@ -40,6 +45,8 @@ class FrontierParams:
         replan_period: s between plans while following a path.
         stall_distance, stall_time (s): a frontier is given up on when the robot has not
             moved stall_distance in stall_time while following the path to it.
+        through_vacated: bool; plan through once-free occupied cells when nothing else
+            is reachable (step 4).
         give_up_after: s; the run ends ``unreachable`` only when every plan for this long
             (one each replan_period, turning on the spot between them) found no frontier.
             People standing in a passage mark it occupied until the robot sees them leave;
@@ -57,8 +64,10 @@ class FrontierParams:
     stall_distance: float = 0.3
     stall_time: float = 10.0
     give_up_after: float = 20.0
+    through_vacated: bool = True
 
     def __post_init__(self):
+        check_bool("frontier.through_vacated", self.through_vacated)
         for name in ("resolution", "robot_radius", "lookahead", "replan_period",
                      "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
@@ -69,7 +78,19 @@ class FrontierParams:
 
 def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
     """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None."""
-    cells = _pool(grid.to_msg_data(), max(1, int(round(params.resolution / grid.resolution))))
+    data = grid.to_msg_data()
+    path = _plan(data, grid, robot_xy, goal_xy, params, excluded)
+    if path is None and params.through_vacated:
+        vacated = (data == 100) & grid.was_free
+        if vacated.any():
+            path = _plan(np.where(vacated, np.int8(0), data), grid, robot_xy, goal_xy, params,
+                         excluded)
+    return path
+
+
+def _plan(data, grid, robot_xy, goal_xy, params, excluded):
+    """Steps 1-3 on the OccupancyGrid-style ``data`` ``(H, W)`` laid out as ``grid``."""
+    cells = _pool(data, max(1, int(round(params.resolution / grid.resolution))))
     if cells is None:
         return None
     occupied, unknown, res = cells[0], cells[1], grid.resolution * cells[2]
