@@ -77,7 +77,7 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
     """
     n = len(cos_b)
     # Rows relative to the origin, (4, S) and (3, C): contiguous rows gather fast.
-    seg = segments.T - np.array([[ox], [oy], [ox], [oy]])
+    seg = np.subtract(segments.T, np.array([[ox], [oy], [ox], [oy]]), order="C")
     # cross(p - o, q - o) < 0 when the origin o is right of p -> q: outside a
     # counter-clockwise solid, facing that edge.
     p_cross_q = seg[0] * seg[3] - seg[1] * seg[2]
@@ -85,7 +85,7 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
         # Back faces of solids are never the first surface a beam meets from outside.
         keep = (p_cross_q < 0) | ~one_sided
         seg, p_cross_q = seg[:, keep], p_cross_q[keep]
-    cx, cy, r = circles.T - np.array([[ox], [oy], [0.0]])
+    cx, cy, r = np.subtract(circles.T, np.array([[ox], [oy], [0.0]]), order="C")
     dist2 = cx * cx + cy * cy
     reach2 = dist2 - r * r  # squared tangent length; <= 0 inside the disc
     if len(reach2) and reach2.min() <= 0:

@@ -117,7 +117,8 @@ def finish_scan(true_ranges, params, rng):
         range_min (REP 117's "too close"), NaN for dropped beams.
     """
     if params.noise_std > 0:
-        ranges = rng.normal(true_ranges, params.noise_std).astype(np.float32)
+        ranges = (true_ranges + rng.normal(0.0, params.noise_std, len(true_ranges))
+                  ).astype(np.float32)
     else:
         ranges = np.array(true_ranges, np.float32)
     too_near = ranges < params.range_min
