@@ -4,6 +4,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cae_explore.errors import ParameterError
 from cae_explore.policy.curves import moving_average, plot_curves, read_episodes
 from cae_explore.policy.train import TrainConfig, train
 from cae_explore.policy.td3 import TD3Config
@@ -29,6 +30,11 @@ def test_short_training_run_logs_checkpoints_resumes_and_plots(tmp_path):
     train(cfg2, progress=False)
     steps2, _, _ = read_episodes(tmp_path / "run")
     assert steps2[-1] > steps[-1] and np.all(np.diff(steps2) > 0)
+    # A transfer must keep the observation its initial model was trained on.
+    with pytest.raises(ParameterError, match="motion-cue"):
+        train(TrainConfig(world=cfg.world, out=str(tmp_path / "t"), steps=400, td3=small,
+                          init=str(tmp_path / "run" / "checkpoint.pt"), motion_cue=True),
+              progress=False)
     plot_curves({"short": tmp_path / "run"}, tmp_path / "c.png", window=3)
     assert read_image(tmp_path / "c.png").shape[0] > 100
 

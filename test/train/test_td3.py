@@ -95,10 +95,13 @@ def test_replay_buffer_wraps_and_credits():
     assert buf.reward.tolist() == [14.0, 6.0, 2.0, 3.0]
 
 
-@pytest.mark.parametrize("world, reward", [("train_static", "static"),
-                                           ("train_dynamic", "transfer")])
-def test_environment_passes_gymnasium_checker(world, reward):
-    env = NavigationEnv(REPO / "worlds" / f"{world}.yaml", reward=reward)
+@pytest.mark.parametrize("world, reward, motion", [("train_static", "static", False),
+                                                   ("train_dynamic", "transfer", False),
+                                                   ("train_dynamic", "transfer", True)])
+def test_environment_passes_gymnasium_checker(world, reward, motion):
+    from cae_explore.policy import ObservationParams
+    env = NavigationEnv(REPO / "worlds" / f"{world}.yaml", reward=reward,
+                        observation=ObservationParams(motion_cue=motion))
     check_env(env, skip_render_check=True)
     obs, info = env.reset(seed=5)
     obs2, _ = env.reset(seed=5)

@@ -43,3 +43,28 @@ def test_never_a_non_finite_command():
     d = PolicyDriver(ConstantActor([np.nan, np.inf]))
     v, w = d.command(0.0, BEAMS, 0.0, (0, 0, 0), 0.0, (5, 0))
     assert math.isfinite(v) and math.isfinite(w)
+
+
+class RecordingActor(NumpyActor):
+    """A motion-cue actor that keeps what it was shown."""
+
+    def __init__(self):
+        super().__init__([(np.zeros((2, 45)), np.zeros(2))], ObservationParams(motion_cue=True))
+        self.seen = []
+
+    def __call__(self, obs):
+        self.seen.append(np.array(obs))
+        return np.array([0.5, 0.0], np.float32)
+
+
+def test_motion_cue_driver_shows_the_bins_of_the_scan_a_tenth_of_a_second_before():
+    d = PolicyDriver(RecordingActor())
+    for k in range(8):  # 40 Hz scans, a wall coming nearer by 0.1 m each scan
+        t = 0.025 * k
+        beams = check_scan(-math.pi / 2, math.pi / 180, 0.05, 5.6, np.full(181, 3.0 - 0.1 * k),
+                           math.pi / 2)
+        v, w = d.command(t, beams, t, (0, 0, 0), t, (5, 0))
+        assert math.isfinite(v) and math.isfinite(w)
+    last = d.actor.seen[-1]
+    # Now 2.3 m, and 0.1 s (4 scans) before 2.7 m; bins are range / range_cap (5 m).
+    assert abs(last[10] - 2.3 / 5.0) < 1e-6 and abs(last[30] - 2.7 / 5.0) < 1e-6

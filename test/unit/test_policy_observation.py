@@ -101,3 +101,42 @@ def test_numpy_actor_file_checks(tmp_path):
     with pytest.raises(PolicyModelError, match="inputs"):
         NumpyActor([(np.zeros((8, 24)), np.zeros(8)), (np.zeros((2, 8)), np.zeros(2))],
                    ObservationParams())
+
+
+def test_motion_cue_gives_the_bins_of_the_scan_a_lag_before():
+    from cae_explore.policy.observation import MotionCue, observation_layout
+    params = ObservationParams(motion_cue=True)
+    assert params.size == 45 and "0.1 s before" in observation_layout(params)
+    assert observation_layout(ObservationParams()).startswith("20 frontal")
+    cue = MotionCue(params)
+    first = np.full(20, 0.5)
+    assert cue.earlier(10.0, first) is first  # nothing older yet: no motion
+    for k in range(1, 9):  # 40 Hz scans: the one 4 scans (0.1 s) back
+        got = cue.earlier(10.0 + 0.025 * k, np.full(20, float(k)))
+        assert got[0] == (k - 4 if k > 4 else 0.5)  # scan 0 was `first`
+    assert cue.earlier(0.0, first) is first  # a clock reset starts over
+    beams = beams_for(270, 1081)
+    obs = observe(beams, (3.0, 0.0), (0.0, 0.0), params, MotionCue(params), 1.0)
+    assert obs.shape == (45,) and np.array_equal(obs[:20], obs[20:40])
+    with pytest.raises(Exception, match="MotionCue"):
+        observe(beams, (3.0, 0.0), (0.0, 0.0), params)
+
+
+def test_motion_cue_model_round_trip_and_layout_check(tmp_path):
+    import json
+    params = ObservationParams(motion_cue=True)
+    rng = np.random.default_rng(0)
+    layers = [(rng.normal(size=(8, 45)), np.zeros(8)), (rng.normal(size=(2, 8)), np.zeros(2))]
+    NumpyActor(layers, params).save(tmp_path / "m.npz")
+    back = NumpyActor.load(tmp_path / "m.npz")
+    assert back.observation == params
+    # A file whose layout string disagrees with its observation parameters is refused.
+    with np.load(tmp_path / "m.npz") as data:
+        arrays = {k: data[k] for k in data.files}
+    meta = json.loads(str(arrays.pop("meta")))
+    meta["observation"]["motion_cue"] = False
+    np.savez(tmp_path / "bad.npz", meta=json.dumps(meta), **arrays)
+    with pytest.raises(PolicyModelError, match="bad.npz"):
+        NumpyActor.load(tmp_path / "bad.npz")
+    with pytest.raises(Exception, match="motion_cue"):
+        ObservationParams(motion_cue=1)

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import CaeError
-from .observation import OBSERVATION_LAYOUT, ObservationParams
+from .observation import ObservationParams, observation_layout
 
 
 class PolicyModelError(CaeError, ValueError):
@@ -19,7 +19,7 @@ class PolicyModelError(CaeError, ValueError):
 
 
 class NumpyActor:
-    """``obs (25,) -> action (2,)`` in [-1, 1]: ReLU hidden layers, tanh head."""
+    """``obs (25,) or (45,) -> action (2,)`` in [-1, 1]: ReLU hidden layers, tanh head."""
 
     def __init__(self, layers, observation_params, meta=None):
         self.layers = [(np.asarray(w, np.float32), np.asarray(b, np.float32)) for w, b in layers]
@@ -40,7 +40,8 @@ class NumpyActor:
 
     def save(self, path, extra_meta=None):
         meta = dict(self.meta, **(extra_meta or {}))
-        meta.update(layout=OBSERVATION_LAYOUT, observation=self.observation.__dict__,
+        meta.update(layout=observation_layout(self.observation),
+                    observation=self.observation.__dict__,
                     sizes=[int(w.shape[1]) for w, _ in self.layers] + [2])
         arrays = {}
         for i, (w, b) in enumerate(self.layers):
@@ -62,9 +63,6 @@ class NumpyActor:
             raise PolicyModelError(f"{path}: model file not found") from None
         except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
             raise PolicyModelError(f"{path}: not a readable model file ({exc})") from None
-        if meta.get("layout") != OBSERVATION_LAYOUT:
-            raise PolicyModelError(f"{path}: observation layout {meta.get('layout')!r} is not "
-                                   f"this code's {OBSERVATION_LAYOUT!r}")
         if not layers:
             raise PolicyModelError(f"{path}: no layers")
         for k, (w, b) in enumerate(layers):
@@ -74,6 +72,9 @@ class NumpyActor:
                 raise PolicyModelError(f"{path}: layer {k} does not fit layer {k - 1}")
         try:
             params = ObservationParams(**meta["observation"])
-        except (TypeError, CaeError) as exc:
+        except (TypeError, KeyError, CaeError) as exc:
             raise PolicyModelError(f"{path}: bad observation parameters ({exc})") from None
+        if meta.get("layout") != observation_layout(params):
+            raise PolicyModelError(f"{path}: observation layout {meta.get('layout')!r} is not "
+                                   f"this code's {observation_layout(params)!r}")
         return cls(layers, params, meta)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import check_number
-from .observation import observe, scale_action
+from .observation import MotionCue, observe, scale_action
 
 
 @dataclass(frozen=True)
@@ -42,6 +42,7 @@ class PolicyDriver:
         self.actor, self.params = actor, params
         self.previous = (0.0, 0.0)
         self.sent_at = None
+        self.motion = MotionCue(actor.observation)  # earlier scans' bins (motion_cue only)
 
     def command(self, now, beams, scan_time, pose, odom_time, goal_xy):
         """``(v, w)`` for now (s); pose and goal in the odom frame, beams from the scan."""
@@ -56,7 +57,7 @@ class PolicyDriver:
             return self._send(now, 0.0, 0.0, hard_stop=False)
         c, s = math.cos(yaw), math.sin(yaw)
         obs = observe(beams, (c * dx + s * dy, -s * dx + c * dy), self.previous,
-                      self.actor.observation)
+                      self.actor.observation, self.motion, scan_time)
         v, w = scale_action(self.actor(obs), self.actor.observation)
         return self._send(now, v, w, hard_stop=False)
 

@@ -15,7 +15,7 @@ import numpy as np
 from ..params import check_choice, check_int, check_number
 from ..perception import check_scan
 from ..sim import Simulator, load_world
-from .observation import ObservationParams, observe, scale_action
+from .observation import MotionCue, ObservationParams, observe, scale_action
 from .rewards import (RewardParams, repulsive_potential, static_step_reward,
                       ttc_penalty)
 
@@ -37,8 +37,9 @@ class NavigationEnv(gym.Env):
         self.goal_tolerance = goal_tolerance
         self.obs_params, self.reward_params = observation, rewards
         self.goal_range = (0.0, math.inf)
+        self.motion = MotionCue(observation)  # earlier scans' bins (motion_cue only)
         # Bins and goal distance in [0, 1], cos/sin and the previous turn in [-1, 1].
-        low = np.concatenate([np.zeros(observation.bins + 1), [-1, -1, 0, -1]])
+        low = np.concatenate([np.zeros(observation.size - 4), [-1, -1, 0, -1]])
         high = np.ones(observation.size)
         self.observation_space = gym.spaces.Box(low.astype(np.float32), high.astype(np.float32),
                                                 dtype=np.float32)
@@ -60,6 +61,7 @@ class NavigationEnv(gym.Env):
             if self.goal_range[0] <= d <= self.goal_range[1]:
                 break
         self.steps, self.action_prev = 0, (0.0, 0.0)
+        self.motion.reset()
         self.result = result
         self.prev_goal_distance = self._goal_distance(result)
         self.prev_potential = repulsive_potential(self._nearest(result), self.reward_params)
@@ -106,7 +108,7 @@ class NavigationEnv(gym.Env):
         c, s = math.cos(gt.yaw), math.sin(gt.yaw)
         self._beams = beams
         return observe(beams, (c * dx + s * dy, -s * dx + c * dy), self.action_prev,
-                       self.obs_params)
+                       self.obs_params, self.motion, result.time)
 
     def _goal_distance(self, result):
         gx, gy = self.sim.goal

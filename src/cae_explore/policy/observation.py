@@ -1,10 +1,13 @@
 """The policy's observation, built from any LaserScan, and its action scaling.
 
-Layout (``OBSERVATION_LAYOUT``, written into every model card), 25 float32 values:
+Layout (:func:`observation_layout`, written into every model card), 25 float32 values, or
+45 with ``motion_cue``:
 
 * ``bins`` (20) minimum ranges over equal angular bins of the frontal 180 deg, left to
   right is counter-clockwise from -90 deg to +90 deg, capped at ``range_cap`` and divided
   by it (no return reads 1, as does a bin with no valid reading);
+* with ``motion_cue`` only: the same bins of the scan ``motion_lag`` s before (the
+  difference to the first 20 shows what moves; :class:`MotionCue` keeps them);
 * goal distance, capped at ``goal_cap`` and divided by it;
 * cos and sin of the goal bearing (no jump at +-pi, where DRL-robot-navigation's single
   angle input makes robots oscillate);
@@ -15,14 +18,24 @@ Built from the scan's own angle metadata (through
 give the same bins.
 """
 import math
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import check_int, check_number
+from ..errors import ParameterError
+from ..params import check_bool, check_int, check_number
 
 OBSERVATION_LAYOUT = "20 frontal min-range bins / range_cap, goal distance / goal_cap, " \
                      "cos(goal bearing), sin(goal bearing), v / v_max, w / w_max"
+MOTION_LAYOUT = "20 frontal min-range bins / range_cap, the same bins 0.1 s before, " \
+                "goal distance / goal_cap, cos(goal bearing), sin(goal bearing), " \
+                "v / v_max, w / w_max"
+
+
+def observation_layout(params):
+    """The layout string of :class:`ObservationParams` ``params`` (model cards, loading)."""
+    return MOTION_LAYOUT if params.motion_cue else OBSERVATION_LAYOUT
 
 
 @dataclass(frozen=True)
@@ -34,6 +47,8 @@ class ObservationParams:
         goal_cap: goal distances are capped here, m (our choice).
         v_max: forward speed of action +1, m/s; w_max: turn rate of action +-1, rad/s
             (our choice, inside the TurtleBot2 limits: 0.7 m/s, pi rad/s).
+        motion_cue: also give the bins of an earlier scan (our choice, off in the models
+            trained without it); motion_lag: how much earlier, s (0.1: the training step).
     """
 
     bins: int = 20
@@ -42,8 +57,15 @@ class ObservationParams:
     goal_cap: float = 10.0
     v_max: float = 0.5
     w_max: float = 1.0
+    motion_cue: bool = False
+    motion_lag: float = 0.1
 
     def __post_init__(self):
+        check_bool("observation.motion_cue", self.motion_cue)
+        check_number("observation.motion_lag", self.motion_lag, 0, 1, "s", low_open=True)
+        if self.bins != 20 and self.motion_cue:
+            raise ParameterError("observation.motion_cue: the layout has 20 bins; "
+                                 f"got bins = {self.bins}")
         check_int("observation.bins", self.bins, 1, 1000)
         check_number("observation.fov_deg", self.fov_deg, 1, 360, "deg")
         check_number("observation.range_cap", self.range_cap, 0, 100, "m", low_open=True)
@@ -53,7 +75,7 @@ class ObservationParams:
 
     @property
     def size(self):
-        return self.bins + 5
+        return self.bins * (2 if self.motion_cue else 1) + 5
 
 
 def laser_bins(beams, params):
@@ -70,13 +92,42 @@ def laser_bins(beams, params):
     return np.minimum(out, params.range_cap) / params.range_cap
 
 
-def observe(beams, goal_xy, previous_action, params=ObservationParams()):
+class MotionCue:
+    """The bins of the scans of the last second, to give the policy those of an earlier
+    one. The training environment and the driver both use it, at their own scan rates."""
+
+    def __init__(self, params):
+        self.params = params
+        self._history = deque()  # (stamp s, bins)
+
+    def reset(self):
+        self._history.clear()
+
+    def earlier(self, stamp, bins):
+        """Record ``bins`` of the scan at ``stamp`` (s); return those of the newest scan at
+        least ``motion_lag`` s older, else of the oldest kept (the first scan: ``bins``)."""
+        if self._history and stamp < self._history[-1][0]:
+            self._history.clear()  # the clock went back: a new run
+        self._history.append((stamp, bins))
+        while self._history[0][0] < stamp - 1.0 - self.params.motion_lag:
+            self._history.popleft()
+        due = stamp - self.params.motion_lag + 1e-6
+        for t, old in reversed(self._history):
+            if t <= due:
+                return old
+        return self._history[0][1]
+
+
+def observe(beams, goal_xy, previous_action, params=ObservationParams(), motion=None,
+            stamp=None):
     """The observation vector.
 
     Args:
         beams: :class:`~cae_explore.perception.Beams`.
         goal_xy: goal in the robot frame ``(x, y)``, m.
         previous_action: ``(v, w)`` last commanded, m/s and rad/s.
+        motion, stamp: with ``params.motion_cue``, the caller's :class:`MotionCue` and the
+            scan's time, s.
     Returns:
         ``(params.size,)`` float32.
     """
@@ -86,7 +137,13 @@ def observe(beams, goal_xy, previous_action, params=ObservationParams()):
     v, w = previous_action
     tail = [min(d, params.goal_cap) / params.goal_cap, math.cos(bearing), math.sin(bearing),
             v / params.v_max, w / params.w_max]
-    return np.concatenate([laser_bins(beams, params), tail]).astype(np.float32)
+    bins = laser_bins(beams, params)
+    if not params.motion_cue:
+        return np.concatenate([bins, tail]).astype(np.float32)
+    if motion is None or stamp is None:
+        raise ParameterError("observe: a motion-cue observation needs the MotionCue and the "
+                             "scan's stamp")
+    return np.concatenate([bins, motion.earlier(stamp, bins), tail]).astype(np.float32)
 
 
 def scale_action(action, params=ObservationParams()):

@@ -17,8 +17,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from ..params import check_choice, check_int, check_number
+from ..errors import ParameterError
+from ..params import check_bool, check_choice, check_int, check_number
 from .env import NavigationEnv
+from .observation import ObservationParams
 from .td3 import TD3, ReplayBuffer, TD3Config
 
 CSV_FIELDS = ["episode", "steps", "return", "length", "event", "wall_s"]
@@ -40,6 +42,9 @@ class TrainConfig:
     # for this many steps while the actor stays as it was (our choice: stale values would
     # otherwise pull the pretrained actor off course in the first updates).
     critic_warmup: int = 10_000
+    # The policy also sees the bins of the scan 0.1 s before (observation.motion_cue); a
+    # transfer must keep its initial model's observation.
+    motion_cue: bool = False
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -51,6 +56,7 @@ class TrainConfig:
         check_number("train.curriculum_end", self.curriculum_end, self.curriculum_start, 1000, "m")
         check_int("train.curriculum_steps", self.curriculum_steps, 1, 10 ** 9)
         check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
+        check_bool("train.motion_cue", self.motion_cue)
 
 
 def train(config, progress=True):
@@ -58,7 +64,8 @@ def train(config, progress=True):
     torch.set_num_threads(1)
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    env = NavigationEnv(config.world, reward=config.reward)
+    observation = ObservationParams(motion_cue=config.motion_cue)
+    env = NavigationEnv(config.world, reward=config.reward, observation=observation)
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
     rng = np.random.default_rng(config.seed)
@@ -66,6 +73,7 @@ def train(config, progress=True):
     checkpoint = out / "checkpoint.pt"
     if checkpoint.exists():
         state = torch.load(checkpoint, weights_only=False)
+        _check_observation(checkpoint, state, observation)
         agent.load_state_dict(state["agent"])
         steps, episode, wall_before = state["steps"], state["episode"], state["wall_s"]
         rng = np.random.default_rng([config.seed, steps])
@@ -73,6 +81,7 @@ def train(config, progress=True):
         _truncate_log(out / "episodes.csv", steps)
     elif config.init:
         state = torch.load(config.init, weights_only=False)
+        _check_observation(config.init, state, observation)
         agent.load_state_dict(state["agent"], networks_only=True)
         print(f"starting from {config.init} (networks only)")
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
@@ -122,7 +131,8 @@ def train(config, progress=True):
             bar.update(1)
         if steps % config.checkpoint_every == 0 or steps == config.steps:
             log_file.flush()
-            _save(checkpoint, agent, steps, episode, wall_before + time.perf_counter() - wall0)
+            _save(checkpoint, agent, steps, episode, wall_before + time.perf_counter() - wall0,
+                  observation)
             agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(out / "actor.npz")
     log_file.close()
     if bar is not None:
@@ -142,10 +152,19 @@ def _truncate_log(path, steps):
         writer.writerows(rows)
 
 
-def _save(path, agent, steps, episode, wall_s):
+def _check_observation(path, state, observation):
+    """A checkpoint trained on another observation cannot go on (its input layer differs).
+    Checkpoints from before motion cues carry no observation: theirs is the default."""
+    saved = state.get("observation", asdict(ObservationParams()))
+    if saved != asdict(observation):
+        raise ParameterError(f"{path}: trained with observation {saved}, this run uses "
+                             f"{asdict(observation)} (see --motion-cue)")
+
+
+def _save(path, agent, steps, episode, wall_s, observation):
     tmp = path.with_suffix(".tmp")
     torch.save({"agent": agent.state_dict(), "steps": steps, "episode": episode,
-                "wall_s": wall_s}, tmp)
+                "wall_s": wall_s, "observation": asdict(observation)}, tmp)
     tmp.replace(path)  # never a half-written checkpoint
 
 
