@@ -9,6 +9,7 @@ our choice (GDAE: 2.5 m, which hides the side openings of a narrow corridor).
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..params import check_int, check_number
 
@@ -95,8 +96,11 @@ class CandidateStore:
         hits = np.asarray(hits_xy, np.float64).reshape(-1, 2)
         if len(idx) == 0 or len(hits) == 0:
             return 0
-        d2 = ((self.xy[idx, None, :] - hits[None, :, :]) ** 2).sum(axis=2).min(axis=1)
-        gone = idx[d2 < self.params.prune_radius ** 2]
+        # A k-d tree of the hits: the dense (open x hits) distances cost milliseconds for
+        # a 1081-beam scan and tens of open candidates.
+        tree = cKDTree(hits, leafsize=32, balanced_tree=False, compact_nodes=False)
+        nearest, _ = tree.query(self.xy[idx], distance_upper_bound=self.params.prune_radius)
+        gone = idx[np.isfinite(nearest)]
         self.state[gone] = DELETED
         return len(gone)
 
