@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from cae_explore.errors import CaeError
 from cae_explore.perception import (OdometryError, ScanError, check_scan, cluster_candidates,
                                     gdae_points, pose_from_fields)
+from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.planning import Explorer
 from cae_explore.policy import ObservationParams
@@ -118,6 +119,23 @@ def test_stamp_order_never_accepts_a_stamp_older_than_the_last_within_a_second(s
                 assert accepted[-1] - t > order.reset_after
             if t != 0.0:
                 accepted.append(t)
+
+
+
+@SETTINGS
+@given(st.lists(st.tuples(NICE_FLOAT, NICE_FLOAT, NICE_FLOAT, st.floats(-4, 4)), min_size=1,
+                max_size=30), NICE_FLOAT)
+def test_pose_history_gives_a_finite_pose_or_none(odometry, query):
+    """What the explorer node feeds it: stamps its StampOrder accepted, odometry poses."""
+    order, history = StampOrder(), PoseHistory()
+    for stamp, x, y, yaw in odometry:
+        if order.accept(stamp):
+            history.add(stamp, (x, y, yaw))
+    pose = history.at(query)
+    if pose is None:
+        assert history.reason
+    else:
+        assert all(math.isfinite(v) for v in pose) and -math.pi <= pose[2] <= math.pi
 
 
 ACTOR = NumpyActor.load(Path(__file__).resolve().parents[2] / "models" / "pretrained.npz")

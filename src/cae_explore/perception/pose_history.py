@@ -46,7 +46,8 @@ class PoseHistory:
             self._poses.clear()
         elif self._poses and stamp == self._poses[-1][0]:
             self._poses.pop()
-        self._poses.append((float(stamp), float(pose[0]), float(pose[1]), float(pose[2])))
+        yaw = math.remainder(float(pose[2]), math.tau)  # [-pi, pi], as at() returns it
+        self._poses.append((float(stamp), float(pose[0]), float(pose[1]), yaw))
         while self._poses[-1][0] - self._poses[0][0] > self.keep:
             self._poses.popleft()
 
