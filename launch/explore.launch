@@ -18,6 +18,8 @@
   <arg name="run_name" default="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
 
   <arg name="laser" default=""/>  <!-- the simulator's laser: "" = the world's (sim.launch) -->
+  <!-- parameters (params/*.yaml laser_x, ...) or tf (the simulator publishes the mount) -->
+  <arg name="laser_mount" default="parameters"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -35,11 +37,13 @@
     <param name="world" value="$(arg run_name)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
+    <param name="laser_mount" value="$(arg laser_mount)"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
 
   <include file="$(find cae_explore)/launch/policy.launch">
     <arg name="model" value="$(arg model)"/>
+    <arg name="laser_mount" value="$(arg laser_mount)"/>
   </include>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"

@@ -7,6 +7,8 @@
   <arg name="cmd_vel" default="/mobile_base/commands/velocity"/>
   <!-- params/profiles/NAME/{explorer,policy}.yaml: turtlebot2_urg04lx or turtlebot2_utm30lx -->
   <arg name="profile" default="turtlebot2_urg04lx"/>
+  <!-- parameters: the profile's laser_x/y/yaw/upside_down; tf: the robot's own TF tree -->
+  <arg name="laser_mount" default="parameters"/>
 
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen">
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
@@ -14,6 +16,7 @@
               file="$(find cae_explore)/params/profiles/$(arg profile)/explorer.yaml"/>
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="external"/>
+    <param name="laser_mount" value="$(arg laser_mount)"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
   <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen">
@@ -21,6 +24,7 @@
     <rosparam command="load"
               file="$(find cae_explore)/params/profiles/$(arg profile)/policy.yaml"/>
     <param name="model" value="$(arg model)"/>
+    <param name="laser_mount" value="$(arg laser_mount)"/>
     <remap from="waypoint" to="cae_explorer/waypoint"/>
     <remap from="status" to="cae_explorer/status"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>

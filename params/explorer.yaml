@@ -14,6 +14,8 @@ scan_odom_tolerance: 0.1    # s, [0, 1]: each scan is mapped with the odometry p
                             # stamp (interpolated); a stamp this far past the newest odometry is
                             # extrapolated, farther is skipped with a warning
 shutdown_on_done: false     # end the node (and a required launch) with the outcome
+laser_mount: parameters     # laser_x/y/yaw/upside_down below | tf: from the odometry's
+                            # child frame to the scan's frame_id
 laser_x: 0.0                # laser mount on base_link, m
 laser_y: 0.0                # m
 laser_yaw: 0.0              # rad

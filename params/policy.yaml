@@ -6,6 +6,8 @@ v_max: 0.7                # m/s, TurtleBot2 profile (the actor itself asks at mo
 w_max: 3.14159            # rad/s
 a_max: 1.0                # m/s^2 between consecutive commands
 alpha_max: 2.0            # rad/s^2
+laser_mount: parameters   # laser_x/y/yaw/upside_down below | tf: from the odometry's
+                          # child frame to the scan's frame_id
 laser_x: 0.0              # laser mount on base_link, m
 laser_y: 0.0
 laser_yaw: 0.0            # rad

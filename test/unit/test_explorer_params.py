@@ -11,7 +11,8 @@ from cae_explore.planning.config import explorer_params_from_dict
 REPO = Path(__file__).resolve().parents[2]
 NODE_KEYS = {"controller", "odom_frame", "status_rate", "candidates_rate", "map_rate",
              "time_limit", "max_odom_jump", "scan_odom_tolerance", "shutdown_on_done",
-             "laser_x", "laser_y", "laser_yaw", "laser_upside_down", "goal", "world", "seed"}
+             "laser_mount", "laser_x", "laser_y", "laser_yaw", "laser_upside_down", "goal",
+             "world", "seed"}
 
 
 def test_yaml_holds_the_defaults():

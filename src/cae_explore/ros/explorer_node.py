@@ -9,7 +9,8 @@ with ``~controller: simple``, ``cmd_vel``. All parameters are private and docume
 params/explorer.yaml: the node's own (NODE_DEFAULTS below) and the exploration's
 (:class:`~cae_explore.planning.ExplorerParams`, ``~method`` choosing cae or gdae).
 Bad scans, NaN or jumping odometry and goals in unknown frames are refused with a
-throttled warning; nothing bad becomes a candidate or a command.
+throttled warning; nothing bad becomes a candidate or a command. The laser mount comes
+from ``~laser_*`` or tf (``~laser_mount``, :mod:`cae_explore.ros.laser_mount`).
 """
 import json
 import math
@@ -33,6 +34,7 @@ from cae_explore.planning.selection import candidate_costs
 from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
+from cae_explore.ros.laser_mount import LaserMount
 from cae_explore.safety import SafetyLayer, SafetyParams
 
 
@@ -55,10 +57,10 @@ class ExplorerNode:
         self.poses = PoseHistory(max_extrapolation=self.p["scan_odom_tolerance"])
         self.goal_time = None
         self.last_state = None    # the last decision's state (transitions are logged)
-        self.mount = (self.p["laser_x"], self.p["laser_y"], self.p["laser_yaw"],
-                      self.p["laser_upside_down"])
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.mount = LaserMount("cae_explorer", self.tf_buffer)  # ~laser_mount, ~laser_*
+        self.base_frame = None  # the odometry's child frame (None: no odometry yet)
         self.pub_cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         self.pub_waypoint = rospy.Publisher("~waypoint", PoseStamped, queue_size=1)
         self.pub_candidates = rospy.Publisher("~candidates", CandidateArray, queue_size=1)
@@ -125,13 +127,15 @@ class ExplorerNode:
                                            "(more than ~max_odom_jump)" % jump)
                     return
             self.odom, self.odom_time = pose, rospy.get_time()
+            self.base_frame = msg.child_frame_id
             self.poses.add(msg.header.stamp.to_sec(), pose)
 
     def on_scan(self, msg):
         if not self.scan_order.accept(msg.header.stamp.to_sec()):
             rospy.logwarn_throttle(5.0, "cae_explorer: scan ignored: %s" % self.scan_order.reason)
             return
-        beams = convert.beams_from_msg(msg, self.mount)
+        mount = self.mount.for_scan(msg.header.frame_id, self.base_frame)
+        beams = None if mount is None else convert.beams_from_msg(msg, mount)
         if beams is None:
             return
         with self.lock:
@@ -241,6 +245,7 @@ NODE_DEFAULTS = {
     "max_odom_jump": 1.0,     # m in one odometry message
     "scan_odom_tolerance": 0.1,  # s a scan's stamp may lie outside the odometry received
     "shutdown_on_done": False,
+    "laser_mount": "parameters",  # the mount from the four below, or from tf (LaserMount)
     "laser_x": 0.0, "laser_y": 0.0, "laser_yaw": 0.0,  # laser mount on base_link, m, rad
     "laser_upside_down": False,  # rolled over: its beam angles are mirrored
     "world": "",              # run name for /cae_explore/run_info (bags), e.g. the world
@@ -271,10 +276,6 @@ def read_params(private):
         "scan_odom_tolerance": check_number("~scan_odom_tolerance", g["scan_odom_tolerance"],
                                             0, 1, "s"),
         "shutdown_on_done": bool(g["shutdown_on_done"]),
-        "laser_x": check_number("~laser_x", g["laser_x"], -5, 5, "m"),
-        "laser_y": check_number("~laser_y", g["laser_y"], -5, 5, "m"),
-        "laser_yaw": check_number("~laser_yaw", g["laser_yaw"], -7, 7, "rad"),
-        "laser_upside_down": check_bool("~laser_upside_down", g["laser_upside_down"]),
         "world": str(g["world"]),
         "seed": int(check_number("~seed", g["seed"], 0, 2 ** 31)),
     }

@@ -6,7 +6,8 @@ zero from a 50 Hz watchdog when scans stop). Stops when there is no goal, when s
 odometry is older than ``~stale_after``, and when the explorer's run is over. Every
 command passes the :class:`~cae_explore.safety.SafetyLayer` (``~safety_*``: stale sensors
 within ``~safety_stale_after``, obstacles in the driving direction, limits). Refuses to
-start on a missing or mismatched model or a parameter out of range. Parameters:
+start on a missing or mismatched model or a parameter out of range. The laser mount comes
+from ``~laser_*`` or tf (``~laser_mount``, :mod:`cae_explore.ros.laser_mount`). Parameters:
 params/policy.yaml.
 """
 import math
@@ -19,11 +20,12 @@ from sensor_msgs.msg import LaserScan
 
 from cae_explore.errors import CaeError
 from cae_explore.msg import ExplorationStatus
-from cae_explore.params import check_bool, check_number
+from cae_explore.params import check_number
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import DriverParams, PolicyDriver
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
+from cae_explore.ros.laser_mount import LaserMount
 from cae_explore.safety import SafetyLayer, SafetyParams
 
 # ~safety_NAME parameters -> SafetyParams fields (the limits are the driver's).
@@ -45,10 +47,8 @@ class PolicyNode:
         self.safety = SafetyLayer(SafetyParams(
             v_max=limits["v_max"], w_max=limits["w_max"], a_max=limits["a_max"],
             alpha_max=limits["alpha_max"], **safety))
-        self.mount = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
-                                        -7, 7) for k in ("x", "y", "yaw"))
-        self.mount += (check_bool("~laser_upside_down",
-                                  rospy.get_param("~laser_upside_down", False)),)
+        self.mount = LaserMount("cae_policy")  # ~laser_mount, ~laser_*
+        self.base_frame = None  # the odometry's child frame (None: no odometry yet)
         self.max_odom_jump = check_number(
             "~max_odom_jump", rospy.get_param("~max_odom_jump", 1.0), 0, 1000, "m",
             low_open=True)
@@ -81,6 +81,7 @@ class PolicyNode:
                                        % self.max_odom_jump)
                 return
             self.pose, self.odom_time = pose, rospy.get_time()
+            self.base_frame = msg.child_frame_id
 
     def on_goal(self, msg):
         x, y = msg.pose.position.x, msg.pose.position.y
@@ -98,7 +99,8 @@ class PolicyNode:
         if not self.scan_order.accept(msg.header.stamp.to_sec()):
             rospy.logwarn_throttle(5.0, "cae_policy: scan ignored: %s" % self.scan_order.reason)
             return
-        beams = convert.beams_from_msg(msg, self.mount)
+        mount = self.mount.for_scan(msg.header.frame_id, self.base_frame)
+        beams = None if mount is None else convert.beams_from_msg(msg, mount)
         if beams is None:
             return
         now = rospy.get_time()

@@ -1,0 +1,65 @@
+"""Where the laser sits on the robot: from parameters, or from tf (``~laser_mount``).
+
+``parameters`` (default): ``~laser_x``, ``~laser_y``, ``~laser_yaw`` (m, rad, base frame)
+and ``~laser_upside_down``. ``tf``: the transform from the odometry's child frame (the
+robot's base) to each scan's ``header.frame_id``, looked up once per laser frame and kept
+(a mount does not move); until tf has it, scans are skipped with a throttled warning.
+"""
+import rospy
+import tf2_ros
+
+from cae_explore.params import check_bool, check_choice, check_number
+from cae_explore.perception.mount import MountError, mount_from_transform
+
+
+class LaserMount:
+    def __init__(self, node_name, tf_buffer=None):
+        self.node_name = node_name
+        self.mode = check_choice("~laser_mount", rospy.get_param("~laser_mount", "parameters"),
+                                 {"parameters", "tf"})
+        self.fixed = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
+                                        -limit, limit, unit)
+                           for k, limit, unit in (("x", 5, "m"), ("y", 5, "m"), ("yaw", 7, "rad")))
+        self.fixed += (check_bool("~laser_upside_down",
+                                  rospy.get_param("~laser_upside_down", False)),)
+        self.buffer = tf_buffer
+        if self.mode == "tf" and self.buffer is None:
+            self.buffer = tf2_ros.Buffer()
+            self._listener = tf2_ros.TransformListener(self.buffer)
+        self._from_tf = {}  # (base frame, laser frame) -> mount
+
+    def for_scan(self, laser_frame, base_frame):
+        """The mount ``(x, y, yaw, upside_down)`` for a scan in ``laser_frame``, or None
+        (``base_frame`` None: no odometry yet, so no base frame to look the laser up in)."""
+        if self.mode == "parameters":
+            return self.fixed
+        if base_frame is None:
+            return None
+        key = (base_frame, laser_frame)
+        if key not in self._from_tf:
+            if not base_frame or not laser_frame:
+                rospy.logwarn_throttle(5.0, "%s: scan ignored: ~laser_mount tf needs the "
+                                       "odometry's child_frame_id and the scan's frame_id "
+                                       "(got %r, %r)" % (self.node_name, base_frame,
+                                                         laser_frame))
+                return None
+            try:
+                t = self.buffer.lookup_transform(base_frame, laser_frame, rospy.Time(0))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                    tf2_ros.ExtrapolationException) as exc:
+                rospy.logwarn_throttle(5.0, "%s: scan ignored: no transform %s -> %s yet (%s)"
+                                       % (self.node_name, base_frame, laser_frame, exc))
+                return None
+            tr, q = t.transform.translation, t.transform.rotation
+            try:
+                mount = mount_from_transform(tr.x, tr.y, tr.z, q.x, q.y, q.z, q.w)
+            except MountError as exc:  # a set-up error: stop, as for a bad parameter
+                rospy.logfatal("%s: ~laser_mount tf: %s -> %s: %s" % (
+                    self.node_name, base_frame, laser_frame, exc))
+                rospy.signal_shutdown("laser mount unusable")
+                return None
+            rospy.loginfo("%s: laser %s on %s at x %.3f m, y %.3f m, yaw %.3f rad%s (from tf)"
+                          % (self.node_name, laser_frame, base_frame, mount[0], mount[1],
+                             mount[2], ", upside down" if mount[3] else ""))
+            self._from_tf[key] = mount
+        return self._from_tf[key]
