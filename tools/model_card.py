@@ -14,7 +14,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
-from cae_explore.policy.observation import OBSERVATION_LAYOUT, ObservationParams  # noqa: E402
+from cae_explore.policy.observation import ObservationParams, observation_layout  # noqa: E402
 
 
 def main():
@@ -30,12 +30,12 @@ def main():
     with open(run / "episodes.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     last = rows[-1]
-    obs = ObservationParams()
+    obs = ObservationParams(motion_cue=config.get("motion_cue", False))  # older runs: none
     print(f"# Model card: {args.name}\n")
     print(f"Numpy actor (`{args.name}.npz`): {config['td3']['hidden1']}-{config['td3']['hidden2']}"
           " ReLU layers, tanh head; trained with TD3 (`cae_explore.policy.td3`).\n")
     print("## Interface")
-    print(f"- Observation ({obs.size} float32): {OBSERVATION_LAYOUT}; range_cap "
+    print(f"- Observation ({obs.size} float32): {observation_layout(obs)}; range_cap "
           f"{obs.range_cap} m, goal_cap {obs.goal_cap} m, frontal {obs.fov_deg:g} deg.")
     print(f"- Action: tanh outputs a0, a1 in [-1, 1]: v = (a0 + 1) / 2 x {obs.v_max} m/s, "
           f"w = a1 x {obs.w_max} rad/s.\n")
