@@ -36,6 +36,8 @@ def main(argv=None):
     tr.add_argument("--init", help="checkpoint to start from (transfer)")
     tr.add_argument("--reward", choices=["static", "transfer"])
     tr.add_argument("--no-progress", action="store_true")
+    tr.add_argument("--max-minutes", type=float, default=0.0,
+                    help="stop (saved) at this much wall time, resumed parts included")
     tr.add_argument("--motion-cue", action="store_true",
                     help="the observation also holds the bins of the scan 0.1 s before")
     rn = sub.add_parser("run", help="one headless exploration trial")
@@ -90,7 +92,8 @@ def main(argv=None):
             parser.error("train transfer needs --init CHECKPOINT")
         reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
-                             seed=args.seed, init=args.init, motion_cue=args.motion_cue)
+                             seed=args.seed, init=args.init, motion_cue=args.motion_cue,
+                             max_minutes=args.max_minutes)
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial

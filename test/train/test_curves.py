@@ -55,3 +55,14 @@ def test_transfer_speedup_from_two_logs(tmp_path):
     assert n_scratch == 20000
     # Transfer's 3-episode mean passes 42.1 at its 5th episode: (42 + 43 + 44) / 3 = 43.
     assert n_transfer == 5000
+
+
+def test_training_stops_at_its_wall_time_budget_with_a_checkpoint(tmp_path):
+    import torch
+    small = TD3Config(hidden1=32, hidden2=32, learning_starts=200, buffer_size=5000)
+    cfg = TrainConfig(world=str(REPO / "worlds" / "train_static.yaml"), out=str(tmp_path / "b"),
+                      steps=100_000, checkpoint_every=50_000, td3=small, max_minutes=0.02)
+    actor = train(cfg, progress=False)
+    state = torch.load(tmp_path / "b" / "checkpoint.pt", weights_only=False)
+    assert actor.exists() and 0 < state["steps"] < 100_000
+    assert 1.2 <= state["wall_s"] < 10.0  # stopped soon after 0.02 min = 1.2 s

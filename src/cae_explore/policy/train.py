@@ -45,6 +45,9 @@ class TrainConfig:
     # The policy also sees the bins of the scan 0.1 s before (observation.motion_cue); a
     # transfer must keep its initial model's observation.
     motion_cue: bool = False
+    # Stop (with a checkpoint and the actor saved) once the job's wall time, resumed parts
+    # included, reaches this many minutes; 0: no limit. For the training budgets.
+    max_minutes: float = 0.0
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -57,6 +60,7 @@ class TrainConfig:
         check_int("train.curriculum_steps", self.curriculum_steps, 1, 10 ** 9)
         check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
         check_bool("train.motion_cue", self.motion_cue)
+        check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
 
 
 def train(config, progress=True):
@@ -129,11 +133,16 @@ def train(config, progress=True):
             ep_return, ep_len, recent = 0.0, 0, []
         if bar is not None:
             bar.update(1)
-        if steps % config.checkpoint_every == 0 or steps == config.steps:
+        wall_s = wall_before + time.perf_counter() - wall0
+        over_budget = config.max_minutes > 0 and wall_s >= 60.0 * config.max_minutes
+        if steps % config.checkpoint_every == 0 or steps == config.steps or over_budget:
             log_file.flush()
-            _save(checkpoint, agent, steps, episode, wall_before + time.perf_counter() - wall0,
-                  observation)
+            _save(checkpoint, agent, steps, episode, wall_s, observation)
             agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(out / "actor.npz")
+        if over_budget:
+            print(f"stopped at the wall-time budget of {config.max_minutes:g} min: "
+                  f"{steps} steps")
+            break
     log_file.close()
     if bar is not None:
         bar.close()
