@@ -32,6 +32,19 @@ def test_repeated_scans_decide_cells_and_open_beams_clear_without_marking():
     assert grid.value_at([[0.01, 3.5]])[0] == -1      # beyond max_clear_range
 
 
+def test_hits_beyond_the_clearing_range_are_not_marked():
+    """What a scan marks, a later scan from there can clear: a person seen 5 m away once
+    is not an obstacle for good once they have left (the ray then ends on the wall)."""
+    grid = OccupancyGrid(GridParams(resolution=0.1, max_clear_range=4.0), origin=(-5, -5),
+                         size=(15, 10))
+    grid.update((0.0, 0.0, 0.0), [[5.0, 0.0], [3.0, 1.0]], [])
+    assert grid.logodds[50, 100] == 0 and not grid.observed[50, 100]  # 5 m: not marked
+    p = grid.params
+    assert grid.logodds[60, 80] == pytest.approx(p.hit_logodds)   # (3, 1), 3.2 m: marked
+    assert grid.logodds[50, 85] == pytest.approx(p.free_logodds)  # on the 5 m ray: cleared
+    assert grid.logodds[50, 95] == 0                             # past 4 m: untouched
+
+
 def test_grid_grows_and_keeps_what_it_knew():
     grid = OccupancyGrid(GridParams(resolution=0.1, grow_margin=1.0), origin=(0, 0), size=(2, 2))
     grid.update((1.0, 1.0, 0.0), [[0.5, 0.0]], [])

@@ -2,7 +2,10 @@
 
 Each scan marks the cell of every hit as more likely occupied and every cell its beam
 crossed before the hit as more likely free; a beam with no return clears cells up to
-``max_clear_range`` without marking anything. A cell is counted once per scan however many
+``max_clear_range`` without marking anything. Hits farther than ``max_clear_range`` are
+not marked: what a scan may mark, a later scan from the same place must be able to clear
+(costmap_2d's obstacle_range <= raytrace_range), or a person seen far away once stays an
+obstacle for good. A cell is counted once per scan however many
 beams cross it. Exported as ``nav_msgs/OccupancyGrid`` values (-1 unknown, 0 free, 100
 occupied) and saved / loaded in map_server's PGM + YAML format. The log-odds constants are
 our choice (the paper does not give them), in the usual range of laser mapping.
@@ -32,8 +35,8 @@ class GridParams:
         hit_logodds, free_logodds: added per scan for a hit / a crossed cell.
         clamp: log-odds are kept within +-clamp (so the map can change its mind).
         occupied_logodds, free_threshold_logodds: export thresholds for 100 / 0.
-        max_clear_range: beams clear cells at most this far, m (bounds the cost of long
-            lasers; hits farther away are still marked).
+        max_clear_range: beams clear cells at most this far, and hits farther away are
+            not marked, m (bounds the cost of long lasers).
         grow_margin: extra room added when the grid grows, m.
     """
 
@@ -100,8 +103,12 @@ class OccupancyGrid:
         hits = np.asarray(points, np.float64).reshape(-1, 2)
         world = np.stack([x + c * hits[:, 0] - s * hits[:, 1],
                           y + s * hits[:, 0] + c * hits[:, 1]], axis=1)
-        a = np.asarray(open_angles, np.float64) + yaw
         reach = self.params.max_clear_range
+        # Far hits only clear (to reach) on their way, as open beams do; see the module doc.
+        far = np.hypot(world[:, 0] - ox, world[:, 1] - oy) > reach
+        a = np.concatenate([np.asarray(open_angles, np.float64) + yaw,
+                            np.arctan2(world[far, 1] - oy, world[far, 0] - ox)])
+        world = world[~far]
         ends = np.stack([ox + reach * np.cos(a), oy + reach * np.sin(a)], axis=1)
         self._grow(np.vstack([world, ends, [[ox, oy]]]))
         # Free cells: samples along each beam from the laser to just short of its hit,
