@@ -8,11 +8,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-runs/train}
+init=${INIT:-models/pretrained_motion_checkpoint.pt}  # committed: skip the pretraining
 mkdir -p "$out"
-bin/cae-explore train pretrain --world worlds/train_static.yaml --out "$out/pretrained_motion" \
-  --steps 500000 --seed 0 --motion-cue --max-minutes 90 --no-progress \
-  >> "$out/pretrained_motion.log" 2>&1
-bin/cae-explore train transfer --init "$out/pretrained_motion/checkpoint.pt" \
+if [ ! -f "$init" ]; then
+  bin/cae-explore train pretrain --world worlds/train_static.yaml --out "$out/pretrained_motion" \
+    --steps 500000 --seed 0 --motion-cue --max-minutes 90 --no-progress \
+    >> "$out/pretrained_motion.log" 2>&1
+  init="$out/pretrained_motion/checkpoint.pt"
+fi
+bin/cae-explore train transfer --init "$init" \
   --world worlds/train_dynamic.yaml --reward transfer --out "$out/c_motion" --steps 240000 \
   --seed 3 --motion-cue --max-minutes 60 --no-progress >> "$out/c_motion.log" 2>&1
 bin/cae-explore eval-avoid models/c_transfer.npz "$out/c_motion/actor.npz" --episodes 100 \
