@@ -35,9 +35,6 @@ class PoseHistory:
     def __len__(self):
         return len(self._poses)
 
-    def clear(self):
-        self._poses.clear()
-
     def add(self, stamp, pose):
         """Append the pose at ``stamp``. The same stamp again replaces the newest pose; an
         older one clears the history first (a clock reset: the caller has already refused
@@ -68,15 +65,13 @@ class PoseHistory:
             return None
         if len(self._poses) == 1:
             return newest[1:]
-        if stamp >= newest[0]:
-            return _blend(self._poses[-2], newest, stamp)
-        if stamp <= oldest[0]:
-            return _blend(oldest, self._poses[1], stamp)
-        # Newest first: scans are nearly always a few odometry periods old at most.
-        for i in range(len(self._poses) - 1, 0, -1):
+        # The pair whose earlier sample is the newest at or before the stamp, searched newest
+        # first (scans are a few odometry periods old at most); past either end, the end
+        # pair extrapolates.
+        for i in range(len(self._poses) - 1, 1, -1):
             if self._poses[i - 1][0] <= stamp:
                 return _blend(self._poses[i - 1], self._poses[i], stamp)
-        return oldest[1:]  # not reached: stamp > oldest is covered by the loop
+        return _blend(oldest, self._poses[1], stamp)
 
 
 def _blend(a, b, stamp):
