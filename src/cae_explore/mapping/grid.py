@@ -137,18 +137,37 @@ class OccupancyGrid:
         self._data = None
 
     def _cells(self, world_xy):
-        idx = np.floor((world_xy - self.origin) / self.resolution).astype(np.int64)
+        return self._flat_index(world_xy[:, 0], world_xy[:, 1])
+
+    def _flat_index(self, x, y):
+        """Flat indices of the cells holding points ``x``, ``y`` ``(N,)`` m, clipped to the grid.
+
+        Truncation equals floor for the points on the grid, and both clip to 0 below it."""
         h, w = self.logodds.shape
-        idx = np.minimum(np.maximum(idx, 0), [w - 1, h - 1])
-        return idx[:, 1] * w + idx[:, 0]
+        ix = ((x - self.origin[0]) / self.resolution).astype(np.int64)
+        iy = ((y - self.origin[1]) / self.resolution).astype(np.int64)
+        np.clip(ix, 0, w - 1, out=ix)
+        np.clip(iy, 0, h - 1, out=iy)
+        iy *= w
+        iy += ix
+        return iy
 
     def _thin(self, ends, ox, oy):
         """Every k-th ray end, so rays stay at most 1.5 cells apart at max_clear_range (the
         cells a scan skips far away are filled by the next scans, from other poses)."""
         if len(ends) < 3:
             return ends
-        a = np.unwrap(np.arctan2(ends[:, 1] - oy, ends[:, 0] - ox))
-        spacing = np.median(np.abs(np.diff(a)))
+        # Angle steps between neighbouring rays, wrapped to [-pi, pi) (np.unwrap's result,
+        # without its cost), and their median (the middle of a partition: np.median's cost
+        # is mostly its overhead at these sizes).
+        step = np.diff(np.arctan2(ends[:, 1] - oy, ends[:, 0] - ox))
+        step = np.abs(np.remainder(step + math.pi, 2.0 * math.pi) - math.pi)
+        half = len(step) // 2
+        if len(step) % 2:
+            spacing = np.partition(step, half)[half]
+        else:
+            lower = np.partition(step, [half - 1, half])
+            spacing = 0.5 * (lower[half - 1] + lower[half])
         k = int(max(1, (1.5 * self.resolution / self.params.max_clear_range)
                     // max(spacing, 1e-9)))
         return ends[::k] if k > 1 else ends
@@ -173,8 +192,8 @@ class OccupancyGrid:
         owner = np.repeat(np.arange(len(d)), n)
         k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
         along = np.minimum(k * res, reach[owner])
-        frac = (along / np.maximum(length[owner], 1e-12))[:, None]
-        return self._cells(np.array([ox, oy]) + frac * d[owner])
+        frac = along / np.maximum(length[owner], 1e-12)
+        return self._flat_index(ox + frac * d[owner, 0], oy + frac * d[owner, 1])
 
     def _grow(self, world_xy):
         """Enlarge the grid (keeping its contents) so that every point fits."""
