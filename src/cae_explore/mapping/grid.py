@@ -146,8 +146,8 @@ class OccupancyGrid:
         h, w = self.logodds.shape
         ix = ((x - self.origin[0]) / self.resolution).astype(np.int64)
         iy = ((y - self.origin[1]) / self.resolution).astype(np.int64)
-        np.clip(ix, 0, w - 1, out=ix)
-        np.clip(iy, 0, h - 1, out=iy)
+        np.minimum(np.maximum(ix, 0, out=ix), w - 1, out=ix)  # np.clip's wrapper costs more
+        np.minimum(np.maximum(iy, 0, out=iy), h - 1, out=iy)
         iy *= w
         iy += ix
         return iy

@@ -126,20 +126,29 @@ def _runs(mask):
 
 
 def _clear_and_visible(xy, origin, points, params):
-    """Candidates with clearance round them and a free corridor from the laser to them."""
+    """Candidates with clearance round them and a free corridor from the laser to them.
+
+    ``xy`` ``(C, 2)`` candidates and ``points`` ``(H, 2)`` hits, robot frame, m. Distances
+    are compared squared, on ``(H, C)`` arrays per axis, over the hits near enough to the
+    laser to matter (farther than every candidate plus the margins, none can).
+    """
     if len(points) == 0:
         return np.ones(len(xy), bool)
     r = params.robot_radius
-    end = np.sqrt(((points[:, None, :] - xy[None, :, :]) ** 2).sum(axis=2))
-    clear = end.min(axis=0) >= r + params.clearance_margin
-    # Distance from every hit point to every segment origin -> candidate.
     e = xy - origin
-    length2 = np.maximum((e ** 2).sum(axis=1), 1e-12)
+    length2 = np.maximum(e[:, 0] ** 2 + e[:, 1] ** 2, 1e-12)
     rel = points - origin
-    u = np.clip(rel @ e.T / length2, 0.0, 1.0)
-    closest = origin + u[..., None] * e[None, :, :]
-    along = np.sqrt(((points[:, None, :] - closest) ** 2).sum(axis=2))
-    visible = along.min(axis=0) >= r + params.sight_margin
+    limit = math.sqrt(length2.max()) + r + max(params.clearance_margin, params.sight_margin)
+    rel = rel[rel[:, 0] ** 2 + rel[:, 1] ** 2 <= limit * limit]
+    if len(rel) == 0:
+        return np.ones(len(xy), bool)
+    rx, ry = rel[:, :1], rel[:, 1:]
+    dx, dy = rx - e[:, 0], ry - e[:, 1]
+    clear = (dx * dx + dy * dy).min(axis=0) >= (r + params.clearance_margin) ** 2
+    # Distance from every hit to every segment laser -> candidate.
+    u = np.minimum(np.maximum((rx * e[:, 0] + ry * e[:, 1]) / length2, 0.0), 1.0)
+    dx, dy = rx - u * e[:, 0], ry - u * e[:, 1]
+    visible = (dx * dx + dy * dy).min(axis=0) >= (r + params.sight_margin) ** 2
     return clear & visible
 
 
@@ -147,5 +156,6 @@ def _seen_along(rel, centre, rng, state, width, params):
     """The bin a candidate lies in was observed (not unseen) and reaches past it."""
     d = np.hypot(rel[:, 0], rel[:, 1])
     a = np.arctan2(rel[:, 1], rel[:, 0])
-    index = np.clip(np.round((a - centre[0]) / width).astype(np.int64), 0, len(centre) - 1)
+    index = np.minimum(np.maximum(np.round((a - centre[0]) / width).astype(np.int64), 0),
+                       len(centre) - 1)
     return (state[index] != -1) & (rng[index] > d + params.robot_radius)

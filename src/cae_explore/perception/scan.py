@@ -139,7 +139,7 @@ def bin_scan(beams, bin_width, fov):
     empty[index[inside]] = False
     if len(beams.angle) > 1 and empty.any():
         spacing = np.median(np.diff(beams.angle))
-        j = np.clip(np.searchsorted(beams.angle, centre), 1, len(beams.angle) - 1)
+        j = np.minimum(np.maximum(np.searchsorted(beams.angle, centre), 1), len(beams.angle) - 1)
         j -= (centre - beams.angle[j - 1]) < (beams.angle[j] - centre)
         covered = empty & (np.abs(beams.angle[j] - centre) <= spacing)
         nearest[covered] = np.where(beams.hit[j[covered]], beams.range[j[covered]], np.inf)

@@ -16,6 +16,10 @@ from ..params import check_int, check_number
 OPEN, VISITED, FAILED, DELETED = 0, 1, 2, 3
 STATE_NAMES = {OPEN: "open", VISITED: "visited", FAILED: "failed", DELETED: "deleted"}
 
+# Above this many (hit, open candidate) pairs, prune() builds a k-d tree (measured on one
+# core: the break-even is near 12k, 1081 hits and some 11 open candidates).
+DENSE_PRUNE_PAIRS = 12000
+
 
 @dataclass(frozen=True)
 class StoreParams:
@@ -96,11 +100,18 @@ class CandidateStore:
         hits = np.asarray(hits_xy, np.float64).reshape(-1, 2)
         if len(idx) == 0 or len(hits) == 0:
             return 0
-        # A k-d tree of the hits: the dense (open x hits) distances cost milliseconds for
-        # a 1081-beam scan and tens of open candidates.
-        tree = cKDTree(hits, leafsize=32, balanced_tree=False, compact_nodes=False)
-        nearest, _ = tree.query(self.xy[idx], distance_upper_bound=self.params.prune_radius)
-        gone = idx[np.isfinite(nearest)]
+        xy = self.xy[idx]
+        if len(idx) * len(hits) <= DENSE_PRUNE_PAIRS:
+            # Few open candidates: the (hits x open) distances are cheaper than a tree.
+            dx = xy[:, :1] - hits[:, 0]
+            dy = xy[:, 1:] - hits[:, 1]
+            near = (dx * dx + dy * dy).min(axis=1) < self.params.prune_radius ** 2
+        else:
+            # Hundreds of them (a large hall): a k-d tree of the hits.
+            tree = cKDTree(hits, leafsize=32, balanced_tree=False, compact_nodes=False)
+            nearest, _ = tree.query(xy, distance_upper_bound=self.params.prune_radius)
+            near = np.isfinite(nearest)
+        gone = idx[near]
         self.state[gone] = DELETED
         return len(gone)
 

@@ -63,6 +63,7 @@ class PolicyDriver:
 
     def _send(self, now, v, w, hard_stop):
         p = self.params
+        v, w = float(v), float(w)
         if not (math.isfinite(v) and math.isfinite(w)):
             v, w = 0.0, 0.0
         v = min(max(v, -p.v_max), p.v_max)
@@ -70,7 +71,7 @@ class PolicyDriver:
         if not hard_stop and self.sent_at is not None:
             dt = max(now - self.sent_at, 1e-3)
             v0, w0 = self.previous
-            v = v0 + float(np.clip(v - v0, -p.a_max * dt, p.a_max * dt))
-            w = w0 + float(np.clip(w - w0, -p.alpha_max * dt, p.alpha_max * dt))
+            v = v0 + min(max(v - v0, -p.a_max * dt), p.a_max * dt)
+            w = w0 + min(max(w - w0, -p.alpha_max * dt), p.alpha_max * dt)
         self.previous, self.sent_at = (v, w), now
         return v, w

@@ -134,7 +134,7 @@ def nearest_on_segments(points, segments):
     x1, y1 = segments[:, 0], segments[:, 1]
     ex, ey = segments[:, 2] - x1, segments[:, 3] - y1
     inv_length2 = 1.0 / np.maximum(ex * ex + ey * ey, 1e-300)
-    u = np.clip(((px - x1) * ex + (py - y1) * ey) * inv_length2, 0.0, 1.0)
+    u = np.minimum(np.maximum(((px - x1) * ex + (py - y1) * ey) * inv_length2, 0.0), 1.0)
     vx = px - (x1 + u * ex)
     vy = py - (y1 + u * ey)
     dist2 = vx * vx + vy * vy
