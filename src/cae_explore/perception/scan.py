@@ -99,8 +99,9 @@ def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_m
         angle = -angle
     angle = angle + myaw
     angle = (angle + math.pi) % TWO_PI - math.pi
-    order = np.argsort(angle, kind="stable")
-    angle, ranges = angle[order], ranges[order]
+    if n > 1 and not np.all(angle[1:] > angle[:-1]):  # most scans need no sorting
+        order = np.argsort(angle, kind="stable")
+        angle, ranges = angle[order], ranges[order]
     with np.errstate(invalid="ignore"):
         hit = (np.isfinite(ranges) & (ranges >= range_min) & (ranges <= range_max)
                & (ranges > 0))

@@ -229,7 +229,7 @@ class Explorer:
         if self.trajectory:
             self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
         self.trajectory.append((time, robot[0], robot[1]))
-        self._history.append((time, robot[0], robot[1]))
+        self._history.append((float(time), float(robot[0]), float(robot[1])))
         while self._history and self._history[0][0] < time - self.params.frozen_window:
             self._history.popleft()
         d = float(np.hypot(*(self.goal - robot)))
@@ -243,9 +243,13 @@ class Explorer:
         if self.state != DRIVE:
             return False
         no_progress = time - self._last_progress > p.progress_timeout
-        hist = np.array(self._history)
-        full = len(hist) > 2 and hist[-1, 0] - hist[0, 0] >= 0.95 * p.frozen_window
-        frozen = full and hist[:, 1].std() < p.frozen_spread and hist[:, 2].std() < p.frozen_spread
+        history = self._history
+        full = (len(history) > 2
+                and history[-1][0] - history[0][0] >= 0.95 * p.frozen_window)
+        frozen = False
+        if full:
+            hist = np.array(history)
+            frozen = hist[:, 1].std() < p.frozen_spread and hist[:, 2].std() < p.frozen_spread
         overdue = time - self._selected_at > p.waypoint_timeout and self.waypoint_id is not None
         return no_progress or frozen or overdue
 
