@@ -45,6 +45,24 @@ def test_hits_beyond_the_clearing_range_are_not_marked():
     assert grid.logodds[50, 95] == 0                             # past 4 m: untouched
 
 
+def test_one_scan_of_a_round_room_clears_its_floor_and_marks_its_wall():
+    """Thinned rays (1.5 cells apart at max_clear_range) still clear nearly every cell a
+    1081-beam scan sweeps, and every hit is marked."""
+    grid = OccupancyGrid(GridParams(resolution=0.1, max_clear_range=8.0), origin=(-7, -7),
+                         size=(14, 14))
+    fov = math.radians(270)
+    angles = -fov / 2 + fov * np.arange(1081) / 1080
+    grid.update((0.0, 0.0, 0.0), np.stack([5.0 * np.cos(angles), 5.0 * np.sin(angles)], 1), [])
+    ix, iy = np.meshgrid(np.arange(140), np.arange(140))
+    cx, cy = -7 + 0.1 * (ix + 0.5), -7 + 0.1 * (iy + 0.5)
+    r, a = np.hypot(cx, cy), np.arctan2(cy, cx)
+    inside_fov = np.abs(a) < math.radians(134)
+    assert np.mean(grid.logodds[(r > 0.3) & (r < 4.0) & inside_fov] < 0) > 0.98
+    assert np.mean(grid.logodds[(r > 4.0) & (r < 4.8) & inside_fov] < 0) > 0.95
+    wall = (np.abs(r - 5.0) < 0.03) & (np.abs(a) < math.radians(130))
+    assert np.all(grid.logodds[wall] > 0)
+
+
 def test_grid_grows_and_keeps_what_it_knew():
     grid = OccupancyGrid(GridParams(resolution=0.1, grow_margin=1.0), origin=(0, 0), size=(2, 2))
     grid.update((1.0, 1.0, 0.0), [[0.5, 0.0]], [])

@@ -110,7 +110,13 @@ class OccupancyGrid:
                             np.arctan2(world[far, 1] - oy, world[far, 0] - ox)])
         world = world[~far]
         ends = np.stack([ox + reach * np.cos(a), oy + reach * np.sin(a)], axis=1)
-        self._grow(np.vstack([world, ends, [[ox, oy]]]))
+        # Every point lies within reach of the laser: when that square fits, so do they.
+        h, w = self.logodds.shape
+        box = reach + self.resolution
+        x0, y0 = self.origin
+        if not (ox - box >= x0 and oy - box >= y0 and ox + box < x0 + w * self.resolution
+                and oy + box < y0 + h * self.resolution):
+            self._grow(np.vstack([world, ends, [[ox, oy]]]))
         # Free cells: samples along each beam from the laser to just short of its hit,
         # and the whole way along each open beam.
         # One mark per cell and scan: 1 crossed, 2 hit (a hit wins over a crossing). Rays
