@@ -27,7 +27,6 @@ Everything is in the odom frame; thresholds are our choice unless said (GDAE's v
 in anchors.md are the starting points).
 """
 import math
-from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,6 +35,7 @@ from ..mapping import GridParams, OccupancyGrid
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
 from .frontier import FrontierParams, carrot, plan_to_frontier
+from .position_window import PositionWindow
 from .selection import SelectionParams, candidate_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
@@ -128,7 +128,7 @@ class Explorer:
         self.blacklist = []
         self.trajectory = []
         self.distance = 0.0
-        self._history = deque()
+        self._history = PositionWindow(params.frozen_window)
         self._best_goal_distance = math.inf
         self._last_progress = 0.0
         self._selected_at = -math.inf
@@ -229,9 +229,7 @@ class Explorer:
         if self.trajectory:
             self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
         self.trajectory.append((time, robot[0], robot[1]))
-        self._history.append((float(time), float(robot[0]), float(robot[1])))
-        while self._history and self._history[0][0] < time - self.params.frozen_window:
-            self._history.popleft()
+        self._history.add(float(time), float(robot[0]), float(robot[1]))
         d = float(np.hypot(*(self.goal - robot)))
         if d < self._best_goal_distance - self.params.progress_delta:
             self._best_goal_distance, self._last_progress = d, time
@@ -243,13 +241,8 @@ class Explorer:
         if self.state != DRIVE:
             return False
         no_progress = time - self._last_progress > p.progress_timeout
-        history = self._history
-        full = (len(history) > 2
-                and history[-1][0] - history[0][0] >= 0.95 * p.frozen_window)
-        frozen = False
-        if full:
-            hist = np.array(history)
-            frozen = hist[:, 1].std() < p.frozen_spread and hist[:, 2].std() < p.frozen_spread
+        full = len(self._history) > 2 and self._history.span() >= 0.95 * p.frozen_window
+        frozen = full and max(self._history.std()) < p.frozen_spread
         overdue = time - self._selected_at > p.waypoint_timeout and self.waypoint_id is not None
         return no_progress or frozen or overdue
 
