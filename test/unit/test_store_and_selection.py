@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from cae_explore.planning import CandidateStore, SelectionParams, StoreParams, candidate_costs
-from cae_explore.planning.store import DELETED, FAILED, OPEN, VISITED
+from cae_explore.planning.store import DELETED, FAILED, OPEN, VISITED, near_any
 
 
 def test_merge_within_radius_and_refuse_near_deleted():
@@ -21,6 +21,25 @@ def test_prune_deletes_open_candidates_next_to_a_hit():
     assert store.prune([[0.29, 0.0]]) == 1
     assert store.state.tolist() == [DELETED, OPEN]
     assert store.prune([[5.31, 5.0]]) == 0
+
+
+def test_near_any_equals_brute_force():
+    rng = np.random.default_rng(7)
+    for points_n, hits_n in ((0, 50), (1, 1081), (12, 1081), (300, 1081), (40, 3)):
+        points = rng.uniform(-6, 6, (points_n, 2))
+        hits = rng.uniform(-6, 6, (hits_n, 2))
+        hits[:5, 0] = np.round(hits[:5, 0], 1)  # ties in x, on strip edges too
+        d = np.hypot(points[:, None, 0] - hits[None, :, 0], points[:, None, 1] - hits[None, :, 1])
+        expected = (d < 0.4).any(axis=1) if hits_n else np.zeros(points_n, bool)
+        assert near_any(points, hits, 0.4).tolist() == expected.tolist()
+
+
+def test_one_batch_merges_into_itself_as_offers_one_at_a_time_would():
+    store = CandidateStore(StoreParams(merge_radius=1.0))
+    assert store.add([[0, 0], [0.5, 0], [2, 0], [2.6, 0], [4, 0]], [0, 1, 1, 0, 1], 3.0) == 3
+    assert store.xy.tolist() == [[0, 0], [2, 0], [4, 0]]
+    assert store.kind.tolist() == [0, 1, 1] and store.ids.tolist() == [0, 1, 2]
+    assert store.born.tolist() == [3.0] * 3 and store.state.tolist() == [OPEN] * 3
 
 
 def test_visit_and_blacklist():

@@ -6,19 +6,16 @@ obstacle appeared next to it). New candidates close to a stored one are merged i
 The rules and radii follow GDAE's bookkeeping (anchors.md); the merge radius default is
 our choice (GDAE: 2.5 m, which hides the side openings of a narrow corridor).
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ..params import check_int, check_number
 
 OPEN, VISITED, FAILED, DELETED = 0, 1, 2, 3
 STATE_NAMES = {OPEN: "open", VISITED: "visited", FAILED: "failed", DELETED: "deleted"}
 
-# Above this many (hit, open candidate) pairs, prune() builds a k-d tree (measured on one
-# core: the break-even is near 12k, 1081 hits and some 11 open candidates).
-DENSE_PRUNE_PAIRS = 12000
 
 
 @dataclass(frozen=True)
@@ -74,25 +71,29 @@ class CandidateStore:
         kind = np.broadcast_to(np.asarray(kind, np.int8), (len(xy),))
         self.generated += len(xy)
         p = self.params
-        added = 0
-        for point, k in zip(xy, kind):
+        live = self.state != DELETED
+        accepted = []  # (index in xy) of the offers kept, in order; merged with later ones
+        for i, point in enumerate(xy):
             if len(self.xy):
-                d = np.hypot(*(self.xy - point).T)
-                live = self.state != DELETED
+                d = np.hypot(self.xy[:, 0] - point[0], self.xy[:, 1] - point[1])
                 if np.any(live & (d < p.merge_radius)):
                     continue
                 if np.any(~live & (d < p.deleted_radius)):
                     continue
-            self.xy = np.vstack([self.xy, point])
-            self.state = np.append(self.state, np.int8(OPEN))
-            self.kind = np.append(self.kind, np.int8(k))
-            self.born = np.append(self.born, float(time))
-            self.ids = np.append(self.ids, self._next_id)
-            self._next_id += 1
-            added += 1
+            if any(math.hypot(*(xy[j] - point)) < p.merge_radius for j in accepted):
+                continue  # an offer of this same batch is already stored there
+            accepted.append(i)
+        if accepted:  # one append per array, not one per candidate
+            n = len(accepted)
+            self.xy = np.vstack([self.xy, xy[accepted]])
+            self.state = np.append(self.state, np.full(n, OPEN, np.int8))
+            self.kind = np.append(self.kind, kind[accepted].astype(np.int8))
+            self.born = np.append(self.born, np.full(n, float(time)))
+            self.ids = np.append(self.ids, self._next_id + np.arange(n))
+            self._next_id += n
         if len(self.xy) > p.max_size:
             self._shrink()
-        return added
+        return len(accepted)
 
     def prune(self, hits_xy):
         """Delete open candidates with a laser hit (odom frame ``(H, 2)``) within prune_radius."""
@@ -100,18 +101,7 @@ class CandidateStore:
         hits = np.asarray(hits_xy, np.float64).reshape(-1, 2)
         if len(idx) == 0 or len(hits) == 0:
             return 0
-        xy = self.xy[idx]
-        if len(idx) * len(hits) <= DENSE_PRUNE_PAIRS:
-            # Few open candidates: the (hits x open) distances are cheaper than a tree.
-            dx = xy[:, :1] - hits[:, 0]
-            dy = xy[:, 1:] - hits[:, 1]
-            near = (dx * dx + dy * dy).min(axis=1) < self.params.prune_radius ** 2
-        else:
-            # Hundreds of them (a large hall): a k-d tree of the hits.
-            tree = cKDTree(hits, leafsize=32, balanced_tree=False, compact_nodes=False)
-            nearest, _ = tree.query(xy, distance_upper_bound=self.params.prune_radius)
-            near = np.isfinite(nearest)
-        gone = idx[near]
+        gone = idx[near_any(self.xy[idx], hits, self.params.prune_radius)]
         self.state[gone] = DELETED
         return len(gone)
 
@@ -137,3 +127,22 @@ class CandidateStore:
         keep = np.setdiff1d(np.arange(len(self.xy)), drop)
         self.xy, self.state = self.xy[keep], self.state[keep]
         self.kind, self.born, self.ids = self.kind[keep], self.born[keep], self.ids[keep]
+
+
+def near_any(points, hits, radius):
+    """``(P,)`` bool: whether any of ``hits`` ``(H, 2)`` lies closer than ``radius`` (m) to
+    each of ``points`` ``(P, 2)``.
+
+    Hits sorted by x; each point tests only the hits in its strip ``|dx| <= radius``
+    (found by binary search), a few dozen of a 1081-beam scan, so the cost stays near
+    linear from a handful of points to hundreds (a k-d tree's build alone costs more).
+    """
+    order = np.argsort(hits[:, 0])
+    hx, hy = hits[order, 0], hits[order, 1]
+    lo = np.searchsorted(hx, points[:, 0] - radius, "left")
+    counts = np.searchsorted(hx, points[:, 0] + radius, "right") - lo
+    owner = np.repeat(np.arange(len(points)), counts)
+    j = np.arange(len(owner)) + np.repeat(lo - np.cumsum(counts) + counts, counts)
+    dx, dy = hx[j] - points[owner, 0], hy[j] - points[owner, 1]
+    close = owner[dx * dx + dy * dy < radius * radius]
+    return np.bincount(close, minlength=len(points)) > 0
