@@ -10,7 +10,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from cae_explore.msg import Candidate, CandidateArray, Pedestrian, PedestrianArray
-from cae_explore.perception import OdometryError, ScanError, check_scan, pose_from_fields
+from cae_explore.perception import ScanError, check_scan
 
 # RViz colours of candidate states: open green, visited blue, failed red, deleted grey.
 STATE_COLOURS = {0: (0.1, 0.8, 0.2), 1: (0.2, 0.4, 1.0), 2: (1.0, 0.1, 0.1), 3: (0.6, 0.6, 0.6)}
@@ -27,14 +27,10 @@ def beams_from_msg(msg, mount):
         return None
 
 
-def pose_from_odometry(msg):
-    """nav_msgs/Odometry -> ``(x, y, yaw)``, or None with a throttled warning naming why."""
+def odometry_fields(msg):
+    """nav_msgs/Odometry -> ``(x, y, qx, qy, qz, qw)`` for an OdometryGate."""
     p, q = msg.pose.pose.position, msg.pose.pose.orientation
-    try:
-        return pose_from_fields(p.x, p.y, q.x, q.y, q.z, q.w)
-    except OdometryError as exc:
-        rospy.logwarn_throttle(5.0, "odom ignored: %s" % exc)
-        return None
+    return p.x, p.y, q.x, q.y, q.z, q.w
 
 
 def yaw_to_quaternion(yaw):

@@ -32,6 +32,7 @@ from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
 from cae_explore.planning.selection import candidate_costs
 from cae_explore.perception.pose_history import PoseHistory
+from cae_explore.perception.odometry import OdometryGate
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
 from cae_explore.ros.laser_mount import LaserMount
@@ -50,7 +51,8 @@ class ExplorerNode:
             robot_radius=self.explorer_params.clusters.robot_radius))
         self.odom_time = None
         self.lock = threading.Lock()
-        self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
+        self.scan_order = StampOrder()  # stamps going back
+        self.odom_gate = OdometryGate(self.p["max_odom_jump"])
         self.explorer = None
         self.odom = None          # (x, y, yaw) last accepted
         # Each scan is mapped with the pose at its own stamp (no smeared walls).
@@ -113,19 +115,12 @@ class ExplorerNode:
         self.start((x, y))
 
     def on_odom(self, msg):
-        if not self.odom_order.accept(msg.header.stamp.to_sec()):
-            rospy.logwarn_throttle(5.0, "cae_explorer: odom ignored: %s" % self.odom_order.reason)
-            return
-        pose = convert.pose_from_odometry(msg)
+        pose = self.odom_gate.accept(msg.header.stamp.to_sec(), *convert.odometry_fields(msg))
         if pose is None:
+            rospy.logwarn_throttle(5.0, "cae_explorer: odom ignored: %s (~max_odom_jump)"
+                                   % self.odom_gate.reason)
             return
         with self.lock:
-            if self.odom is not None:
-                jump = math.hypot(pose[0] - self.odom[0], pose[1] - self.odom[1])
-                if jump > self.p["max_odom_jump"]:
-                    rospy.logwarn_throttle(5.0, "odom ignored: jumped %.2f m in one message "
-                                           "(more than ~max_odom_jump)" % jump)
-                    return
             self.odom, self.odom_time = pose, rospy.get_time()
             self.base_frame = msg.child_frame_id
             self.poses.add(msg.header.stamp.to_sec(), pose)

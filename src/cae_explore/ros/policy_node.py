@@ -23,6 +23,7 @@ from cae_explore.msg import ExplorationStatus
 from cae_explore.params import check_number
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import DriverParams, PolicyDriver
+from cae_explore.perception.odometry import OdometryGate
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
 from cae_explore.ros.laser_mount import LaserMount
@@ -49,11 +50,11 @@ class PolicyNode:
             alpha_max=limits["alpha_max"], **safety))
         self.mount = LaserMount("cae_policy")  # ~laser_mount, ~laser_*
         self.base_frame = None  # the odometry's child frame (None: no odometry yet)
-        self.max_odom_jump = check_number(
+        self.odom_gate = OdometryGate(check_number(
             "~max_odom_jump", rospy.get_param("~max_odom_jump", 1.0), 0, 1000, "m",
-            low_open=True)
+            low_open=True))
         self.lock = threading.Lock()
-        self.scan_order, self.odom_order = StampOrder(), StampOrder()  # stamps going back
+        self.scan_order = StampOrder()  # stamps going back
         self.pose = self.odom_time = self.goal = None
         self.scan_time = None
         self.finished = False
@@ -66,20 +67,12 @@ class PolicyNode:
         rospy.loginfo("cae_policy: model %s (%s)", model, actor.meta.get("layout", "")[:40])
 
     def on_odom(self, msg):
-        if not self.odom_order.accept(msg.header.stamp.to_sec()):
-            rospy.logwarn_throttle(5.0, "cae_policy: odom ignored: %s" % self.odom_order.reason)
-            return
-        pose = convert.pose_from_odometry(msg)
-        if pose is None:
+        pose = self.odom_gate.accept(msg.header.stamp.to_sec(), *convert.odometry_fields(msg))
+        if pose is None:  # not used: the odometry goes stale and the watchdog stops the robot
+            rospy.logwarn_throttle(5.0, "cae_policy: odom ignored: %s (~max_odom_jump)"
+                                   % self.odom_gate.reason)
             return
         with self.lock:
-            if self.pose is not None and math.hypot(pose[0] - self.pose[0], pose[1] -
-                                                    self.pose[1]) > self.max_odom_jump:
-                # Not used: the odometry goes stale and the watchdog stops the robot.
-                rospy.logwarn_throttle(5.0, "cae_policy: odom ignored: jumped more than "
-                                       "~max_odom_jump (%.2f m) in one message"
-                                       % self.max_odom_jump)
-                return
             self.pose, self.odom_time = pose, rospy.get_time()
             self.base_frame = msg.child_frame_id
 
