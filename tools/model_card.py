@@ -60,7 +60,7 @@ def main():
                 e = json.loads(line)
                 print(f"| {e['world']} | {e['episodes']} | {e['success']:.3f} | "
                       f"{e['collision']:.3f} | {e['timeout']:.3f} | "
-                      f"{e['min_pedestrian_distance_m']} |")
+                      f"{e['min_pedestrian_distance_m']:.3f} |")
     if args.note:
         print(f"\n{args.note}")
 

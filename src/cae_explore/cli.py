@@ -40,6 +40,8 @@ def main(argv=None):
                     help="stop (saved) at this much wall time, resumed parts included")
     tr.add_argument("--motion-cue", action="store_true",
                     help="the observation also holds the bins of the scan 0.1 s before")
+    tr.add_argument("--time-penalty", type=float, default=0.0,
+                    help="cost per step added to the transfer reward (default 0)")
     rn = sub.add_parser("run", help="one headless exploration trial")
     rn.add_argument("world")
     rn.add_argument("--method", choices=["cae", "gdae", "dijkstra"], default="cae")
@@ -93,7 +95,7 @@ def main(argv=None):
         reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                              seed=args.seed, init=args.init, motion_cue=args.motion_cue,
-                             max_minutes=args.max_minutes)
+                             max_minutes=args.max_minutes, time_penalty=args.time_penalty)
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial

@@ -127,3 +127,21 @@ def test_transfer_rewards_stay_bounded_under_random_actions():
             assert abs(r) < 5 + p.u_max + p.c_danger
         if terminated or truncated:
             env.reset(seed=k)
+
+
+def test_time_penalty_costs_exactly_its_amount_per_step_and_nothing_at_the_end():
+    from cae_explore.policy.rewards import RewardParams
+    world = REPO / "worlds" / "train_dynamic.yaml"
+    plain = NavigationEnv(world, reward="transfer")
+    timed = NavigationEnv(world, reward="transfer", rewards=RewardParams(time_penalty=0.25))
+    plain.reset(seed=3)
+    timed.reset(seed=3)
+    rng = np.random.default_rng(1)
+    for _ in range(120):
+        action = rng.uniform(-1, 1, 2).astype(np.float32)
+        _, r0, end0, cut0, _ = plain.step(action)
+        _, r1, end1, cut1, _ = timed.step(action)
+        assert (end0, cut0) == (end1, cut1)
+        assert r1 == pytest.approx(r0 if end0 else r0 - 0.25, abs=1e-9)
+        if end0 or cut0:
+            break

@@ -88,6 +88,7 @@ class NavigationEnv(gym.Env):
                 reward -= potential - self.prev_potential
                 reward -= ttc_penalty(self._robot_xy(result), self._robot_velocity(result),
                                       self.sim.robot.radius, self._others(result), p)
+                reward -= p.time_penalty
                 self.prev_potential = potential
         self.prev_goal_distance = d_goal
         self.action_prev = (v, w)

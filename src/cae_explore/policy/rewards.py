@@ -14,7 +14,10 @@
      ``c_warning (1 - ttc / t_warning)``, with the time to collision of the two discs from
      their relative velocity (closed form, :func:`time_to_collision`);
   3. the delayed attributed reward: the terminal reward is also credited to the last
-     ``attribution_steps`` transitions, discounted (applied by the trainer's buffer).
+     ``attribution_steps`` transitions, discounted (applied by the trainer's buffer);
+  4. optionally, ``time_penalty`` per step (0 by default, as the shipped models were
+     trained): without it, standing still among people (no progress, no collision risk
+     of its own making) earns about as much as trying, and long transfers learn to freeze.
 The paper's region sizes and its equation (5) are lost: every constant is a documented
 parameter and our choice. The rewards may use the simulator's ground truth; the policy
 sees only the laser, the goal and its previous action.
@@ -42,10 +45,11 @@ class RewardParams:
     c_warning: float = 1.0
     attribution_steps: int = 10
     attribution_decay: float = 0.8
+    time_penalty: float = 0.0      # per step of the transfer reward (see 4. above)
 
     def __post_init__(self):
         for name in ("goal_reward", "collision_penalty", "k_att", "eta", "c_danger",
-                     "c_warning"):
+                     "c_warning", "time_penalty"):
             check_number(f"reward.{name}", getattr(self, name), 0, 1e4)
         for name in ("near_distance", "rho0", "rho_min", "u_max", "t_danger", "t_warning"):
             check_number(f"reward.{name}", getattr(self, name), 0, 100, low_open=True)

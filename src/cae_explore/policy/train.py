@@ -21,6 +21,7 @@ from ..errors import ParameterError
 from ..params import check_bool, check_choice, check_int, check_number
 from .env import NavigationEnv
 from .observation import ObservationParams
+from .rewards import RewardParams
 from .td3 import TD3, ReplayBuffer, TD3Config
 
 CSV_FIELDS = ["episode", "steps", "return", "length", "event", "wall_s"]
@@ -48,6 +49,8 @@ class TrainConfig:
     # Stop (with a checkpoint and the actor saved) once the job's wall time, resumed parts
     # included, reaches this many minutes; 0: no limit. For the training budgets.
     max_minutes: float = 0.0
+    # Per-step cost added to the transfer reward (rewards.RewardParams.time_penalty).
+    time_penalty: float = 0.0
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -61,6 +64,7 @@ class TrainConfig:
         check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
         check_bool("train.motion_cue", self.motion_cue)
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
+        check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
 
 
 def train(config, progress=True):
@@ -69,7 +73,8 @@ def train(config, progress=True):
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
     observation = ObservationParams(motion_cue=config.motion_cue)
-    env = NavigationEnv(config.world, reward=config.reward, observation=observation)
+    env = NavigationEnv(config.world, reward=config.reward, observation=observation,
+                        rewards=RewardParams(time_penalty=config.time_penalty))
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
     rng = np.random.default_rng(config.seed)
