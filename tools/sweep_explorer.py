@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""CAE headless trials over values of one explorer parameter: how a setting moves the
+paper experiment's numbers before anyone changes a default.
+
+  tools/env.sh python tools/sweep_explorer.py WORLD... --param clusters.eps \
+      --values 0.5 1.0 2.0 [--trials 5] [--workers 2] [--model models/pretrained.npz]
+
+``--param`` is an ExplorerParams field (``look_around_time``) or one of a group
+(``clusters.eps``, ``store.merge_radius``, ``selection.w_robot``, ...). Prints a row per
+trial and, per world and value, reached / trials and the means of time (s, over the
+reached), distance (m, over the reached) and candidates (over all), as table.md does.
+"""
+import argparse
+import os
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "src"))
+
+from cae_explore.planning.explorer import ExplorerParams  # noqa: E402
+from cae_explore.runner import run_trial  # noqa: E402
+
+
+def with_value(param, value):
+    """ExplorerParams(method="cae") with ``param`` (``field`` or ``group.field``) set."""
+    params = ExplorerParams(method="cae")
+    if "." in param:
+        group, name = param.split(".", 1)
+        return replace(params, **{group: replace(getattr(params, group), **{name: value})})
+    return replace(params, **{param: value})
+
+
+def one_trial(job):
+    world, param, value, seed, model = job
+    result, _, _ = run_trial(REPO / "worlds" / f"{world}.yaml", method="cae", seed=seed,
+                             policy=model, explorer_params=with_value(param, value))
+    return world, value, seed, result
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("worlds", nargs="+", help="names in worlds/ (corridor cafeteria ...)")
+    parser.add_argument("--param", required=True)
+    parser.add_argument("--values", nargs="+", type=float, required=True)
+    parser.add_argument("--trials", type=int, default=5, help="seeds 0..N-1")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--model", default=str(REPO / "models" / "pretrained.npz"))
+    args = parser.parse_args()
+    for value in args.values:  # a bad name or value fails here, before any trial
+        try:
+            with_value(args.param, value)
+        except (TypeError, AttributeError):
+            parser.error(f"--param {args.param}: not a field of ExplorerParams or of one "
+                         "of its groups (clusters, poi, store, selection, grid, frontier)")
+        except ValueError as exc:  # ParameterError: out of range
+            parser.error(str(exc))
+    jobs = [(w, args.param, v, s, args.model) for w in args.worlds for v in args.values
+            for s in range(args.trials)]
+    with ProcessPoolExecutor(args.workers) as pool:
+        rows = list(pool.map(one_trial, jobs))
+    for world, value, seed, r in rows:
+        print(f"{world} {args.param}={value:g} seed {seed}: {r.outcome}, {r.time_s:.1f} s, "
+              f"{r.distance_m:.1f} m, {r.candidates} candidates")
+    for world in args.worlds:
+        for value in args.values:
+            runs = [r for w, v, _, r in rows if w == world and v == value]
+            done = [r for r in runs if r.reached]
+            mean = (lambda xs: sum(xs) / len(xs) if xs else float("nan"))
+            print(f"{world} {args.param}={value:g}: reached {len(done)}/{len(runs)}, time "
+                  f"{mean([r.time_s for r in done]):.1f} s, distance "
+                  f"{mean([r.distance_m for r in done]):.1f} m, candidates "
+                  f"{mean([r.candidates for r in runs]):.0f}")
+
+
+if __name__ == "__main__":
+    main()
