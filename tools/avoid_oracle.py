@@ -22,14 +22,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.evaluate import UNSEEN_SEED  # noqa: E402
-
-
-def arc(x, y, yaw, v, w, t):
-    """Robot positions ``(len(t),)`` x2 after driving (v, w) for the times ``t``."""
-    if abs(w) < 1e-9:
-        return x + v * t * math.cos(yaw), y + v * t * math.sin(yaw)
-    return (x + v / w * (np.sin(yaw + w * t) - math.sin(yaw)),
-            y - v / w * (np.cos(yaw + w * t) - math.cos(yaw)))
+from cae_explore.sim.robot import integrate_arc  # noqa: E402
 
 
 def choose(env, commands, times, margin):
@@ -39,7 +32,7 @@ def choose(env, commands, times, margin):
     py = people[:, 1] + people[:, 3] * times[:, None]
     best, best_key = (0.0, 0.0), None
     for v, w in commands:
-        rx, ry = arc(gt.x, gt.y, gt.yaw, v, w, times)
+        rx, ry = np.array([integrate_arc(gt.x, gt.y, gt.yaw, v, w, t)[:2] for t in times]).T
         gap = (np.hypot(px - rx[:, None], py - ry[:, None]) - people[:, 4]).min() - radius
         wall = env.sim.world.clearance(np.stack([rx, ry], 1), reach=1.0).min() - radius
         clear = min(gap, wall)

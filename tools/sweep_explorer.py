@@ -41,6 +41,10 @@ def one_trial(job):
     return world, value, seed, result
 
 
+def mean(values):
+    return sum(values) / len(values) if values else float("nan")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("worlds", nargs="+", help="names in worlds/ (corridor cafeteria ...)")
@@ -69,7 +73,6 @@ def main():
         for value in args.values:
             runs = [r for w, v, _, r in rows if w == world and v == value]
             done = [r for r in runs if r.reached]
-            mean = (lambda xs: sum(xs) / len(xs) if xs else float("nan"))
             print(f"{world} {args.param}={value:g}: reached {len(done)}/{len(runs)}, time "
                   f"{mean([r.time_s for r in done]):.1f} s, distance "
                   f"{mean([r.distance_m for r in done]):.1f} m, candidates "

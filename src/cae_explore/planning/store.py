@@ -17,7 +17,6 @@ OPEN, VISITED, FAILED, DELETED = 0, 1, 2, 3
 STATE_NAMES = {OPEN: "open", VISITED: "visited", FAILED: "failed", DELETED: "deleted"}
 
 
-
 @dataclass(frozen=True)
 class StoreParams:
     """Attributes (m unless said):
@@ -72,7 +71,7 @@ class CandidateStore:
         self.generated += len(xy)
         p = self.params
         live = self.state != DELETED
-        accepted = []  # (index in xy) of the offers kept, in order; merged with later ones
+        accepted = []  # indices in xy of the offers kept; later offers merge into them too
         for i, point in enumerate(xy):
             if len(self.xy):
                 d = np.hypot(self.xy[:, 0] - point[0], self.xy[:, 1] - point[1])
@@ -87,7 +86,7 @@ class CandidateStore:
             n = len(accepted)
             self.xy = np.vstack([self.xy, xy[accepted]])
             self.state = np.append(self.state, np.full(n, OPEN, np.int8))
-            self.kind = np.append(self.kind, kind[accepted].astype(np.int8))
+            self.kind = np.append(self.kind, kind[accepted])
             self.born = np.append(self.born, np.full(n, float(time)))
             self.ids = np.append(self.ids, self._next_id + np.arange(n))
             self._next_id += n
