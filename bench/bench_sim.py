@@ -65,7 +65,8 @@ def brute_force_ratio(scans):
     """(brute-force ms, ours ms) per 1081-beam cafeteria scan, same poses, same run."""
     sim = Simulator(load_world(REPO / "worlds" / "cafeteria.yaml"), laser=PROFILES["utm30lx"])
     sim.reset(seed=0)
-    segments, circles = sim._laser_segments, sim._laser_circles
+    segments = sim._laser_segments  # static discs, then the pedestrians where they stand
+    circles = np.vstack([sim.world.circles, sim.crowd.states()[:, [0, 1, 4]]])
     angles = sim.laser.beam_angles
     rng = np.random.default_rng(2)
     poses = [(rng.uniform(1, 29), rng.uniform(1, 15), rng.uniform(-3, 3)) for _ in range(scans)]

@@ -47,6 +47,37 @@ def test_pedestrian_contact_and_near_miss():
     assert sim.contact_at(3.0 - 0.3 - MISS, 0.0) is None
 
 
+def test_driving_into_a_standing_pedestrian_stops_at_contact_and_reports_it():
+    # A person standing still 3 m ahead: the robot's drive must check the people even
+    # though they did not move this step.
+    sim = make({"pedestrians": [{"start": [3.0, 0.0], "waypoints": [[3.0, 0.0]], "radius": 0.3,
+                                 "reacts_to_robot": False}]})
+    for _ in range(100):
+        result = sim.step(0.7, 0.0, 0.1)
+        if result.collision:
+            break
+    assert result.collision.kind == "pedestrian" and result.collision.index == 0
+    gap = 3.0 - 0.3 - result.ground_truth.x
+    assert R < gap < R + 1e-3
+
+
+def test_nearest_segment_equals_the_vectorised_nearest_exactly():
+    """The scalar search the robot's contact test uses gives nearest_on_segments' distance,
+    bit for bit, and its index (the first of equals), for any subset of candidates."""
+    from cae_explore.sim.geometry import nearest_on_segments, nearest_segment
+    rng = np.random.default_rng(7)
+    segments = rng.uniform(-3, 3, (30, 4))
+    segments[5, 2:] = segments[5, :2]  # a zero-length segment
+    segments[6] = segments[7]  # two equal segments: the first wins
+    as_list = segments.tolist()
+    for _ in range(300):
+        x, y = rng.uniform(-4, 4, 2)
+        candidates = np.sort(rng.choice(30, int(rng.integers(1, 31)), replace=False))
+        d, _, idx = nearest_on_segments(np.array([[x, y]]), segments[candidates])
+        assert nearest_segment(x, y, as_list, candidates.tolist()) == (d[0], candidates[idx[0]])
+    assert nearest_segment(0.0, 0.0, as_list, []) == (math.inf, -1)
+
+
 def test_map_cell_contact_and_near_miss(tmp_path):
     # 100 x 100 px at 0.05 m: one occupied column at px 60 -> x in [3.0, 3.05).
     image = np.full((100, 100), 254, np.uint8)

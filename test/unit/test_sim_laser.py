@@ -146,7 +146,7 @@ def brute_force(ox, oy, angles, segments, circles):
 
 @pytest.mark.parametrize("seed", range(20))
 def test_angular_culling_matches_brute_force(seed):
-    from cae_explore.sim.geometry import cast
+    from cae_explore.sim.geometry import CastScene, cast
     rng = np.random.default_rng(seed)
     segments = rng.uniform(-8, 8, (40, 4))
     circles = np.column_stack([rng.uniform(-8, 8, (15, 2)), rng.uniform(0.05, 0.6, 15)])
@@ -158,7 +158,8 @@ def test_angular_culling_matches_brute_force(seed):
     first = rng.uniform(-math.pi, math.pi)
     increment = fov / (n - 1)
     angles = first + increment * np.arange(n)
-    got = cast(ox, oy, first, increment, np.cos(angles), np.sin(angles), segments, circles)
+    got = cast(CastScene(segments, circles), ox, oy, first, increment, np.cos(angles),
+               np.sin(angles))
     np.testing.assert_allclose(got, brute_force(ox, oy, angles, segments, circles), rtol=1e-9)
 
 
@@ -182,7 +183,7 @@ def test_box_straight_ahead_reads_its_near_face(tmp_path):
 @pytest.mark.parametrize("seed", range(10))
 def test_one_sided_solids_match_two_sided_brute_force_from_outside(seed):
     """Culling the back faces of solids never changes what a laser outside them sees."""
-    from cae_explore.sim.geometry import cast
+    from cae_explore.sim.geometry import CastScene, cast
     rng = np.random.default_rng(100 + seed)
     edges = []
     for _ in range(12):  # counter-clockwise rotated rectangles away from the origin
@@ -198,7 +199,7 @@ def test_one_sided_solids_match_two_sided_brute_force_from_outside(seed):
     n = 720
     increment = 2 * math.pi / n
     angles = -math.pi + increment * np.arange(n)
-    got = cast(0.0, 0.0, angles[0], increment, np.cos(angles), np.sin(angles), segments,
-               np.zeros((0, 3)), np.ones(len(segments), bool))
+    got = cast(CastScene(segments, np.zeros((0, 3)), np.ones(len(segments), bool)), 0.0, 0.0,
+               angles[0], increment, np.cos(angles), np.sin(angles))
     np.testing.assert_allclose(got, brute_force(0.0, 0.0, angles, segments, np.zeros((0, 3))),
                                rtol=1e-9)

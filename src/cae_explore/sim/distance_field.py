@@ -58,8 +58,6 @@ class DistanceField:
         self._flat = self.distance.ravel()
         self._origin = np.array([self.x0, self.y0])
         self._inv_res = 1.0 / res
-        self._max_index = np.array([self.width - 1, self.height - 1])
-        self._strides = np.array([1, self.width])
         self.error = res * math.sqrt(2.0)  # worst-case error of a lookup, m
 
     def _cells(self, x, y):
@@ -79,8 +77,8 @@ class DistanceField:
         """``(distance (P,), normal (P, 2))`` for ``(P, 2)`` points: approximate distance to
         the nearest surface (m) and the unit vector pointing away from it."""
         idx = ((points - self._origin) * self._inv_res).astype(np.int64)
-        idx = np.minimum(np.maximum(idx, 0), self._max_index)
-        cell = idx @ self._strides
+        # Row-major cell numbers; a point off the grid takes its nearest edge cell.
+        cell = np.ravel_multi_index((idx[:, 1], idx[:, 0]), self.distance.shape, mode="clip")
         return self._flat[cell], self._normal_flat[cell]
 
     def distance_at(self, x, y):

@@ -14,7 +14,7 @@ import numpy as np
 TWO_PI = 2.0 * math.pi
 
 
-def _beam_pairs(phi, span, increment, n_beams):
+def _beam_pairs(phi, span, increment, n_beams, n_first):
     """Every (primitive, beam) pair whose beam lies in the primitive's angular interval.
 
     Angles are measured from the seam: the middle of the laser's blind sector (beam 0 for a
@@ -22,13 +22,15 @@ def _beam_pairs(phi, span, increment, n_beams):
 
     Args:
         phi: ``(K,)`` start of each interval, rad from the seam, in [0, 2 pi).
-        span: ``(K,)`` interval width, rad, in [0, pi].
+        span: ``(K,)`` interval width, rad, at most pi; negative for no beams at all.
         increment: beam spacing, rad, > 0.
         n_beams: number of beams N, spread over (N - 1) increments centred opposite the seam.
+        n_first: the primitives ``0 .. n_first - 1`` form the first group (the segments).
     Returns:
-        ``(owner, beam)`` flat int arrays, sorted by owner. The bounds are widened by a
-        millionth of a beam so that a beam grazing an end is kept; the intersection tests
-        that follow decide exactly.
+        ``(owner, beam, split)``: flat int arrays of the pairs, those of the first group's
+        primitives first, and the number of those. The bounds are widened by a millionth of
+        a beam so that a beam grazing an end is kept; the intersection tests that follow
+        decide exactly.
     """
     seam = max(TWO_PI - (n_beams - 1) * increment, 0.0) / 2  # beam 0 is this far from it
     per_rad = 1.0 / increment
@@ -37,35 +39,69 @@ def _beam_pairs(phi, span, increment, n_beams):
     start = np.maximum(np.ceil(lo), 0.0).astype(np.int64)
     stop = np.minimum(np.floor(hi), n_beams - 1).astype(np.int64) + 1
     owner = np.arange(len(lo))
-    # Past the seam an interval covers the first beams again, if it reaches beam 0 there.
+    first_pieces = n_first
+    # Past the seam an interval covers the first beams again, if it reaches beam 0 there;
+    # that second piece joins its own group, so the groups stay apart.
     full_turn = TWO_PI * per_rad
-    wrapped = hi >= full_turn
-    if wrapped.any():
+    wrapped = (hi >= full_turn).nonzero()[0]
+    if len(wrapped):
         wrap_stop = np.minimum(np.floor(hi[wrapped] - full_turn), n_beams - 1).astype(np.int64) + 1
-        owner = np.concatenate([owner, owner[wrapped]])
-        start = np.concatenate([start, np.zeros(len(wrap_stop), np.int64)])
-        stop = np.concatenate([stop, wrap_stop])
-        order = np.argsort(owner, kind="stable")  # keep the pairs grouped by owner
-        owner, start, stop = owner[order], start[order], stop[order]
+        cut = int(wrapped.searchsorted(n_first))
+        zeros = np.zeros(len(wrapped), np.int64)
+        owner = np.concatenate([owner[:n_first], wrapped[:cut], owner[n_first:], wrapped[cut:]])
+        start = np.concatenate([start[:n_first], zeros[:cut], start[n_first:], zeros[cut:]])
+        stop = np.concatenate([stop[:n_first], wrap_stop[:cut], stop[n_first:], wrap_stop[cut:]])
+        first_pieces += cut
     counts = np.maximum(stop - start, 0)
-    ends = np.cumsum(counts)
-    pair_owner = np.repeat(owner, counts)
-    beam = np.arange(len(pair_owner)) + np.repeat(start - ends + counts, counts)
-    return pair_owner, beam
+    ends = counts.cumsum()
+    pair_owner = owner.repeat(counts)
+    beam = (start - ends + counts).repeat(counts)
+    beam += np.arange(len(beam))
+    split = int(ends[first_pieces - 1]) if first_pieces else 0
+    return pair_owner, beam, split
 
 
-def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_sided=None):
+class CastScene:
+    """Everything a laser can hit, laid out once for fast casts.
+
+    Args:
+        segments: ``(S, 4)`` segments.
+        circles: ``(C, 3)`` solid discs; move some later with :meth:`move_circles`.
+        one_sided: optional ``(S,)`` bool: edges of solid counter-clockwise polygons, which
+            can only be hit from their outer (right-hand) side.
+
+    The end points and circle centres sit in one ``(2S + C,)`` row per axis, so a cast
+    moves them to the laser's origin and takes all their bearings in three numpy calls.
+    """
+
+    def __init__(self, segments, circles, one_sided=None):
+        segments = np.asarray(segments, float).reshape(-1, 4)
+        circles = np.asarray(circles, float).reshape(-1, 3)
+        self.n_segments = len(segments)
+        self.xs = np.concatenate([segments[:, 0], segments[:, 2], circles[:, 0]])
+        self.ys = np.concatenate([segments[:, 1], segments[:, 3], circles[:, 1]])
+        self.edge_x = segments[:, 2] - segments[:, 0]
+        self.edge_y = segments[:, 3] - segments[:, 1]
+        self.radius2 = circles[:, 2] ** 2
+        self.one_sided = (np.zeros(self.n_segments, bool) if one_sided is None
+                          else np.asarray(one_sided, bool))
+
+    def move_circles(self, first, xy):
+        """Put circles ``first, first + 1, ...`` at the ``(K, 2)`` centres ``xy``, m."""
+        at = 2 * self.n_segments + first
+        self.xs[at:at + len(xy)] = xy[:, 0]
+        self.ys[at:at + len(xy)] = xy[:, 1]
+
+
+def cast(scene, ox, oy, first_angle, increment, cos_b, sin_b):
     """Distance along each beam to the nearest segment or circle; ``inf`` where none is hit.
 
     Args:
+        scene: :class:`CastScene`.
         ox, oy: beam origin in the world frame, m.
         first_angle: world angle of beam 0, rad; beam i points at first_angle + i * increment.
         increment: beam spacing, rad, > 0.
         cos_b, sin_b: ``(N,)`` world-frame beam directions (precomputed by the caller).
-        segments: ``(S, 4)`` segments.
-        circles: ``(C, 3)`` solid discs.
-        one_sided: optional ``(S,)`` bool: edges of solid counter-clockwise polygons, which
-            can only be hit from their outer (right-hand) side; the others are skipped.
     Returns:
         ``(N,)`` float64 distances, m. An origin inside a circle reads 0 on every beam (a
         contact, not a measurement).
@@ -75,48 +111,46 @@ def cast(ox, oy, first_angle, increment, cos_b, sin_b, segments, circles, one_si
     (p, q its ends relative to the origin) and a disc at the nearer root. This keeps the
     numpy calls per scan few, which is what a scan costs at these sizes.
     """
-    n = len(cos_b)
-    # Rows relative to the origin, (4, S) and (3, C): contiguous rows gather fast.
-    seg = np.subtract(segments.T, np.array([[ox], [oy], [ox], [oy]]), order="C")
+    n, n_seg = len(cos_b), scene.n_segments
+    x, y = scene.xs - ox, scene.ys - oy  # relative to the origin: p's, then q's, then centres
+    bearing = np.arctan2(y, x)
+    px, py, qx, qy = x[:n_seg], y[:n_seg], x[n_seg:2 * n_seg], y[n_seg:2 * n_seg]
+    cx, cy = x[2 * n_seg:], y[2 * n_seg:]
     # cross(p - o, q - o) < 0 when the origin o is right of p -> q: outside a
     # counter-clockwise solid, facing that edge.
-    p_cross_q = seg[0] * seg[3] - seg[1] * seg[2]
-    if one_sided is not None:
-        # Back faces of solids are never the first surface a beam meets from outside.
-        keep = (p_cross_q < 0) | ~one_sided
-        seg, p_cross_q = seg[:, keep], p_cross_q[keep]
-    cx, cy, r = np.subtract(circles.T, np.array([[ox], [oy], [0.0]]), order="C")
+    p_cross_q = px * qy - py * qx
     dist2 = cx * cx + cy * cy
-    reach2 = dist2 - r * r  # squared tangent length; <= 0 inside the disc
-    if len(reach2) and reach2.min() <= 0:
+    reach2 = dist2 - scene.radius2  # squared tangent length; <= 0 inside the disc
+    if len(reach2) and np.minimum.reduce(reach2) <= 0:
         return np.zeros(n)
     # Angular interval of each primitive, from the seam behind the laser. A segment
     # subtends the shorter arc between its end points (exactly pi when the origin lies on
     # its line between them: a contact, every beam of that half reads 0).
     seam_angle = first_angle - max(TWO_PI - (n - 1) * increment, 0.0) / 2
-    phi1 = np.arctan2(seg[1], seg[0])
-    span = (np.arctan2(seg[3], seg[2]) - phi1 + math.pi) % TWO_PI - math.pi
-    half = np.arcsin(np.sqrt(r * r / dist2))
-    phi_lo = np.concatenate([phi1 + np.minimum(span, 0.0), np.arctan2(cy, cx) - half])
-    owner, beam = _beam_pairs((phi_lo - seam_angle) % TWO_PI,
-                              np.concatenate([np.abs(span), 2 * half]), increment, n)
-    n_seg = seg.shape[1]
-    split = np.searchsorted(owner, n_seg)  # pairs come sorted by owner: segments first
-    dx, dy = np.take(cos_b, beam), np.take(sin_b, beam)
+    span = (bearing[n_seg:2 * n_seg] - bearing[:n_seg] + math.pi) % TWO_PI - math.pi
+    half = np.arcsin(np.sqrt(scene.radius2 / dist2))
+    width = np.concatenate([np.abs(span), 2 * half])
+    # Back faces of solids are never the first surface a beam meets from outside: no beams.
+    width[:n_seg][(p_cross_q >= 0) & scene.one_sided] = -1.0
+    phi_lo = np.concatenate([bearing[:n_seg] + np.minimum(span, 0.0), bearing[2 * n_seg:] - half])
+    owner, beam, split = _beam_pairs((phi_lo - seam_angle) % TWO_PI, width, increment, n, n_seg)
+    dx, dy = cos_b.take(beam), sin_b.take(beam)
     s_own = owner[:split]
-    ex, ey = np.take(seg[2] - seg[0], s_own), np.take(seg[3] - seg[1], s_own)
-    denom = dx[:split] * ey - dy[:split] * ex
+    denom = dx[:split] * (qy - py).take(s_own) - dy[:split] * (qx - px).take(s_own)
     # A beam parallel to its segment (seen exactly edge-on) or meeting it behind the
     # origin (rounding at an interval's end) is no hit.
+    t = np.empty(len(beam))  # distance along the beam of every pair: segments, then circles
+    t_seg = t[:split]
     with np.errstate(divide="ignore", invalid="ignore"):
-        t_seg = np.take(p_cross_q, s_own) / denom
+        np.divide(p_cross_q.take(s_own), denom, out=t_seg)
     t_seg[~(t_seg >= 0)] = np.inf  # also NaN (0 / 0)
     circ = owner[split:] - n_seg
-    b = dx[split:] * np.take(cx, circ) + dy[split:] * np.take(cy, circ)
+    b = dx[split:] * cx.take(circ) + dy[split:] * cy.take(circ)
     # b^2 - reach2 >= 0 inside the interval; clamped for the rounding at its ends.
-    t_circ = b - np.sqrt(np.maximum(b * b - np.take(reach2, circ), 0.0))
-    ranges = np.full(n, np.inf)
-    np.minimum.at(ranges, beam, np.concatenate([t_seg, t_circ]))
+    np.subtract(b, np.sqrt(np.maximum(b * b - reach2.take(circ), 0.0)), out=t[split:])
+    ranges = np.empty(n)
+    ranges.fill(np.inf)
+    np.minimum.at(ranges, beam, t)
     return ranges
 
 
@@ -146,6 +180,32 @@ def nearest_on_segments(points, segments):
     normal = np.stack([np.where(on, 1.0, vx[rows, idx] * scale),
                        np.where(on, 0.0, vy[rows, idx] * scale)], axis=1)
     return d, normal, idx
+
+
+def nearest_segment(x, y, segments, candidates):
+    """The segment nearest to one point among a few candidates, in plain floats.
+
+    Args:
+        x, y: the point, m.
+        segments: a list of ``(x1, y1, x2, y2)`` tuples (``(S, 4)`` array ``.tolist()``).
+        candidates: indices into ``segments`` to consider, in increasing order.
+    Returns:
+        ``(distance m, index)``, the first of equals; ``(inf, -1)`` for no candidates.
+        The arithmetic is :func:`nearest_on_segments`' step for step, so both give the
+        same distance; for one point and a handful of segments a loop is faster than
+        numpy's per-call cost.
+    """
+    best, best_i = math.inf, -1
+    for i in candidates:
+        x1, y1, x2, y2 = segments[i]
+        ex, ey = x2 - x1, y2 - y1
+        inv_length2 = 1.0 / max(ex * ex + ey * ey, 1e-300)
+        u = min(max(((x - x1) * ex + (y - y1) * ey) * inv_length2, 0.0), 1.0)
+        vx, vy = x - (x1 + u * ex), y - (y1 + u * ey)
+        dist2 = vx * vx + vy * vy
+        if dist2 < best:
+            best, best_i = dist2, i
+    return math.sqrt(best), best_i
 
 
 def points_in_polygons(points, edges, edge_owner, n_polygons):

@@ -120,7 +120,7 @@ class Crowd:
 
     def states(self):
         """``(N, 5)`` array of ``x, y, vx, vy, radius``."""
-        return np.hstack([self.pos, self.vel, self.radius[:, None]])
+        return np.concatenate([self.pos, self.vel, self.radius[:, None]], axis=1)
 
     def step(self, dt, robot_xy=None, robot_radius=0.0):
         """Advance every pedestrian by ``dt`` seconds (sub-stepped)."""
@@ -172,9 +172,8 @@ class Crowd:
     def _measure(self):
         """Pair vectors and distances, and the field's wall distances, at the current pose."""
         if len(self.specs) > 1:
-            self._pair_diff = self.pos[:, None, :] - self.pos[None, :, :]
-            self._pair_dist = np.maximum(np.hypot(self._pair_diff[..., 0],
-                                                  self._pair_diff[..., 1]), 1e-9)
+            x, y = self.pos[:, 0], self.pos[:, 1]
+            self._pair_dist = np.maximum(np.hypot(x[:, None] - x, y[:, None] - y), 1e-9)
         self._wall_dist, self._wall_normal = self.world.field.lookup(self.pos)
 
     def _exact_walls(self, rows):
@@ -205,7 +204,7 @@ class Crowd:
         if len(self.specs) < 2:
             return False
         overlap = self._reach + 1e-6 - self._pair_dist
-        if overlap.max() <= 0:
+        if np.maximum.reduce(overlap, axis=None) <= 0:
             return False
         overlap = np.maximum(overlap, 0.0)
         push = 0.5 * self._pair_sum(overlap / self._pair_dist)
@@ -219,7 +218,7 @@ class Crowd:
 
     def _pair_sum(self, weight):
         """``(N, 2)``: for each pedestrian i, sum over j of ``weight[i, j] (pos_i - pos_j)``."""
-        return self.pos * weight.sum(axis=1)[:, None] - weight @ self.pos
+        return self.pos * np.add.reduce(weight, axis=1)[:, None] - weight @ self.pos
 
     def _push_out_of_walls(self):
         """Move pedestrians that overlap a wall out along its normal. True if any moved."""
@@ -244,7 +243,8 @@ class Crowd:
 
         Returns True if any target changed."""
         self.slow_time = (self.slow_time + dt) * (self._speed < 0.1)
-        if dist.min() >= self.params.target_tolerance and self.slow_time.max() <= 5.0:
+        if (np.minimum.reduce(dist) >= self.params.target_tolerance
+                and np.maximum.reduce(self.slow_time) <= 5.0):
             return False  # (the usual case, in two cheap reductions)
         due = (dist < self.params.target_tolerance) | (self.slow_time > 5.0)
         for i in np.nonzero(due)[0]:

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..errors import ParameterError, WorldError
 from ..params import check_number
-from .geometry import cast, nearest_on_segments, points_in_polygons
+from .geometry import CastScene, cast, nearest_segment, points_in_polygons
 from .generator import generate_layout
 from .laser import LaserParams, finish_scan
 from .pedestrians import Crowd, SocialForceParams
@@ -111,6 +111,10 @@ class Simulator:
             world = generate_layout(world, self._rng, self.robot.radius)
         self.world = world
         self._n_wall_segments = len(world.segments) - len(world.polygon_edges)
+        seg = world.segments.reshape(-1, 4)
+        self._segment_list = seg.tolist()
+        self._segment_boxes = (np.minimum(seg[:, 0], seg[:, 2]), np.minimum(seg[:, 1], seg[:, 3]),
+                               np.maximum(seg[:, 0], seg[:, 2]), np.maximum(seg[:, 1], seg[:, 3]))
         # Everything straight the laser can see: walls, polygon edges, map cell boundaries.
         image_segments = world.image.segments if world.image is not None else np.zeros((0, 4))
         self._laser_segments = np.vstack([world.segments, image_segments])
@@ -132,8 +136,8 @@ class Simulator:
         self.crowd = Crowd(world, world.pedestrians, self._rng,
                            avoid_points=[start[:2]], params=self.social_force,
                            reacts_override=self.pedestrians_react)
-        self._laser_circles = np.vstack([world.circles, np.hstack(
-            [self.crowd.pos, self.crowd.radius[:, None]])])
+        circles = np.vstack([world.circles, np.hstack([self.crowd.pos, self.crowd.radius[:, None]])])
+        self._laser_scene = CastScene(self._laser_segments, circles, self._one_sided)
         return self._result(scan=True, collision=None)
 
     def step(self, v, w, dt=0.1, scan=True):
@@ -161,12 +165,16 @@ class Simulator:
         collision = None
         for _ in range(n_sub):
             self.crowd.step(h, robot_xy=self.pose[:2], robot_radius=r.radius)
-            collision = self._pedestrian_contact(*self.pose[:2])
-            if collision is not None:  # a person walked into the robot
+            clearance, nearest = self._pedestrian_clearance(*self.pose[:2])
+            if clearance <= r.radius:  # a person walked into the robot
+                collision = Collision("pedestrian", nearest, max(clearance, 0.0))
                 self.twist = [0.0, 0.0]
                 break
             vt, wt = limit_velocity(r, self.twist[0], self.twist[1], v, w, h)
-            moved_for, collision = self._drive(vt, wt, h)
+            # The people stand still while the robot drives at most |vt| h along its arc:
+            # only a person within that of touching needs checking on the way.
+            moved_for, collision = self._drive(
+                vt, wt, h, people_near=clearance - r.radius <= abs(vt) * h + 1e-9)
             vo, wo = odometry_twist(r, vt, wt, self._rng)
             self.odom_pose = list(integrate_arc(*self.odom_pose, vo, wo, moved_for))
             if collision is not None:
@@ -177,21 +185,26 @@ class Simulator:
         self.time += dt
         return self._result(scan=scan, collision=collision)
 
-    def _drive(self, v, w, h):
+    def _drive(self, v, w, h, people_near=True):
         """Drive (v, w) for h s, stopping just short of the first contact.
 
         Returns ``(time driven, Collision or None)``. On contact the time of first touch
         is found by bisection to 1/64 of the sub-step (under 1 mm at TurtleBot speeds).
+        ``people_near=False`` (no person within reach of this drive) skips the people.
         """
+        def contact(x, y):
+            return self._static_contact(x, y, moving=True) or (
+                self._pedestrian_contact(x, y) if people_near else None)
+
         x, y, yaw = integrate_arc(*self.pose, v, w, h)
-        hit = self.contact_at(x, y)
+        hit = contact(x, y)
         if hit is None:
             self.pose = [x, y, yaw]
             return h, None
         free_t, hit_t = 0.0, h
         for _ in range(6):
             mid = 0.5 * (free_t + hit_t)
-            if self.contact_at(*integrate_arc(*self.pose, v, w, mid)[:2]) is None:
+            if contact(*integrate_arc(*self.pose, v, w, mid)[:2]) is None:
                 free_t = mid
             else:
                 hit_t = mid
@@ -230,37 +243,42 @@ class Simulator:
             cos_b, sin_b = cos_b[::-1], sin_b[::-1]
             first, increment = laser_yaw + self._angles[-1], -increment
         # Static discs, then the pedestrians where they stand now.
-        self._laser_circles[len(self.world.circles):, :2] = self.crowd.pos
-        ranges = cast(ox, oy, first, increment, cos_b, sin_b, self._laser_segments,
-                      self._laser_circles, self._one_sided)
+        self._laser_scene.move_circles(len(self.world.circles), self.crowd.pos)
+        ranges = cast(self._laser_scene, ox, oy, first, increment, cos_b, sin_b)
         return ranges[::-1] if reverse else ranges
 
     # ----------------------------------------------------------------- internals
 
-    def _static_contact(self, x, y):
-        """The static thing a robot at (x, y) touches (clearance <= radius), or None."""
+    def _static_contact(self, x, y, moving=False):
+        """The static thing a robot at (x, y) touches (clearance <= radius), or None.
+
+        ``moving=True`` (a sub-step of a drive, which starts outside every solid and moves
+        less than a radius) skips the test for a centre inside a polygon: the robot cannot
+        get there without touching an edge first.
+        """
         r = self.robot.radius
         world = self.world
         if world.field.distance_at(x, y) > r + world.field.error:
             return None  # plainly clear of everything static
         point = np.array([[x, y]])
-        if len(world.segments):
-            d, _, idx = nearest_on_segments(point, world.segments)
-            if d[0] <= r:
-                i = int(idx[0])
-                if i < self._n_wall_segments:
-                    return Collision("wall", i, float(d[0]))
-                owner = int(world.polygon_owner[i - self._n_wall_segments])
-                return Collision("polygon", owner, float(d[0]))
+        # Only segments whose bounding box, grown by r, holds the point can be within r.
+        x_lo, y_lo, x_hi, y_hi = self._segment_boxes
+        near = ((x_lo <= x + r) & (x_hi >= x - r) & (y_lo <= y + r) & (y_hi >= y - r)).nonzero()[0]
+        d, i = nearest_segment(x, y, self._segment_list, near.tolist())
+        if d <= r:
+            if i < self._n_wall_segments:
+                return Collision("wall", i, d)
+            owner = int(world.polygon_owner[i - self._n_wall_segments])
+            return Collision("polygon", owner, d)
         if len(world.circles):
             d = np.hypot(world.circles[:, 0] - x, world.circles[:, 1] - y) - world.circles[:, 2]
-            i = int(np.argmin(d))
+            i = int(d.argmin())
             if d[i] <= r:
                 return Collision("circle", i, float(max(d[i], 0.0)))
-        if world.n_polygons:
+        if world.n_polygons and not moving:
             inside = points_in_polygons(point, world.polygon_edges, world.polygon_owner,
                                         world.n_polygons)
-            if inside[0]:  # only reachable by a start pose or a teleport: motion is sub-stepped
+            if inside[0]:  # only reachable by a start pose or a teleport
                 return Collision("polygon", -1, 0.0)
         if world.image is not None:
             d = world.image.clearance(point, r)[0]
@@ -268,13 +286,18 @@ class Simulator:
                 return Collision("map", -1, float(d))
         return None
 
-    def _pedestrian_contact(self, x, y):
+    def _pedestrian_clearance(self, x, y):
+        """``(clearance m, index)`` from (x, y) to the nearest person's edge; (inf, -1) if none."""
         if not len(self.crowd):
-            return None
+            return math.inf, -1
         d = np.hypot(self.crowd.pos[:, 0] - x, self.crowd.pos[:, 1] - y) - self.crowd.radius
-        i = int(np.argmin(d))
-        if d[i] <= self.robot.radius:
-            return Collision("pedestrian", i, float(max(d[i], 0.0)))
+        i = int(d.argmin())
+        return float(d[i]), i
+
+    def _pedestrian_contact(self, x, y):
+        clearance, i = self._pedestrian_clearance(x, y)
+        if clearance <= self.robot.radius:
+            return Collision("pedestrian", i, max(clearance, 0.0))
         return None
 
     def _result(self, scan, collision):
