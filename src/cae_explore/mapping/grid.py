@@ -101,22 +101,27 @@ class OccupancyGrid:
         lx, ly = (0.0, 0.0) if laser_xy is None else laser_xy
         ox, oy = x + c * lx - s * ly, y + s * lx + c * ly
         hits = np.asarray(points, np.float64).reshape(-1, 2)
-        world = np.stack([x + c * hits[:, 0] - s * hits[:, 1],
-                          y + s * hits[:, 0] + c * hits[:, 1]], axis=1)
+        hx = x + c * hits[:, 0] - s * hits[:, 1]  # hits in the map frame, m
+        hy = y + s * hits[:, 0] + c * hits[:, 1]
         reach = self.params.max_clear_range
         # Far hits only clear (to reach) on their way, as open beams do; see the module doc.
-        far = np.hypot(world[:, 0] - ox, world[:, 1] - oy) > reach
-        a = np.concatenate([np.asarray(open_angles, np.float64) + yaw,
-                            np.arctan2(world[far, 1] - oy, world[far, 0] - ox)])
-        world = world[~far]
-        ends = np.stack([ox + reach * np.cos(a), oy + reach * np.sin(a)], axis=1)
+        bearing = np.arctan2(hy - oy, hx - ox)
+        far = np.hypot(hx - ox, hy - oy) > reach
+        if far.any():
+            near = ~far
+            a = np.concatenate([np.asarray(open_angles, np.float64) + yaw, bearing[far]])
+            hx, hy, bearing = hx[near], hy[near], bearing[near]
+        else:
+            a = np.asarray(open_angles, np.float64) + yaw
+        ex, ey = ox + reach * np.cos(a), oy + reach * np.sin(a)  # where open beams stop clearing
         # Every point lies within reach of the laser: when that square fits, so do they.
         h, w = self.logodds.shape
         box = reach + self.resolution
         x0, y0 = self.origin
-        if not (ox - box >= x0 and oy - box >= y0 and ox + box < x0 + w * self.resolution
-                and oy + box < y0 + h * self.resolution):
-            self._grow(np.vstack([world, ends, [[ox, oy]]]))
+        inside = (ox - box >= x0 and oy - box >= y0 and ox + box < x0 + w * self.resolution
+                  and oy + box < y0 + h * self.resolution)
+        if not inside:
+            self._grow(np.concatenate([hx, ex, [ox]]), np.concatenate([hy, ey, [oy]]))
         # Free cells: samples along each beam from the laser to just short of its hit,
         # and the whole way along each open beam.
         # One mark per cell and scan: 1 crossed, 2 hit (a hit wins over a crossing). Rays
@@ -124,49 +129,53 @@ class OccupancyGrid:
         if self._mark is None or self._mark.size != self.logodds.size:
             self._mark = np.zeros(self.logodds.size, np.int8)
         mark = self._mark
-        hit_rays, open_rays = self._thin(world, ox, oy), self._thin(ends, ox, oy)
-        crossed = self._ray_cells(ox, oy, np.vstack([hit_rays, open_rays]),
-                                  stop_short=np.arange(len(hit_rays) + len(open_rays))
-                                  < len(hit_rays))
-        hit_cells = self._cells(world)
+        k_hit = self._thin(bearing)
+        k_open = self._thin(np.arctan2(ey - oy, ex - ox))
+        n_short = len(hx[::k_hit])
+        # (Cell indices need no clipping when the square round the laser is inside.)
+        crossed = self._ray_cells(ox, oy, np.concatenate([hx[::k_hit], ex[::k_open]]),
+                                  np.concatenate([hy[::k_hit], ey[::k_open]]), n_short,
+                                  clip=not inside)
+        hit_cells = self._flat_index(hx, hy, clip=not inside)
         mark[crossed] = 1
         mark[hit_cells] = 2
         # Each touched cell once in effect: with repeated indices every copy is assigned
         # the same value (computed before the assignment), so no np.unique is needed.
         touched = np.concatenate([crossed, hit_cells])
         flat_lo, flat_seen = self.logodds.reshape(-1), self.observed.reshape(-1)
-        value = flat_lo[touched] + self._delta[mark[touched]]
-        flat_lo[touched] = np.minimum(np.maximum(value, -self.params.clamp), self.params.clamp)
+        value = flat_lo.take(touched) + self._delta.take(mark.take(touched))
+        np.minimum(np.maximum(value, -self.params.clamp, out=value), self.params.clamp, out=value)
+        flat_lo[touched] = value
         flat_seen[touched] = True
         self.was_free.reshape(-1)[touched[value <= self.params.free_threshold_logodds]] = True
         mark[touched] = 0  # the buffer is reused by the next scan
         self._data = None
 
-    def _cells(self, world_xy):
-        return self._flat_index(world_xy[:, 0], world_xy[:, 1])
-
-    def _flat_index(self, x, y):
+    def _flat_index(self, x, y, clip=True):
         """Flat indices of the cells holding points ``x``, ``y`` ``(N,)`` m, clipped to the grid.
 
-        Truncation equals floor for the points on the grid, and both clip to 0 below it."""
+        Truncation equals floor for the points on the grid, and both clip to 0 below it.
+        ``clip=False`` is for points known to lie on the grid, a cell or more from its edge."""
         h, w = self.logodds.shape
         ix = ((x - self.origin[0]) / self.resolution).astype(np.int64)
         iy = ((y - self.origin[1]) / self.resolution).astype(np.int64)
-        np.minimum(np.maximum(ix, 0, out=ix), w - 1, out=ix)  # np.clip's wrapper costs more
-        np.minimum(np.maximum(iy, 0, out=iy), h - 1, out=iy)
+        if clip:
+            np.minimum(np.maximum(ix, 0, out=ix), w - 1, out=ix)
+            np.minimum(np.maximum(iy, 0, out=iy), h - 1, out=iy)
         iy *= w
         iy += ix
         return iy
 
-    def _thin(self, ends, ox, oy):
-        """Every k-th ray end, so rays stay at most 1.5 cells apart at max_clear_range (the
-        cells a scan skips far away are filled by the next scans, from other poses)."""
-        if len(ends) < 3:
-            return ends
+    def _thin(self, bearing):
+        """The step k for keeping every k-th of rays with these ``(K,)`` bearings (rad, in
+        scan order), so rays stay at most 1.5 cells apart at max_clear_range (the cells a
+        scan skips far away are filled by the next scans, from other poses)."""
+        if len(bearing) < 3:
+            return 1
         # Angle steps between neighbouring rays, wrapped to [-pi, pi) (np.unwrap's result,
         # without its cost), and their median (the middle of a partition: np.median's cost
         # is mostly its overhead at these sizes).
-        step = np.diff(np.arctan2(ends[:, 1] - oy, ends[:, 0] - ox))
+        step = bearing[1:] - bearing[:-1]
         step = np.abs(np.remainder(step + math.pi, 2.0 * math.pi) - math.pi)
         half = len(step) // 2
         if len(step) % 2:
@@ -174,39 +183,39 @@ class OccupancyGrid:
         else:
             lower = np.partition(step, [half - 1, half])
             spacing = 0.5 * (lower[half - 1] + lower[half])
-        k = int(max(1, (1.5 * self.resolution / self.params.max_clear_range)
-                    // max(spacing, 1e-9)))
-        return ends[::k] if k > 1 else ends
+        return int(max(1, (1.5 * self.resolution / self.params.max_clear_range)
+                       // max(spacing, 1e-9)))
 
-    def _ray_cells(self, ox, oy, ends, stop_short):
-        """Flat indices of the cells along the rays from (ox, oy) to ``ends`` ``(K, 2)``.
+    def _ray_cells(self, ox, oy, end_x, end_y, n_short, clip=True):
+        """Flat indices of the cells along the rays from (ox, oy) to ``end_x, end_y`` ``(K,)``.
 
-        Samples every cell length along each ray and at its far end; ``stop_short`` (a
-        bool, or ``(K,)`` bools per ray) stops half a cell before the end (the hit cell is
-        left to the hit update). Rays longer than max_clear_range are sampled only that far.
+        Samples every cell length along each ray and at its far end; the first ``n_short``
+        rays stop half a cell before the end (the hit cell is left to the hit update). Rays
+        longer than max_clear_range are sampled only that far. ``clip``: see _flat_index.
         """
-        if len(ends) == 0:
-            return np.zeros(0, np.int64)
-        d = ends - [ox, oy]
-        length = np.hypot(d[:, 0], d[:, 1])
+        dx, dy = end_x - ox, end_y - oy
+        length = np.hypot(dx, dy)
         res = self.resolution
-        reach = np.minimum(length - 0.5 * res * np.asarray(stop_short, np.float64),
-                           self.params.max_clear_range)
+        reach = length.copy()
+        reach[:n_short] -= 0.5 * res
+        np.minimum(reach, self.params.max_clear_range, out=reach)
         keep = reach > 0
-        d, length, reach = d[keep], length[keep], reach[keep]
+        if not keep.all():
+            dx, dy, length, reach = dx[keep], dy[keep], length[keep], reach[keep]
         n = np.floor(reach / res).astype(np.int64) + 2  # k * res for k <= reach / res, and reach
-        owner = np.repeat(np.arange(len(d)), n)
-        k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
-        along = np.minimum(k * res, reach[owner])
-        frac = along / np.maximum(length[owner], 1e-12)
-        return self._flat_index(ox + frac * d[owner, 0], oy + frac * d[owner, 1])
+        owner = np.arange(len(n)).repeat(n)
+        k = np.arange(len(owner))
+        k -= (n.cumsum() - n).repeat(n)
+        along = np.minimum(k * res, reach.take(owner))
+        frac = along / np.maximum(length, 1e-12).take(owner)
+        return self._flat_index(ox + frac * dx.take(owner), oy + frac * dy.take(owner), clip)
 
-    def _grow(self, world_xy):
-        """Enlarge the grid (keeping its contents) so that every point fits."""
+    def _grow(self, x, y):
+        """Enlarge the grid (keeping its contents) so that every point ``x, y`` (m) fits."""
         res, margin = self.resolution, self.params.grow_margin
         h, w = self.logodds.shape
-        lo = world_xy.min(axis=0)
-        hi = world_xy.max(axis=0)
+        lo = np.array([x.min(), y.min()])
+        hi = np.array([x.max(), y.max()])
         top = self.origin + np.array([w, h]) * res
         if np.all(lo >= self.origin) and np.all(hi < top):
             return
