@@ -147,11 +147,10 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
         result = sim.step(v, w, dt)
         gt = result.ground_truth
-        # The exact clearance only where the distance field (within field.error of it)
+        # The exact clearance only where the distance field (at most field.error above it)
         # cannot rule out a new minimum: most steps are plainly farther.
         if world.field.distance_at(gt.x, gt.y) - world.field.error - sim.robot.radius < min_clear:
-            min_clear = min(min_clear, float(world.clearance([[gt.x, gt.y]], reach=1.0)[0])
-                            - sim.robot.radius)
+            min_clear = min(min_clear, world.clearance_at(gt.x, gt.y, reach=1.0) - sim.robot.radius)
     summary = TrialResult(
         world=world.name, method=method, seed=seed, outcome=explorer.outcome,
         reached=int(explorer.outcome == "reached"), time_s=round(result.time, 3),

@@ -64,6 +64,25 @@ def test_real_maps_load_as_worlds(path):
             Simulator(world).reset(seed=0)
 
 
+@pytest.mark.parametrize("path", SHIPPED + MAPS[1:], ids=lambda p: p.stem)
+def test_clearance_at_equals_clearance_exactly(path):
+    """The one-point clearance the runner's minimum uses is clearance()'s value bit for
+    bit: near surfaces, inside solids, in the open, and off the distance field's grid."""
+    world = load_world(path, start=(-2.0, -0.5, 0.0) if "turtlebot3" in path.stem else None)
+    x0, y0, x1, y1 = world.bounds
+    rng = np.random.default_rng(3)
+    points = np.column_stack([rng.uniform(x0 - 3, x1 + 3, 300), rng.uniform(y0 - 3, y1 + 3, 300)])
+    if len(world.segments):  # and points right on and beside surfaces
+        ends = world.segments[rng.integers(0, len(world.segments), 100)]
+        u = rng.uniform(0, 1, (100, 1))
+        points = np.vstack([points, ends[:, :2] + u * (ends[:, 2:] - ends[:, :2])
+                            + rng.normal(0, 0.2, (100, 2))])
+    for reach in (1.0, 2.0):
+        expected = world.clearance(points, reach)
+        got = [world.clearance_at(x, y, reach) for x, y in points]
+        assert got == expected.tolist()
+
+
 def write(tmp_path, text, name="w.yaml"):
     path = tmp_path / name
     path.write_text(text)

@@ -17,9 +17,12 @@ from .geometry import points_in_polygons
 class DistanceField:
     """Distance (m) from any point to the nearest static surface, and the way out.
 
-    Lookups are within ``error`` (= resolution x sqrt 2) of the true distance: surfaces are
-    sampled every half cell (or at five points per image cell), so the nearest sample is
-    within 0.42 cells of the nearest surface point, and a lookup uses the cell centre.
+    A lookup is at most ``error`` (= resolution x sqrt 2) above the true distance and at
+    most ``error_below`` (= 2 x resolution) below it: surfaces are sampled every half cell
+    (or at five points per image cell) and marked in the cells holding the samples, a
+    lookup measures from the point's cell centre to the nearest marked cell's centre (each
+    up to half a cell diagonal off), less half a cell for the marked cell's extent.
+    (Measured on the shipped worlds: up to 0.87 cells above, 1.84 below.)
 
     Args:
         world: a :class:`~cae_explore.sim.world.World`.
@@ -58,7 +61,8 @@ class DistanceField:
         self._flat = self.distance.ravel()
         self._origin = np.array([self.x0, self.y0])
         self._inv_res = 1.0 / res
-        self.error = res * math.sqrt(2.0)  # worst-case error of a lookup, m
+        self.error = res * math.sqrt(2.0)  # m: a lookup is never more above the truth
+        self.error_below = 2.0 * res  # m: nor more below it
 
     def _cells(self, x, y):
         # (np.clip is slow on small arrays; minimum/maximum do the same.)

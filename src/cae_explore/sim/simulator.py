@@ -111,10 +111,6 @@ class Simulator:
             world = generate_layout(world, self._rng, self.robot.radius)
         self.world = world
         self._n_wall_segments = len(world.segments) - len(world.polygon_edges)
-        seg = world.segments.reshape(-1, 4)
-        self._segment_list = seg.tolist()
-        self._segment_boxes = (np.minimum(seg[:, 0], seg[:, 2]), np.minimum(seg[:, 1], seg[:, 3]),
-                               np.maximum(seg[:, 0], seg[:, 2]), np.maximum(seg[:, 1], seg[:, 3]))
         # Everything straight the laser can see: walls, polygon edges, map cell boundaries.
         image_segments = world.image.segments if world.image is not None else np.zeros((0, 4))
         self._laser_segments = np.vstack([world.segments, image_segments])
@@ -261,10 +257,7 @@ class Simulator:
         if world.field.distance_at(x, y) > r + world.field.error:
             return None  # plainly clear of everything static
         point = np.array([[x, y]])
-        # Only segments whose bounding box, grown by r, holds the point can be within r.
-        x_lo, y_lo, x_hi, y_hi = self._segment_boxes
-        near = ((x_lo <= x + r) & (x_hi >= x - r) & (y_lo <= y + r) & (y_hi >= y - r)).nonzero()[0]
-        d, i = nearest_segment(x, y, self._segment_list, near.tolist())
+        d, i = nearest_segment(x, y, world.segment_list, world.segments_near(x, y, r))
         if d <= r:
             if i < self._n_wall_segments:
                 return Collision("wall", i, d)

@@ -15,7 +15,7 @@ import yaml
 
 from ..errors import CaeError, WorldError
 from .distance_field import DistanceField
-from .geometry import nearest_on_segments, points_in_polygons
+from .geometry import nearest_on_segments, nearest_segment, points_in_polygons
 from .laser import laser_from_spec
 from .occupancy_image import OccupancyImage
 from .image_io import read_image
@@ -134,6 +134,49 @@ class World:
                                     self.n_polygons)
         best[inside] = 0.0
         return best
+
+    def clearance_at(self, x, y, reach=2.0):
+        """:meth:`clearance` of the one point (x, y), m: the same value, bit for bit, faster.
+
+        The distance field bounds the answer from above (its lookup plus ``error_below``),
+        so only the segments that near need the exact test; a point inside a solid (true
+        distance 0) looks up at most ``error``, so only those need the inside test. Off the field's grid (where it bounds nothing) this is :meth:`clearance`.
+        """
+        f = self.field
+        if not (f.x0 <= x < f.x0 + f.width * f.resolution
+                and f.y0 <= y < f.y0 + f.height * f.resolution):
+            return float(self.clearance([[x, y]], reach)[0])
+        approx = f.distance_at(x, y)
+        best, _ = nearest_segment(x, y, self.segment_list,
+                                  self.segments_near(x, y, approx + f.error_below + 1e-9))
+        if len(self.circles):
+            c = self.circles
+            best = min(best, float(np.maximum(np.hypot(x - c[:, 0], y - c[:, 1]) - c[:, 2],
+                                              0.0).min()))
+        if self.image is not None:
+            best = min(best, float(self.image.clearance(np.array([[x, y]]), reach)[0]))
+        if self.n_polygons and approx <= f.error and points_in_polygons(
+                np.array([[x, y]]), self.polygon_edges, self.polygon_owner, self.n_polygons)[0]:
+            return 0.0
+        return best
+
+    @cached_property
+    def segment_list(self):
+        """``segments`` as a list of ``(x1, y1, x2, y2)`` float tuples (for scalar loops)."""
+        return self.segments.reshape(-1, 4).tolist()
+
+    @cached_property
+    def _segment_boxes(self):
+        seg = self.segments.reshape(-1, 4)
+        return (np.minimum(seg[:, 0], seg[:, 2]), np.minimum(seg[:, 1], seg[:, 3]),
+                np.maximum(seg[:, 0], seg[:, 2]), np.maximum(seg[:, 1], seg[:, 3]))
+
+    def segments_near(self, x, y, distance):
+        """Indices (a list, increasing) of the segments whose bounding box, grown by
+        ``distance`` m, holds (x, y): every segment within that distance is among them."""
+        x_lo, y_lo, x_hi, y_hi = self._segment_boxes
+        return ((x_lo <= x + distance) & (x_hi >= x - distance) & (y_lo <= y + distance)
+                & (y_hi >= y - distance)).nonzero()[0].tolist()
 
     def is_free(self, points, radius):
         """Whether a disc of ``radius`` m at each point touches no static surface."""
