@@ -11,6 +11,7 @@ parameters. Readings are sorted into three kinds, as REP 117 defines them:
 """
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -23,6 +24,51 @@ class ScanError(CaeError, ValueError):
     """A scan cannot be used at all (bad geometry fields, empty, inconsistent lengths)."""
 
 
+class ScanGeometry:
+    """What a scan's layout alone fixes, computed once and shared by every scan with it.
+
+    A laser sends scans of one layout (first angle, increment, beam count, mount pose) for
+    as long as it runs; their beam angles, sort order, cosines and sines, and which
+    angular bin each beam falls in are the same every time.
+
+    Attributes:
+        angle: ``(N,)`` sorted robot-frame beam angles, rad, in [-pi, pi) (read-only).
+        order: ``(N,)`` indices that sort the scan's readings into that order, or None
+            when they come sorted (most lasers).
+        cos, sin: ``(N,)`` of ``angle`` (read-only).
+    """
+
+    def __init__(self, angle_min, angle_increment, n, mount):
+        mx, my, myaw, upside_down = mount
+        angle = angle_min + angle_increment * np.arange(n)
+        if upside_down:
+            angle = -angle
+        angle = angle + myaw
+        angle = (angle + math.pi) % TWO_PI - math.pi
+        self.order = None
+        if n > 1 and not np.all(angle[1:] > angle[:-1]):
+            self.order = np.argsort(angle, kind="stable")
+            angle = angle[self.order]
+        self.angle, self.cos, self.sin = angle, np.cos(angle), np.sin(angle)
+        for array in (self.angle, self.cos, self.sin):
+            array.flags.writeable = False
+        self._memo = {}
+
+    def memo(self, key, compute):
+        """``compute(angle)`` once per ``key`` (a binning of these beams, say); treat the
+        result as read-only, every scan of the layout shares it."""
+        value = self._memo.get(key)
+        if value is None:
+            value = self._memo[key] = compute(self.angle)
+        return value
+
+
+@lru_cache(maxsize=16)
+def scan_geometry(angle_min, angle_increment, n, mount):
+    """The shared :class:`ScanGeometry` of a layout (``mount`` ``(x, y, yaw, upside_down)``)."""
+    return ScanGeometry(angle_min, angle_increment, n, mount)
+
+
 @dataclass(frozen=True)
 class Beams:
     """A checked scan in the robot frame, beams sorted by angle (counter-clockwise).
@@ -33,6 +79,7 @@ class Beams:
         hit, open: ``(N,)`` bool masks (see the module docstring).
         origin: ``(2,)`` laser position in the robot frame, m.
         range_max: m.
+        geometry: the :class:`ScanGeometry` behind ``angle`` (None: built on demand).
     """
 
     angle: np.ndarray
@@ -41,14 +88,19 @@ class Beams:
     open: np.ndarray
     origin: np.ndarray
     range_max: float
+    geometry: ScanGeometry = None
 
     def points(self):
         """``(H, 2)`` robot-frame points of the hit beams, m (computed once, read-only)."""
         cached = self.__dict__.get("_points")
         if cached is None:
             r = self.range[self.hit]
-            a = self.angle[self.hit]
-            cached = self.origin + np.stack([r * np.cos(a), r * np.sin(a)], axis=1)
+            if self.geometry is not None:  # the layout's cosines and sines, computed once
+                cos, sin = self.geometry.cos[self.hit], self.geometry.sin[self.hit]
+            else:
+                a = self.angle[self.hit]
+                cos, sin = np.cos(a), np.sin(a)
+            cached = self.origin + np.stack([r * cos, r * sin], axis=1)
             cached.flags.writeable = False
             self.__dict__["_points"] = cached  # the explorer asks several times per scan
         return cached
@@ -94,21 +146,17 @@ def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_m
                             f"{angle_increment})")
     mx, my, myaw = (float(v) for v in mount[:3])
     upside_down = len(mount) > 3 and bool(mount[3])
-    angle = angle_min + angle_increment * np.arange(n)
-    if upside_down:
-        angle = -angle
-    angle = angle + myaw
-    angle = (angle + math.pi) % TWO_PI - math.pi
-    if n > 1 and not np.all(angle[1:] > angle[:-1]):  # most scans need no sorting
-        order = np.argsort(angle, kind="stable")
-        angle, ranges = angle[order], ranges[order]
+    geometry = scan_geometry(float(angle_min), float(angle_increment), n,
+                             (mx, my, myaw, upside_down))
+    if geometry.order is not None:  # most scans need no sorting
+        ranges = ranges[geometry.order]
     with np.errstate(invalid="ignore"):
         hit = (np.isfinite(ranges) & (ranges >= range_min) & (ranges <= range_max)
                & (ranges > 0))
         open_ = (ranges == np.inf) | (np.isfinite(ranges) & (ranges > range_max))
     rng = np.where(hit, ranges, np.where(open_, np.inf, np.nan))
-    return Beams(angle=angle, range=rng, hit=hit, open=open_, origin=np.array([mx, my]),
-                 range_max=float(range_max))
+    return Beams(angle=geometry.angle, range=rng, hit=hit, open=open_,
+                 origin=np.array([mx, my]), range_max=float(range_max), geometry=geometry)
 
 
 def bin_scan(beams, bin_width, fov):
@@ -120,30 +168,46 @@ def bin_scan(beams, bin_width, fov):
 
     Returns:
         ``(centre (B,), range (B,), state (B,))``: bin centre angles in the robot frame
-        (rad), nearest hit range (m, ``inf`` where none), and state ``1`` hit, ``0`` open
-        (only open beams), ``-1`` unseen (no beam, or only invalid ones).
+        (rad, read-only), nearest hit range (m, ``inf`` where none), and state ``1`` hit,
+        ``0`` open (only open beams), ``-1`` unseen (no beam, or only invalid ones).
     """
-    half = int(round(fov / 2 / bin_width))
-    edges = np.arange(-half, half + 1) * bin_width
-    centre = 0.5 * (edges[:-1] + edges[1:])
-    index = np.floor(beams.angle / bin_width).astype(np.int64) + half
-    inside = (index >= 0) & (index < len(centre))
+    def layout(angle):
+        return _bin_layout(angle, bin_width, fov)
+
+    centre, index, inside, fill = (beams.geometry.memo(("bin_scan", bin_width, fov), layout)
+                                   if beams.geometry is not None else layout(beams.angle))
     nearest = np.full(len(centre), np.inf)
     hit = inside & beams.hit
     np.minimum.at(nearest, index[hit], beams.range[hit])
     has_open = np.zeros(len(centre), bool)
     has_open[index[inside & beams.open]] = True
     state = np.where(np.isfinite(nearest), 1, np.where(has_open, 0, -1))
-    # Bins that no beam fell into, inside the scan's coverage: a sensor coarser than the
-    # bins. They take the nearest beam's reading (nearest-neighbour resampling).
+    if fill is not None:  # bins no beam fell into take the nearest beam's reading
+        covered, j = fill
+        nearest[covered] = np.where(beams.hit[j], beams.range[j], np.inf)
+        state[covered] = np.where(beams.hit[j], 1, np.where(beams.open[j], 0, -1))
+    return centre, nearest, state
+
+
+def _bin_layout(angle, bin_width, fov):
+    """What :func:`bin_scan` needs of the beam angles alone: ``(centre, index, inside,
+    fill)``, ``fill`` None or ``(covered (B,) bool, j (C,))``: the bins inside the scan's
+    coverage that no beam fell into (a sensor coarser than the bins) and the nearest beam
+    of each (nearest-neighbour resampling)."""
+    half = int(round(fov / 2 / bin_width))
+    edges = np.arange(-half, half + 1) * bin_width
+    centre = 0.5 * (edges[:-1] + edges[1:])
+    index = np.floor(angle / bin_width).astype(np.int64) + half
+    inside = (index >= 0) & (index < len(centre))
     empty = np.ones(len(centre), bool)
     empty[index[inside]] = False
-    if len(beams.angle) > 1 and empty.any():
-        spacing = np.median(np.diff(beams.angle))
-        j = np.minimum(np.maximum(np.searchsorted(beams.angle, centre), 1), len(beams.angle) - 1)
-        j -= (centre - beams.angle[j - 1]) < (beams.angle[j] - centre)
-        covered = empty & (np.abs(beams.angle[j] - centre) <= spacing)
-        nearest[covered] = np.where(beams.hit[j[covered]], beams.range[j[covered]], np.inf)
-        state[covered] = np.where(beams.hit[j[covered]], 1,
-                                  np.where(beams.open[j[covered]], 0, -1))
-    return centre, nearest, state
+    fill = None
+    if len(angle) > 1 and empty.any():
+        spacing = np.median(np.diff(angle))
+        j = np.minimum(np.maximum(np.searchsorted(angle, centre), 1), len(angle) - 1)
+        j -= (centre - angle[j - 1]) < (angle[j] - centre)
+        covered = empty & (np.abs(angle[j] - centre) <= spacing)
+        fill = (covered, j[covered])
+    for array in (centre, index, inside):
+        array.flags.writeable = False
+    return centre, index, inside, fill

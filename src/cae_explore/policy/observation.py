@@ -82,7 +82,11 @@ def laser_bins(beams, params):
     """``(bins,)`` capped, normalised minimum ranges of the frontal field (see module doc)."""
     half = math.radians(params.fov_deg) / 2
     width = 2 * half / params.bins
-    index = np.floor((beams.angle + half) / width).astype(np.int64)
+    def bin_of(angle):
+        return np.floor((angle + half) / width).astype(np.int64)
+
+    index = (beams.geometry.memo(("laser_bins", half, width), bin_of)
+             if beams.geometry is not None else bin_of(beams.angle))
     hit_index = index[beams.hit]
     pts = beams.points()  # hits, from the robot centre (the laser may sit off it)
     dist = np.hypot(pts[:, 0], pts[:, 1])
