@@ -97,7 +97,8 @@ def cluster_candidates(beams, params=ClusterParams()):
         pts = np.stack([rng[keep] * np.cos(centre[keep]), rng[keep] * np.sin(centre[keep])], 1)
         labels = dbscan_labels(pts, params.eps, params.min_samples)
         for label in range(labels.max() + 1):
-            out.append(params.scale * pts[labels == label].mean(axis=0))
+            members = pts[labels == label]  # (mean(axis=0)'s own sum and divide, less its overhead)
+            out.append(params.scale * (np.add.reduce(members, axis=0) / len(members)))
             kinds.append(0)
 
     # 3. runs of open bins
@@ -120,9 +121,9 @@ def cluster_candidates(beams, params=ClusterParams()):
 
 def _runs(mask):
     """``(first, last)`` index pairs of the runs of True in a 1-D bool array."""
-    padded = np.concatenate([[False], mask, [False]]).astype(np.int8)
-    change = np.diff(padded)
-    return list(zip(np.nonzero(change == 1)[0], np.nonzero(change == -1)[0] - 1))
+    padded = np.concatenate([[False], mask, [False]])
+    edges = (padded[1:] != padded[:-1]).nonzero()[0]  # a run's first index, then one past it
+    return list(zip(edges[::2], edges[1::2] - 1))
 
 
 def _clear_and_visible(xy, origin, points, params):

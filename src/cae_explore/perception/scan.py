@@ -100,7 +100,10 @@ class Beams:
             else:
                 a = self.angle[self.hit]
                 cos, sin = np.cos(a), np.sin(a)
-            cached = self.origin + np.stack([r * cos, r * sin], axis=1)
+            cached = np.empty((len(r), 2))
+            np.multiply(r, cos, out=cached[:, 0])
+            np.multiply(r, sin, out=cached[:, 1])
+            cached += self.origin
             cached.flags.writeable = False
             self.__dict__["_points"] = cached  # the explorer asks several times per scan
         return cached

@@ -67,7 +67,11 @@ class CandidateStore:
     def add(self, xy, kind, time):
         """Offer new candidates ``(K, 2)`` (odom frame); returns how many were stored."""
         xy = np.asarray(xy, np.float64).reshape(-1, 2)
-        kind = np.broadcast_to(np.asarray(kind, np.int8), (len(xy),))
+        kind = np.asarray(kind, np.int8).reshape(-1)
+        if len(kind) == 1:  # one kind for every offer (np.broadcast_to costs more)
+            kind = kind.repeat(len(xy))
+        elif len(kind) != len(xy):
+            raise ValueError(f"{len(kind)} kinds for {len(xy)} candidates")
         self.generated += len(xy)
         p = self.params
         live = self.state != DELETED
@@ -132,16 +136,17 @@ def near_any(points, hits, radius):
     """``(P,)`` bool: whether any of ``hits`` ``(H, 2)`` lies closer than ``radius`` (m) to
     each of ``points`` ``(P, 2)``.
 
-    Hits sorted by x; each point tests only the hits in its strip ``|dx| <= radius``
-    (found by binary search), a few dozen of a 1081-beam scan, so the cost stays near
-    linear from a handful of points to hundreds (a k-d tree's build alone costs more).
+    Points sorted by x; each hit tests only the points in its strip ``|dx| <= radius``
+    (found by binary search), so the cost stays near linear in the hits of a scan and
+    the sort is over the few points (a k-d tree's build alone costs more).
     """
-    order = np.argsort(hits[:, 0])
-    hx, hy = hits[order, 0], hits[order, 1]
-    lo = np.searchsorted(hx, points[:, 0] - radius, "left")
-    counts = np.searchsorted(hx, points[:, 0] + radius, "right") - lo
-    owner = np.repeat(np.arange(len(points)), counts)
-    j = np.arange(len(owner)) + np.repeat(lo - np.cumsum(counts) + counts, counts)
-    dx, dy = hx[j] - points[owner, 0], hy[j] - points[owner, 1]
-    close = owner[dx * dx + dy * dy < radius * radius]
+    order = np.argsort(points[:, 0], kind="stable")
+    px, py = points[order, 0], points[order, 1]
+    lo = px.searchsorted(hits[:, 0] - radius, "left")
+    counts = px.searchsorted(hits[:, 0] + radius, "right") - lo
+    hit = np.arange(len(hits)).repeat(counts)
+    j = (lo - counts.cumsum() + counts).repeat(counts)
+    j += np.arange(len(j))  # the sorted point of each (hit, point) pair
+    dx, dy = hits[hit, 0] - px[j], hits[hit, 1] - py[j]
+    close = order[j[dx * dx + dy * dy < radius * radius]]
     return np.bincount(close, minlength=len(points)) > 0
