@@ -138,18 +138,18 @@ def _clear_and_visible(xy, origin, points, params):
     r = params.robot_radius
     e = xy - origin
     length2 = np.maximum(e[:, 0] ** 2 + e[:, 1] ** 2, 1e-12)
-    rel = points - origin
+    rel_x, rel_y = points[:, 0] - origin[0], points[:, 1] - origin[1]
     limit = math.sqrt(length2.max()) + r + max(params.clearance_margin, params.sight_margin)
-    rel = rel[rel[:, 0] ** 2 + rel[:, 1] ** 2 <= limit * limit]
-    if len(rel) == 0:
+    near = rel_x * rel_x + rel_y * rel_y <= limit * limit
+    if not near.any():
         return np.ones(len(xy), bool)
-    rx, ry = rel[:, :1], rel[:, 1:]
+    rx, ry = rel_x[near][:, None], rel_y[near][:, None]
     dx, dy = rx - e[:, 0], ry - e[:, 1]
-    clear = (dx * dx + dy * dy).min(axis=0) >= (r + params.clearance_margin) ** 2
+    clear = np.minimum.reduce(dx * dx + dy * dy, axis=0) >= (r + params.clearance_margin) ** 2
     # Distance from every hit to every segment laser -> candidate.
     u = np.minimum(np.maximum((rx * e[:, 0] + ry * e[:, 1]) / length2, 0.0), 1.0)
     dx, dy = rx - u * e[:, 0], ry - u * e[:, 1]
-    visible = (dx * dx + dy * dy).min(axis=0) >= (r + params.sight_margin) ** 2
+    visible = np.minimum.reduce(dx * dx + dy * dy, axis=0) >= (r + params.sight_margin) ** 2
     return clear & visible
 
 

@@ -24,22 +24,25 @@ def dbscan_labels(points, eps, min_samples):
     dx = points[:, 0, None] - points[None, :, 0]
     dy = points[:, 1, None] - points[None, :, 1]
     near = dx * dx + dy * dy <= eps * eps
-    core = np.count_nonzero(near, axis=1) >= min_samples
-    core_index = np.flatnonzero(core)
+    # (ufunc reductions: numpy's Python-level wrappers cost more than the work here)
+    core = np.add.reduce(near, axis=1) >= min_samples
+    core_index = core.nonzero()[0]
     k = len(core_index)
     if k == 0:
         return labels
     links = near[core_index][:, core_index]
     root = _components(links)
-    # Number the clusters by their lowest core point: roots are those points' positions.
-    roots = np.unique(root)
+    # Number the clusters by their lowest core point: roots are those points' positions,
+    # the nodes that are their own root (in increasing order, as np.unique(root) gives).
+    roots = (root == np.arange(k)).nonzero()[0]
     number = np.empty(k, np.int64)
     number[roots] = np.arange(len(roots))
     labels[core_index] = number[root]
-    border = np.flatnonzero(~core & near[:, core].any(axis=1))
+    border = (~core & np.logical_or.reduce(near[:, core], axis=1)).nonzero()[0]
     if len(border):
         touching = near[border][:, core_index]
-        labels[border] = np.where(touching, labels[core_index][None, :], n).min(axis=1)
+        labels[border] = np.minimum.reduce(np.where(touching, labels[core_index][None, :], n),
+                                           axis=1)
     return labels
 
 
@@ -50,12 +53,12 @@ def _components(links):
     k = len(links)
     label = np.arange(k)
     while True:
-        new = np.where(links, label[None, :], k).min(axis=1)
+        new = np.minimum.reduce(np.where(links, label[None, :], k), axis=1)
         while True:
             jumped = new[new]
-            if np.array_equal(jumped, new):
+            if (jumped == new).all():  # (np.array_equal's checks cost more than this)
                 break
             new = jumped
-        if np.array_equal(new, label):
+        if (new == label).all():
             return label
         label = new
