@@ -79,7 +79,6 @@ class OccupancyGrid:
         self.logodds = np.zeros((h, w), np.float32)
         self.observed = np.zeros((h, w), bool)
         self.was_free = np.zeros((h, w), bool)
-        self._delta = np.array([0.0, params.free_logodds, params.hit_logodds], np.float32)
         self._data = None  # to_msg_data() of the current contents, built on demand
         self._mark = None  # per-cell scratch of update(), all zero between calls
 
@@ -124,10 +123,11 @@ class OccupancyGrid:
             self._grow(np.concatenate([hx, ex, [ox]]), np.concatenate([hy, ey, [oy]]))
         # Free cells: samples along each beam from the laser to just short of its hit,
         # and the whole way along each open beam.
-        # One mark per cell and scan: 1 crossed, 2 hit (a hit wins over a crossing). Rays
-        # for clearing are thinned (see _thin); every hit is marked.
+        # One mark per cell and scan: the log-odds step of a crossing, or of a hit (a hit
+        # wins over a crossing). Rays for clearing are thinned (see _thin); every hit is
+        # marked.
         if self._mark is None or self._mark.size != self.logodds.size:
-            self._mark = np.zeros(self.logodds.size, np.int8)
+            self._mark = np.zeros(self.logodds.size, np.float32)
         mark = self._mark
         k_hit = self._thin(bearing)
         k_open = self._thin(np.arctan2(ey - oy, ex - ox))
@@ -137,13 +137,13 @@ class OccupancyGrid:
                                   np.concatenate([hy[::k_hit], ey[::k_open]]), n_short,
                                   clip=not inside)
         hit_cells = self._flat_index(hx, hy, clip=not inside)
-        mark[crossed] = 1
-        mark[hit_cells] = 2
+        mark[crossed] = self.params.free_logodds
+        mark[hit_cells] = self.params.hit_logodds
         # Each touched cell once in effect: with repeated indices every copy is assigned
         # the same value (computed before the assignment), so no np.unique is needed.
         touched = np.concatenate([crossed, hit_cells])
         flat_lo, flat_seen = self.logodds.reshape(-1), self.observed.reshape(-1)
-        value = flat_lo.take(touched) + self._delta.take(mark.take(touched))
+        value = flat_lo.take(touched) + mark.take(touched)
         np.minimum(np.maximum(value, -self.params.clamp, out=value), self.params.clamp, out=value)
         flat_lo[touched] = value
         flat_seen[touched] = True
