@@ -114,3 +114,21 @@ def test_a_person_in_the_only_passage_does_not_close_it_for_good():
     for _ in range(20):
         scan_from(wall, 0.0, 2.0)
     assert plan_to_frontier(wall, robot, goal, FrontierParams(min_distance=3.0)) is None
+
+
+def test_frontier_pooling_equals_the_block_reduction():
+    """The frontier planner's coarse cells: occupied when any of a block's cells is (>= 50),
+    unknown when all are (< 0), the grid padded with unknown to whole blocks."""
+    import numpy as np
+
+    from cae_explore.planning.frontier import _pool
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        h, w, f = int(rng.integers(1, 40)), int(rng.integers(1, 40)), int(rng.integers(1, 5))
+        data = rng.choice(np.array([-1, 0, 30, 60, 100], np.int8), (h, w))
+        padded = np.pad(data, ((0, -h % f), (0, -w % f)), constant_values=-1)
+        blocks = padded.reshape(padded.shape[0] // f, f, padded.shape[1] // f, f)
+        occupied, unknown, factor = _pool(data, f)
+        assert factor == f
+        assert np.array_equal(occupied, (blocks >= 50).any(axis=(1, 3)))
+        assert np.array_equal(unknown, (blocks < 0).all(axis=(1, 3)))

@@ -136,9 +136,17 @@ def _pool(data, factor):
         return None
     ph, pw = -h % factor, -w % factor
     padded = np.pad(data, ((0, ph), (0, pw)), constant_values=-1)
-    blocks = padded.reshape((h + ph) // factor, factor, (w + pw) // factor, factor)
-    occupied = (blocks >= 50).any(axis=(1, 3))
-    unknown = (blocks < 0).all(axis=(1, 3))
+    occupied_cells, unknown_cells = padded >= 50, padded < 0
+    # A block's cells are the factor^2 strided views' elements at its index: or-ing (and-
+    # ing) the views is a reduction over the blocks that numpy does fast, unlike a
+    # reduction over two axes of a 4-D view.
+    occupied = occupied_cells[::factor, ::factor].copy()
+    unknown = unknown_cells[::factor, ::factor].copy()
+    for i in range(factor):
+        for j in range(factor):
+            if i or j:
+                occupied |= occupied_cells[i::factor, j::factor]
+                unknown &= unknown_cells[i::factor, j::factor]
     return occupied, unknown, factor
 
 
