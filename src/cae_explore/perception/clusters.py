@@ -22,7 +22,7 @@ import numpy as np
 
 from ..params import check_int, check_number
 from .dbscan import dbscan_labels
-from .scan import bin_scan
+from .scan import bin_centres, bin_scan
 
 
 @dataclass(frozen=True)
@@ -93,8 +93,9 @@ def cluster_candidates(beams, params=ClusterParams()):
     # 2. clusters of hits inside the normalised range window
     norm = rng / beams.range_max
     keep = (state == 1) & (norm >= params.window_min) & (norm <= params.window_max)
-    if keep.sum() >= params.min_samples:
-        pts = np.stack([rng[keep] * np.cos(centre[keep]), rng[keep] * np.sin(centre[keep])], 1)
+    if np.count_nonzero(keep) >= params.min_samples:
+        _, cos, sin = bin_centres(width, math.radians(params.fov_deg))
+        pts = np.stack([rng[keep] * cos[keep], rng[keep] * sin[keep]], 1)
         labels = dbscan_labels(pts, params.eps, params.min_samples)
         for label in range(labels.max() + 1):
             members = pts[labels == label]  # (mean(axis=0)'s own sum and divide, less its overhead)
@@ -157,6 +158,6 @@ def _seen_along(rel, centre, rng, state, width, params):
     """The bin a candidate lies in was observed (not unseen) and reaches past it."""
     d = np.hypot(rel[:, 0], rel[:, 1])
     a = np.arctan2(rel[:, 1], rel[:, 0])
-    index = np.minimum(np.maximum(np.round((a - centre[0]) / width).astype(np.int64), 0),
+    index = np.minimum(np.maximum(np.rint((a - centre[0]) / width).astype(np.int64), 0),
                        len(centre) - 1)
     return (state[index] != -1) & (rng[index] > d + params.robot_radius)

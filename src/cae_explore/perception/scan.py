@@ -179,7 +179,8 @@ def bin_scan(beams, bin_width, fov):
 
     centre, index, inside, fill = (beams.geometry.memo(("bin_scan", bin_width, fov), layout)
                                    if beams.geometry is not None else layout(beams.angle))
-    nearest = np.full(len(centre), np.inf)
+    nearest = np.empty(len(centre))
+    nearest.fill(np.inf)
     hit = inside & beams.hit
     np.minimum.at(nearest, index[hit], beams.range[hit])
     has_open = np.zeros(len(centre), bool)
@@ -198,8 +199,7 @@ def _bin_layout(angle, bin_width, fov):
     coverage that no beam fell into (a sensor coarser than the bins) and the nearest beam
     of each (nearest-neighbour resampling)."""
     half = int(round(fov / 2 / bin_width))
-    edges = np.arange(-half, half + 1) * bin_width
-    centre = 0.5 * (edges[:-1] + edges[1:])
+    centre = bin_centres(bin_width, fov)[0]
     index = np.floor(angle / bin_width).astype(np.int64) + half
     inside = (index >= 0) & (index < len(centre))
     empty = np.ones(len(centre), bool)
@@ -211,6 +211,19 @@ def _bin_layout(angle, bin_width, fov):
         j -= (centre - angle[j - 1]) < (angle[j] - centre)
         covered = empty & (np.abs(angle[j] - centre) <= spacing)
         fill = (covered, j[covered])
-    for array in (centre, index, inside):
+    for array in (index, inside):
         array.flags.writeable = False
     return centre, index, inside, fill
+
+
+@lru_cache(maxsize=16)
+def bin_centres(bin_width, fov):
+    """``(centre, cos, sin)`` ``(B,)`` of :func:`bin_scan`'s bins: centre angles (rad) and
+    their cosines and sines, which depend on the bins alone (read-only)."""
+    half = int(round(fov / 2 / bin_width))
+    edges = np.arange(-half, half + 1) * bin_width
+    centre = 0.5 * (edges[:-1] + edges[1:])
+    out = (centre, np.cos(centre), np.sin(centre))
+    for array in out:
+        array.flags.writeable = False
+    return out
