@@ -81,6 +81,8 @@ def test_clearance_at_equals_clearance_exactly(path):
         expected = world.clearance(points, reach)
         got = [world.clearance_at(x, y, reach) for x, y in points]
         assert got == expected.tolist()
+    free = [world.is_free_at(x, y, 0.3) for x, y in points]
+    assert free == world.is_free(points, 0.3).tolist()
 
 
 def write(tmp_path, text, name="w.yaml"):

@@ -289,7 +289,7 @@ class Crowd:
                 cx, cy, r = spec.wander
                 angle, rad = self.rng.uniform(0, 2 * math.pi), r * math.sqrt(self.rng.uniform())
                 point = np.array([cx + rad * math.cos(angle), cy + rad * math.sin(angle)])
-            if not self.world.is_free(point[None], radius + 0.05)[0]:
+            if not self.world.is_free_at(point[0], point[1], radius + 0.05):
                 continue
             if all(np.hypot(*(point - q)) > 2 * radius + 0.3 for q in placed):
                 return point

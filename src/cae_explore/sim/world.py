@@ -182,6 +182,11 @@ class World:
         """Whether a disc of ``radius`` m at each point touches no static surface."""
         return self.clearance(points, reach=radius + 0.1) > radius
 
+    def is_free_at(self, x, y, radius):
+        """:meth:`is_free` of the one point (x, y), by :meth:`clearance_at` (the same answer;
+        it builds the distance field on first use)."""
+        return self.clearance_at(x, y, reach=radius + 0.1) > radius
+
 
 # ---------------------------------------------------------------------------- loading
 
