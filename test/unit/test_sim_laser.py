@@ -71,6 +71,23 @@ def test_pedestrian_is_seen_by_the_laser():
     assert scan.ranges[np.argmin(np.abs(beam_angles(scan)))] == pytest.approx(1.7, abs=1e-6)
 
 
+def test_a_walking_pedestrian_is_seen_where_it_stands_now():
+    # A person walking across in front of the robot: each scan reads the disc at the
+    # person's current position (not where the scene was laid out at reset).
+    doc = {"pedestrians": [{"start": [3.0, -2.0], "waypoints": [[3.0, 2.0]], "radius": 0.3,
+                            "speed": 1.0, "reacts_to_robot": False}]}
+    sim = sim_for(doc)
+    for _ in range(15):
+        result = sim.step(0.0, 0.0, 0.1)
+    px, py = result.pedestrians[0, :2]
+    assert py > -1.0  # it has walked
+    a = beam_angles(result.scan)
+    k = int(np.argmin(np.abs(a - math.atan2(py, px))))
+    d, off = math.hypot(px, py), a[k] - math.atan2(py, px)  # the beam passes off-centre
+    expected = d * math.cos(off) - math.sqrt(0.3 ** 2 - (d * math.sin(off)) ** 2)
+    assert result.scan.ranges[k] == pytest.approx(expected, abs=1e-5)
+
+
 def test_readings_past_range_max_are_inf_or_range_max():
     doc = {"walls": [[[30.0, -100.0], [30.0, 100.0]]]}
     assert np.all(np.isinf(sim_for(doc).scan().ranges))

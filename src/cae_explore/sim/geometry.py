@@ -80,8 +80,6 @@ class CastScene:
         self.n_segments = len(segments)
         self.xs = np.concatenate([segments[:, 0], segments[:, 2], circles[:, 0]])
         self.ys = np.concatenate([segments[:, 1], segments[:, 3], circles[:, 1]])
-        self.edge_x = segments[:, 2] - segments[:, 0]
-        self.edge_y = segments[:, 3] - segments[:, 1]
         self.radius2 = circles[:, 2] ** 2
         self.one_sided = (np.zeros(self.n_segments, bool) if one_sided is None
                           else np.asarray(one_sided, bool))
