@@ -111,11 +111,12 @@ class SafetyLayer:
         speed = abs(v)
         travel = speed * p.reaction_time + speed * speed / (2.0 * p.a_max)
         reach = p.robot_radius + p.margin
-        near = points[np.hypot(points[:, 0], points[:, 1]) <= travel + reach]
-        # Only what lies ahead in the direction of travel can be driven into.
-        ahead = near[math.copysign(1.0, v) * near[:, 0] > 0.0]
-        if len(ahead) == 0:
+        # Only what is that near and lies ahead in the direction of travel can be driven into.
+        near = np.hypot(points[:, 0], points[:, 1]) <= travel + reach
+        near &= math.copysign(1.0, v) * points[:, 0] > 0.0
+        if not near.any():
             return False
+        ahead = points[near]
         # Poses along the arc (curvature w / v), at most half the margin apart.
         s = np.linspace(0.0, travel, max(2, int(math.ceil(travel / (0.5 * p.margin + 1e-3))) + 1))
         k = w / v

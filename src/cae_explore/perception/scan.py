@@ -153,10 +153,10 @@ def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_m
                              (mx, my, myaw, upside_down))
     if geometry.order is not None:  # most scans need no sorting
         ranges = ranges[geometry.order]
-    with np.errstate(invalid="ignore"):
-        hit = (np.isfinite(ranges) & (ranges >= range_min) & (ranges <= range_max)
-               & (ranges > 0))
-        open_ = (ranges == np.inf) | (np.isfinite(ranges) & (ranges > range_max))
+    # (Comparisons with NaN are quietly false: no floating-point warning to silence.)
+    finite, within = np.isfinite(ranges), ranges <= range_max
+    hit = finite & within & (ranges >= range_min) & (ranges > 0)
+    open_ = (ranges == np.inf) | (finite & ~within)
     rng = np.where(hit, ranges, np.where(open_, np.inf, np.nan))
     return Beams(angle=geometry.angle, range=rng, hit=hit, open=open_,
                  origin=np.array([mx, my]), range_max=float(range_max), geometry=geometry)

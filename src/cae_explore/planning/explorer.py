@@ -226,11 +226,13 @@ class Explorer:
                 or math.hypot(pose[0] - x0, pose[1] - y0) >= p.map_update_distance)
 
     def _track(self, time, robot):
+        x, y = robot[0], robot[1]
         if self.trajectory:
-            self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
-        self.trajectory.append((time, robot[0], robot[1]))
-        self._history.add(float(time), float(robot[0]), float(robot[1]))
-        d = float(np.hypot(*(self.goal - robot)))
+            _, x0, y0 = self.trajectory[-1]
+            self.distance += float(np.hypot(x - x0, y - y0))
+        self.trajectory.append((time, x, y))
+        self._history.add(float(time), float(x), float(y))
+        d = float(np.hypot(self.goal[0] - x, self.goal[1] - y))
         if d < self._best_goal_distance - self.params.progress_delta:
             self._best_goal_distance, self._last_progress = d, time
         elif self._best_goal_distance == math.inf:

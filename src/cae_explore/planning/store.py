@@ -111,7 +111,8 @@ class CandidateStore:
     def visit(self, robot_xy):
         """Mark open candidates within visit_radius of the robot visited."""
         idx = self.open_indices()
-        near = idx[np.hypot(*(self.xy[idx] - robot_xy).T) < self.params.visit_radius]
+        d = self.xy[idx] - robot_xy
+        near = idx[np.hypot(d[:, 0], d[:, 1]) < self.params.visit_radius]
         self.state[near] = VISITED
         return len(near)
 
