@@ -106,7 +106,7 @@ def main():
     rtf, scan_ms = statistics.median(rtfs), statistics.median(ms)
     brute_ms, ours_ms = brute_force_ratio(max(20, args.scans // 5))
     print(f"cafeteria + 10 pedestrians + UTM-30LX, 0.1 s steps: real-time factor "
-          f"{rtf:.0f}x (runs: {', '.join(f'{r:.0f}' for r in rtfs)}; target >= 200x: "
+          f"{rtf:.1f}x (runs: {', '.join(f'{r:.1f}' for r in rtfs)}; target >= 200x: "
           f"{'met' if rtf >= 200 else 'MISSED'})")
     print(f"office map 40 m x 20 m at 0.04 m/px, 1081-beam scan: {scan_ms:.2f} ms "
           f"(runs: {', '.join(f'{m:.2f}' for m in ms)}; target <= 2 ms: "
