@@ -160,3 +160,21 @@ def test_an_upside_down_laser_sees_the_same_scene_mirrored_back():
     # Without the flag the same readings describe the mirrored scene.
     wrong = check_scan(-math.radians(135), inc, 0.05, 30.0, scene[::-1], math.radians(135))
     assert not np.allclose(wrong.range, normal.range)
+
+
+def test_scans_of_one_layout_share_their_geometry_and_give_the_same_bins():
+    """The layout's angles, trigonometry and bins are computed once and shared read-only;
+    beams built without them (geometry=None) give the same points and bins."""
+    from dataclasses import replace
+    rng = np.random.default_rng(5)
+    kwargs = dict(angle_min=1.2, angle_increment=-0.01, range_min=0.05, range_max=8.0,
+                  mount=(0.1, -0.05, 0.3))
+    first = check_scan(ranges=rng.uniform(0.1, 9.0, 240), **kwargs)
+    second = check_scan(ranges=rng.uniform(0.1, 9.0, 240), **kwargs)
+    assert first.geometry is second.geometry and second.geometry.order is not None
+    assert not first.angle.flags.writeable
+    bare = replace(second, geometry=None)
+    assert np.array_equal(bare.points(), second.points())
+    for got, expected in zip(bin_scan(second, math.radians(2.0), math.radians(180.0)),
+                             bin_scan(bare, math.radians(2.0), math.radians(180.0))):
+        assert np.array_equal(got, expected)
