@@ -144,6 +144,8 @@ class OccupancyGrid:
         touched = np.concatenate([crossed, hit_cells])
         flat_lo, flat_seen = self.logodds.reshape(-1), self.observed.reshape(-1)
         value = flat_lo.take(touched) + mark.take(touched)
+        # (Clamped in place: the free test below then reads the clamped value, which is
+        # on the same side of free_threshold_logodds, a value in [-clamp, 0).)
         np.minimum(np.maximum(value, -self.params.clamp, out=value), self.params.clamp, out=value)
         flat_lo[touched] = value
         flat_seen[touched] = True
