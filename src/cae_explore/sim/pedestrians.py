@@ -223,7 +223,7 @@ class Crowd:
     def _push_out_of_walls(self):
         """Move pedestrians that overlap a wall out along its normal. True if any moved."""
         near = self._wall_dist < self._wall_watch
-        if not near.any():
+        if not np.logical_or.reduce(near):  # (ndarray.any's wrapper costs more here)
             return False
         rows = np.flatnonzero(near)
         dist, normal = self._exact_walls(rows)
@@ -242,7 +242,8 @@ class Crowd:
         """Next waypoint on arrival; a new wander target on arrival or after 5 s stuck.
 
         Returns True if any target changed."""
-        self.slow_time = (self.slow_time + dt) * (self._speed < 0.1)
+        self.slow_time += dt
+        self.slow_time *= self._speed < 0.1
         if (np.minimum.reduce(dist) >= self.params.target_tolerance
                 and np.maximum.reduce(self.slow_time) <= 5.0):
             return False  # (the usual case, in two cheap reductions)
