@@ -78,6 +78,29 @@ def test_nearest_segment_equals_the_vectorised_nearest_exactly():
     assert nearest_segment(0.0, 0.0, as_list, []) == (math.inf, -1)
 
 
+def test_contact_test_agrees_with_a_full_scan_right_at_touching():
+    """Points within a few ulps of touching a wall: the contact test (a box filter, then
+    the nearest of the few) decides as the exact distance to every wall does."""
+    from cae_explore.sim.geometry import nearest_on_segments
+    rng = np.random.default_rng(11)
+    walls = [[[float(a), float(b)], [float(c), float(d)]]
+             for a, b, c, d in rng.uniform(-6, 6, (12, 4))]
+    # and axis-aligned ones, whose bounding box is the wall itself
+    walls += [[[float(a), float(b)], [float(a), float(c)]] for a, b, c in rng.uniform(-6, 6, (6, 3))]
+    walls += [[[float(b), float(a)], [float(c), float(a)]] for a, b, c in rng.uniform(-6, 6, (6, 3))]
+    sim = make({"walls": walls}, start=(30.0, 30.0, 0.0))
+    segments = sim.world.segments
+    for _ in range(2000):
+        k, u = int(rng.integers(len(segments))), rng.uniform(0, 1)
+        x1, y1, x2, y2 = segments[k]
+        length = math.hypot(x2 - x1, y2 - y1)
+        nx, ny = -(y2 - y1) / length, (x2 - x1) / length
+        off = R + rng.choice([-1, 0, 1]) * rng.integers(0, 4) * 1e-16
+        x, y = x1 + u * (x2 - x1) + off * nx, y1 + u * (y2 - y1) + off * ny
+        d = nearest_on_segments(np.array([[x, y]]), segments)[0][0]
+        assert (sim._static_contact(x, y, moving=True) is not None) == (d <= R)
+
+
 def test_map_cell_contact_and_near_miss(tmp_path):
     # 100 x 100 px at 0.05 m: one occupied column at px 60 -> x in [3.0, 3.05).
     image = np.full((100, 100), 254, np.uint8)

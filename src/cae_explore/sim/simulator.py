@@ -257,7 +257,9 @@ class Simulator:
         if world.field.distance_at(x, y) > r + world.field.error:
             return None  # plainly clear of everything static
         point = np.array([[x, y]])
-        d, i = nearest_segment(x, y, world.segment_list, world.segments_near(x, y, r))
+        # (The box test with a hair of slack, so that rounding never drops a segment the
+        # exact test would find touching.)
+        d, i = nearest_segment(x, y, world.segment_list, world.segments_near(x, y, r + 1e-9))
         if d <= r:
             if i < self._n_wall_segments:
                 return Collision("wall", i, d)
