@@ -3,8 +3,9 @@
 Every static surface (wall segments, solid polygons, circles, occupied image cells) is
 rasterised onto an axis-aligned grid and a Euclidean distance transform taken. A lookup then
 costs a few array reads instead of a pass over every segment. The field is approximate, to
-within about one cell; callers use it to skip the exact test when a point is plainly far
-from everything, and for the pedestrians' wall forces.
+within two cells (the bounds each way are in :class:`DistanceField`); callers use it to
+skip the exact test when a point is plainly far from everything, to bound an exact search,
+and for the pedestrians' wall forces.
 """
 import math
 
