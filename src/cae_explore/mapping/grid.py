@@ -129,12 +129,11 @@ class OccupancyGrid:
         if self._mark is None or self._mark.size != self.logodds.size:
             self._mark = np.zeros(self.logodds.size, np.float32)
         mark = self._mark
-        k_hit = self._thin(bearing)
-        k_open = self._thin(np.arctan2(ey - oy, ex - ox))
-        n_short = len(hx[::k_hit])
+        k_hit, k_open = self._thin(bearing), self._thin(np.arctan2(ey - oy, ex - ox))
+        ray_x, ray_y = hx[::k_hit], hy[::k_hit]  # the hit rays first: they stop short
         # (Cell indices need no clipping when the square round the laser is inside.)
-        crossed = self._ray_cells(ox, oy, np.concatenate([hx[::k_hit], ex[::k_open]]),
-                                  np.concatenate([hy[::k_hit], ey[::k_open]]), n_short,
+        crossed = self._ray_cells(ox, oy, np.concatenate([ray_x, ex[::k_open]]),
+                                  np.concatenate([ray_y, ey[::k_open]]), len(ray_x),
                                   clip=not inside)
         hit_cells = self._flat_index(hx, hy, clip=not inside)
         mark[crossed] = self.params.free_logodds

@@ -85,8 +85,8 @@ class Candidates:
 
 def cluster_candidates(beams, params=ClusterParams()):
     """CAE candidates for one :class:`~cae_explore.perception.scan.Beams`."""
-    width = math.radians(params.bin_deg)
-    centre, rng, state = bin_scan(beams, width, math.radians(params.fov_deg))
+    width, fov = math.radians(params.bin_deg), math.radians(params.fov_deg)
+    centre, rng, state = bin_scan(beams, width, fov)
     origin = beams.origin
     out, kinds = [], []
 
@@ -94,7 +94,7 @@ def cluster_candidates(beams, params=ClusterParams()):
     norm = rng / beams.range_max
     keep = (state == 1) & (norm >= params.window_min) & (norm <= params.window_max)
     if np.count_nonzero(keep) >= params.min_samples:
-        _, cos, sin = bin_centres(width, math.radians(params.fov_deg))
+        _, cos, sin = bin_centres(width, fov)
         pts = np.stack([rng[keep] * cos[keep], rng[keep] * sin[keep]], 1)
         labels = dbscan_labels(pts, params.eps, params.min_samples)
         for label in range(labels.max() + 1):

@@ -108,6 +108,13 @@ class Beams:
             self.__dict__["_points"] = cached  # the explorer asks several times per scan
         return cached
 
+    def by_layout(self, key, compute):
+        """``compute(angle)``, once per layout and ``key`` when the scan's geometry is known
+        (shared, read-only: see :meth:`ScanGeometry.memo`), else for these beams alone."""
+        if self.geometry is None:
+            return compute(self.angle)
+        return self.geometry.memo(key, compute)
+
 
 def check_scan(angle_min, angle_increment, range_min, range_max, ranges, angle_max=None,
                mount=(0.0, 0.0, 0.0)):
@@ -174,11 +181,8 @@ def bin_scan(beams, bin_width, fov):
         (rad, read-only), nearest hit range (m, ``inf`` where none), and state ``1`` hit,
         ``0`` open (only open beams), ``-1`` unseen (no beam, or only invalid ones).
     """
-    def layout(angle):
-        return _bin_layout(angle, bin_width, fov)
-
-    centre, index, inside, fill = (beams.geometry.memo(("bin_scan", bin_width, fov), layout)
-                                   if beams.geometry is not None else layout(beams.angle))
+    centre, index, inside, fill = beams.by_layout(
+        ("bin_scan", bin_width, fov), lambda angle: _bin_layout(angle, bin_width, fov))
     nearest = np.empty(len(centre))
     nearest.fill(np.inf)
     hit = inside & beams.hit

@@ -82,11 +82,8 @@ def laser_bins(beams, params):
     """``(bins,)`` capped, normalised minimum ranges of the frontal field (see module doc)."""
     half = math.radians(params.fov_deg) / 2
     width = 2 * half / params.bins
-    def bin_of(angle):
-        return np.floor((angle + half) / width).astype(np.int64)
-
-    index = (beams.geometry.memo(("laser_bins", half, width), bin_of)
-             if beams.geometry is not None else bin_of(beams.angle))
+    index = beams.by_layout(("laser_bins", half, width),
+                            lambda angle: np.floor((angle + half) / width).astype(np.int64))
     hit_index = index[beams.hit]
     pts = beams.points()  # hits, from the robot centre (the laser may sit off it)
     dist = np.hypot(pts[:, 0], pts[:, 1])

@@ -86,6 +86,11 @@ class DistanceField:
         cell = np.ravel_multi_index((idx[:, 1], idx[:, 0]), self.distance.shape, mode="clip")
         return self._flat[cell], self._normal_flat[cell]
 
+    def covers(self, x, y):
+        """Whether the point (x, y) lies on the field's grid (where its bounds hold)."""
+        return (self.x0 <= x < self.x0 + self.width * self.resolution
+                and self.y0 <= y < self.y0 + self.height * self.resolution)
+
     def distance_at(self, x, y):
         """Approximate distance (m) from one point to the nearest surface (scalar, fast)."""
         ix = min(max(int((x - self.x0) / self.resolution), 0), self.width - 1)

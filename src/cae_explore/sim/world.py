@@ -140,11 +140,11 @@ class World:
 
         The distance field bounds the answer from above (its lookup plus ``error_below``),
         so only the segments that near need the exact test; a point inside a solid (true
-        distance 0) looks up at most ``error``, so only those need the inside test. Off the field's grid (where it bounds nothing) this is :meth:`clearance`.
+        distance 0) looks up at most ``error``, so only those need the inside test. Off the
+        field's grid (where it bounds nothing) this is :meth:`clearance`.
         """
         f = self.field
-        if not (f.x0 <= x < f.x0 + f.width * f.resolution
-                and f.y0 <= y < f.y0 + f.height * f.resolution):
+        if not f.covers(x, y):
             return float(self.clearance([[x, y]], reach)[0])
         approx = f.distance_at(x, y)
         best, _ = nearest_segment(x, y, self.segment_list,
