@@ -42,6 +42,8 @@ def main(argv=None):
                     help="the observation also holds the bins of the scan 0.1 s before")
     tr.add_argument("--time-penalty", type=float, default=0.0,
                     help="cost per step added to the transfer reward (default 0)")
+    tr.add_argument("--snapshot-every", type=int, default=0, metavar="STEPS",
+                    help="also keep the numpy actor every STEPS steps in OUT/snapshots/")
     rn = sub.add_parser("run", help="one headless exploration trial")
     rn.add_argument("world")
     rn.add_argument("--method", choices=["cae", "gdae", "dijkstra"], default="cae")
@@ -95,7 +97,8 @@ def main(argv=None):
         reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                              seed=args.seed, init=args.init, motion_cue=args.motion_cue,
-                             max_minutes=args.max_minutes, time_penalty=args.time_penalty)
+                             max_minutes=args.max_minutes, time_penalty=args.time_penalty,
+                             snapshot_every=args.snapshot_every)
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial

@@ -66,3 +66,18 @@ def test_training_stops_at_its_wall_time_budget_with_a_checkpoint(tmp_path):
     state = torch.load(tmp_path / "b" / "checkpoint.pt", weights_only=False)
     assert actor.exists() and 0 < state["steps"] < 100_000
     assert 1.2 <= state["wall_s"] < 10.0  # stopped soon after 0.02 min = 1.2 s
+
+
+def test_snapshots_every_n_steps_are_loadable_numpy_actors(tmp_path):
+    from cae_explore.policy.actor import NumpyActor
+    small = TD3Config(hidden1=32, hidden2=32, learning_starts=200, buffer_size=5000)
+    cfg = TrainConfig(world=str(REPO / "worlds" / "train_static.yaml"), out=str(tmp_path / "s"),
+                      steps=600, checkpoint_every=600, snapshot_every=250, td3=small)
+    train(cfg, progress=False)
+    snaps = sorted(p.name for p in (tmp_path / "s" / "snapshots").iterdir())
+    assert snaps == ["actor_0000250.npz", "actor_0000500.npz"]
+    actor = NumpyActor.load(tmp_path / "s" / "snapshots" / "actor_0000500.npz")
+    action = actor(np.zeros(actor.observation.size, np.float32))
+    assert action.shape == (2,) and np.all(np.abs(action) <= 1.0)
+    with pytest.raises(ParameterError, match="snapshot_every"):
+        TrainConfig(world=cfg.world, out=cfg.out, snapshot_every=-1)

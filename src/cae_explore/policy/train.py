@@ -2,7 +2,9 @@
 
 Writes into ``out``: ``episodes.csv`` (one row per episode), ``checkpoint.pt`` (networks,
 optimisers, counters, every ``checkpoint_every`` steps and at the end) and ``actor.npz``
-(the numpy actor). Started again with the same ``out``, it resumes from the checkpoint
+(the numpy actor); with ``snapshot_every`` also ``snapshots/actor_STEPS.npz``, the numpy
+actor every that many steps, so that a run can be judged over its course (transfers here
+lose training success as they go on; see tools/train_snapshots.sh). Started again with the same ``out``, it resumes from the checkpoint
 (the replay buffer is not saved: it refills; said in the log). One thread per process.
 The goal-distance curriculum grows the goal range from ``curriculum_start`` to
 ``curriculum_end`` metres over ``curriculum_steps`` steps (our choice, after
@@ -51,6 +53,8 @@ class TrainConfig:
     max_minutes: float = 0.0
     # Per-step cost added to the transfer reward (rewards.RewardParams.time_penalty).
     time_penalty: float = 0.0
+    # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
+    snapshot_every: int = 0
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -65,6 +69,7 @@ class TrainConfig:
         check_bool("train.motion_cue", self.motion_cue)
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
+        check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
 
 
 def train(config, progress=True):
@@ -144,6 +149,10 @@ def train(config, progress=True):
             log_file.flush()
             _save(checkpoint, agent, steps, episode, wall_s, observation)
             agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(out / "actor.npz")
+        if config.snapshot_every and steps % config.snapshot_every == 0:
+            (out / "snapshots").mkdir(exist_ok=True)
+            agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(
+                out / "snapshots" / f"actor_{steps:07d}.npz")
         if over_budget:
             print(f"stopped at the wall-time budget of {config.max_minutes:g} min: "
                   f"{steps} steps")

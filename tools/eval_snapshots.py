@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Judge a training run's snapshots (``RUN/snapshots/actor_STEPS.npz``) on validation seeds.
+
+Each snapshot runs ``--episodes`` seeded episodes on env1, env2 and the run's own training
+world. The seeds start at ``UNSEEN_SEED + 10**6``: never drawn in training (those are below
+2^31) and disjoint from eval-avoid's test seeds (``UNSEEN_SEED`` onwards, at most 10^6
+episodes), so a snapshot chosen here is then tested on episodes it was not chosen on.
+Writes ``RUN/snapshots.csv`` (a row per snapshot and world) and prints the snapshot with
+the best mean success over env1 and env2.
+
+Run: tools/env.sh python tools/eval_snapshots.py RUN [--episodes N]
+"""
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "src"))
+
+from cae_explore.policy.evaluate import UNSEEN_SEED, evaluate  # noqa: E402
+
+VALIDATION_SEED = UNSEEN_SEED + 10 ** 6
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("run", type=Path, help="a training run's output directory")
+    parser.add_argument("--episodes", type=int, default=50, help="per snapshot and world")
+    args = parser.parse_args()
+    snapshots = sorted((args.run / "snapshots").glob("actor_*.npz"))
+    if not snapshots:
+        parser.error(f"{args.run / 'snapshots'}: no actor_STEPS.npz (train with --snapshot-every)")
+    config = json.loads((args.run / "config.json").read_text())
+    own = Path(config["world"])
+    own = own if own.is_absolute() else REPO / own
+    worlds = [REPO / "worlds" / "env1.yaml", REPO / "worlds" / "env2.yaml", own]
+    rows = []
+    for snapshot in snapshots:
+        steps = int(snapshot.stem.split("_")[1])
+        for world in worlds:
+            s = evaluate(snapshot, world, args.episodes, seed=VALIDATION_SEED)
+            rows.append({"steps": steps, "world": s.world, "episodes": s.episodes,
+                         "success": s.success, "collision": s.collision, "timeout": s.timeout})
+            print(json.dumps(rows[-1]), flush=True)
+    with open(args.run / "snapshots.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    avoid = {}
+    for row in rows:
+        if row["world"] in ("env1", "env2"):
+            avoid.setdefault(row["steps"], []).append(row["success"])
+    best = max(avoid, key=lambda k: (sum(avoid[k]) / len(avoid[k]), k))
+    print(f"best on validation (mean env1/env2 success {sum(avoid[best]) / 2:.2f}): "
+          f"{args.run / 'snapshots' / f'actor_{best:07d}.npz'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Every transfer so far lost training success as it went on (goal rate of its first 150
+# episodes ~0.6, of its last 0.0-0.4: models/runs/*/episodes.csv), so its last actor is not
+# its best. This run keeps the actor every 20k steps and judges each snapshot on
+# validation seeds (tools/eval_snapshots.py), disjoint from eval-avoid's test seeds.
+# Recipe: the motion-cue pretrained model (models/pretrained_motion.md) transferred with the
+# APF + TTC reward plus a time cost of PENALTY per step (default 0.1): the two single
+# changes tried before failed apart (c_motion stood still, c_time had no way to see motion).
+# Resumable (run again to continue), one thread, 60-minute budget.
+#   NAME=c_motion_time PENALTY=0.1 tools/train_snapshots.sh   -> OUT/NAME, OUT/NAME/snapshots.csv
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-runs/train}
+penalty=${PENALTY:-0.1}
+name=${NAME:-c_motion_time}
+mkdir -p "$out"
+bin/cae-explore train transfer --init models/pretrained_motion_checkpoint.pt \
+  --world worlds/train_dynamic.yaml --reward transfer --out "$out/$name" --steps 240000 \
+  --seed 3 --motion-cue --time-penalty "$penalty" --snapshot-every 20000 --max-minutes 60 \
+  --no-progress >> "$out/$name.log" 2>&1
+tools/env.sh python tools/eval_snapshots.py "$out/$name" --episodes 50 >> "$out/$name.log" 2>&1
