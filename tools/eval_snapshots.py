@@ -32,8 +32,10 @@ def main():
     snapshots = sorted((args.run / "snapshots").glob("actor_*.npz"))
     if not snapshots:
         parser.error(f"{args.run / 'snapshots'}: no actor_STEPS.npz (train with --snapshot-every)")
-    config = json.loads((args.run / "config.json").read_text())
-    own = Path(config["world"])
+    try:
+        own = Path(json.loads((args.run / "config.json").read_text())["world"])
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        parser.error(f"{args.run / 'config.json'}: cannot read the run's training world ({exc!r})")
     own = own if own.is_absolute() else REPO / own
     worlds = [REPO / "worlds" / "env1.yaml", REPO / "worlds" / "env2.yaml", own]
     rows = []
