@@ -42,6 +42,9 @@ def main(argv=None):
                     help="the observation also holds the bins of the scan 0.1 s before")
     tr.add_argument("--time-penalty", type=float, default=0.0,
                     help="cost per step added to the transfer reward (default 0)")
+    tr.add_argument("--ttc-zone-speed", choices=["robot", "relative"], default="robot",
+                    help="size the TTC zones from the robot's speed (default) or each "
+                         "other's speed relative to it")
     tr.add_argument("--snapshot-every", type=int, default=0, metavar="STEPS",
                     help="also keep the numpy actor every STEPS steps in OUT/snapshots/")
     rn = sub.add_parser("run", help="one headless exploration trial")
@@ -98,7 +101,8 @@ def main(argv=None):
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                              seed=args.seed, init=args.init, motion_cue=args.motion_cue,
                              max_minutes=args.max_minutes, time_penalty=args.time_penalty,
-                             snapshot_every=args.snapshot_every)
+                             snapshot_every=args.snapshot_every,
+                             ttc_zone_speed=args.ttc_zone_speed)
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial

@@ -10,6 +10,7 @@ from cae_explore.policy.observation import laser_bins
 from cae_explore.policy.rewards import (RewardParams, repulsive_potential, static_step_reward,
                                         time_to_collision, ttc_penalty)
 from cae_explore.sim import LaserParams, Simulator, build_world
+from cae_explore.errors import ParameterError
 
 ROOM = {"walls": [[[-3, -2], [6, -2], [6, 2], [-3, 2], [-3, -2]]],
         "boxes": [{"center": [2.0, 0.5], "size": [0.6, 0.6]}], "start": [0, 0, 0]}
@@ -78,6 +79,22 @@ def test_reward_region_boundaries():
     assert at(gap_to_x(0.69)) == pytest.approx(3.0 * (1 - ttc / 1.0))
     # Moving apart: no time to collision, no penalty even when near.
     assert ttc_penalty(robot, vel, radius, np.array([[0.8, 0.0, 2.0, 0.0, 0.25]]), p) == 0.0
+    # A person walking at 1 m/s into a robot that stands still, 0.8 m apart edge to edge
+    # (ttc 0.8 s): the robot-speed zones have shrunk to its footprint, the relative-speed
+    # ones (1 m/s: danger 1.2 m, warning 2.7 m from the robot's centre) see the danger.
+    still, person = np.zeros(2), np.array([[1.25, 0.0, -1.0, 0.0, 0.25]])
+    assert ttc_penalty(robot, still, radius, person, p) == 0.0
+    rel = RewardParams(t_danger=1.0, t_warning=2.5, c_danger=3.0, c_warning=1.0,
+                       ttc_zone_speed="relative")
+    assert ttc_penalty(robot, still, radius, person, rel) == pytest.approx(3.0 * (1 - 0.8 / 1.0))
+    far = np.array([[2.25, 0.0, -1.0, 0.0, 0.25]])  # ttc 1.8 s: the warning zone
+    assert ttc_penalty(robot, still, radius, far, rel) == pytest.approx(1.0 * (1 - 1.8 / 2.5))
+    # For a static obstacle the relative speed is the robot's: both give the same.
+    wall_post = np.array([[1.0, 0.0, 0.0, 0.0, 0.25]])
+    assert ttc_penalty(robot, vel, radius, wall_post, rel) == ttc_penalty(robot, vel, radius,
+                                                                          wall_post, p) > 0
+    with pytest.raises(ParameterError, match="ttc_zone_speed"):
+        RewardParams(ttc_zone_speed="pedestrian")
     assert repulsive_potential(p.rho0) == 0.0 and repulsive_potential(0.3) > 0.0
     assert repulsive_potential(0.0) == repulsive_potential(p.rho_min) <= p.u_max
     assert static_step_reward(0.5, 0.0, 2.0) == pytest.approx(0.25)

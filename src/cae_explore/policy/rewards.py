@@ -12,7 +12,11 @@
      warning zone of radius ``R + v t_warning`` round the robot (R its radius, v its speed);
      a pedestrian or obstacle inside a zone costs ``c_danger (1 - ttc / t_danger)`` or
      ``c_warning (1 - ttc / t_warning)``, with the time to collision of the two discs from
-     their relative velocity (closed form, :func:`time_to_collision`);
+     their relative velocity (closed form, :func:`time_to_collision`). With
+     ``ttc_zone_speed = "relative"`` v is each other's speed relative to the robot instead
+     (the zones then only ask ttc below t_zone, which implies being inside them): with the
+     robot's own speed a robot that stops shrinks both zones to its footprint, so a person
+     about to walk into it costs nothing, and stopping in a person's way looks safe;
   3. the delayed attributed reward: the terminal reward is also credited to the last
      ``attribution_steps`` transitions, discounted (applied by the trainer's buffer);
   4. optionally, ``time_penalty`` per step (0 by default, as the shipped models were
@@ -26,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import check_int, check_number
+from ..params import check_choice, check_int, check_number
 
 
 @dataclass(frozen=True)
@@ -46,6 +50,7 @@ class RewardParams:
     attribution_steps: int = 10
     attribution_decay: float = 0.8
     time_penalty: float = 0.0      # per step of the transfer reward (see 4. above)
+    ttc_zone_speed: str = "robot"  # zone size from the robot's speed or the relative one (2.)
 
     def __post_init__(self):
         for name in ("goal_reward", "collision_penalty", "k_att", "eta", "c_danger",
@@ -56,6 +61,7 @@ class RewardParams:
         if self.t_warning < self.t_danger:
             from ..errors import ParameterError
             raise ParameterError("reward.t_warning must not be below reward.t_danger")
+        check_choice("reward.ttc_zone_speed", self.ttc_zone_speed, {"robot", "relative"})
         check_int("reward.attribution_steps", self.attribution_steps, 0, 1000)
         check_number("reward.attribution_decay", self.attribution_decay, 0, 1)
 
@@ -95,20 +101,25 @@ def repulsive_potential(rho, params=RewardParams()):
 def ttc_penalty(robot_xy, robot_vel, robot_radius, others, params=RewardParams()):
     """TTC danger-region penalty (>= 0) against ``others`` ``(N, 5)``: x, y, vx, vy, r.
 
-    A zone is a disc round the robot of radius ``R + speed x t_zone``; an other whose edge
-    lies inside it and whose time to collision is below t_zone costs the zone's amount.
+    A zone is a disc round the robot of radius ``R + speed x t_zone``, speed the robot's
+    or (``params.ttc_zone_speed == "relative"``) each other's relative to it; an other
+    whose edge lies inside it and whose time to collision is below t_zone costs the
+    zone's amount.
     """
     if len(others) == 0:
         return 0.0
-    speed = float(np.hypot(*robot_vel))
     rel_p = others[:, :2] - robot_xy
     rel_v = others[:, 2:4] - robot_vel
+    if params.ttc_zone_speed == "relative":
+        speed = np.hypot(rel_v[:, 0], rel_v[:, 1])
+    else:
+        speed = np.full(len(others), float(np.hypot(*robot_vel)))
     gap = np.hypot(rel_p[:, 0], rel_p[:, 1]) - others[:, 4]
     ttc = time_to_collision(rel_p, rel_v, robot_radius + others[:, 4])
     penalty = 0.0
     for i in range(len(others)):
-        if gap[i] <= robot_radius + speed * params.t_danger and ttc[i] < params.t_danger:
+        if gap[i] <= robot_radius + speed[i] * params.t_danger and ttc[i] < params.t_danger:
             penalty = max(penalty, params.c_danger * (1 - ttc[i] / params.t_danger))
-        elif gap[i] <= robot_radius + speed * params.t_warning and ttc[i] < params.t_warning:
+        elif gap[i] <= robot_radius + speed[i] * params.t_warning and ttc[i] < params.t_warning:
             penalty = max(penalty, params.c_warning * (1 - ttc[i] / params.t_warning))
     return penalty

@@ -53,6 +53,8 @@ class TrainConfig:
     max_minutes: float = 0.0
     # Per-step cost added to the transfer reward (rewards.RewardParams.time_penalty).
     time_penalty: float = 0.0
+    # How the TTC zones are sized (rewards.RewardParams.ttc_zone_speed).
+    ttc_zone_speed: str = "robot"
     # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
     snapshot_every: int = 0
     td3: TD3Config = field(default_factory=TD3Config)
@@ -70,6 +72,7 @@ class TrainConfig:
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
+        check_choice("train.ttc_zone_speed", self.ttc_zone_speed, {"robot", "relative"})
 
 
 def train(config, progress=True):
@@ -79,7 +82,8 @@ def train(config, progress=True):
     out.mkdir(parents=True, exist_ok=True)
     observation = ObservationParams(motion_cue=config.motion_cue)
     env = NavigationEnv(config.world, reward=config.reward, observation=observation,
-                        rewards=RewardParams(time_penalty=config.time_penalty))
+                        rewards=RewardParams(time_penalty=config.time_penalty,
+                                             ttc_zone_speed=config.ttc_zone_speed))
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
     rng = np.random.default_rng(config.seed)
