@@ -6,6 +6,7 @@
 # Recipe: the motion-cue pretrained model (models/pretrained_motion.md) transferred with the
 # APF + TTC reward plus a time cost of PENALTY per step (default 0.1): the two single
 # changes tried before failed apart (c_motion stood still, c_time had no way to see motion).
+# WORLD=worlds/train_avoid.yaml trains on the avoidance-focused worlds instead.
 # ZONES=relative sizes the TTC zones from each person's speed relative to the robot instead
 # of the robot's own (rewards.py: a stopped robot otherwise sees no danger at all).
 # Resumable (run again to continue), one thread, 60-minute budget.
@@ -17,9 +18,10 @@ out=${OUT:-runs/train}
 penalty=${PENALTY:-0.1}
 name=${NAME:-c_motion_time}
 zones=${ZONES:-robot}
+world=${WORLD:-worlds/train_dynamic.yaml}
 mkdir -p "$out"
 bin/cae-explore train transfer --init models/pretrained_motion_checkpoint.pt \
-  --world worlds/train_dynamic.yaml --reward transfer --out "$out/$name" --steps 240000 \
+  --world "$world" --reward transfer --out "$out/$name" --steps 240000 \
   --seed 3 --motion-cue --time-penalty "$penalty" --ttc-zone-speed "$zones" \
   --snapshot-every 20000 --max-minutes 60 --no-progress >> "$out/$name.log" 2>&1
 tools/env.sh python tools/eval_snapshots.py "$out/$name" --episodes 50 >> "$out/$name.log" 2>&1
