@@ -9,7 +9,7 @@
 # WORLD=worlds/train_avoid.yaml trains on the avoidance-focused worlds instead.
 # ZONES=relative sizes the TTC zones from each person's speed relative to the robot instead
 # of the robot's own (rewards.py: a stopped robot otherwise sees no danger at all).
-# Resumable (run again to continue), one thread, 60-minute budget.
+# Resumable (run again to continue), one thread, a 60-minute budget (MINUTES= to change).
 #   NAME=c_motion_time PENALTY=0.1 tools/train_snapshots.sh   -> OUT/NAME, OUT/NAME/snapshots.csv
 #   NAME=c_motion_rel ZONES=relative tools/train_snapshots.sh
 set -euo pipefail
@@ -19,9 +19,10 @@ penalty=${PENALTY:-0.1}
 name=${NAME:-c_motion_time}
 zones=${ZONES:-robot}
 world=${WORLD:-worlds/train_dynamic.yaml}
+minutes=${MINUTES:-60}
 mkdir -p "$out"
 bin/cae-explore train transfer --init models/pretrained_motion_checkpoint.pt \
   --world "$world" --reward transfer --out "$out/$name" --steps 240000 \
   --seed 3 --motion-cue --time-penalty "$penalty" --ttc-zone-speed "$zones" \
-  --snapshot-every 20000 --max-minutes 60 --no-progress >> "$out/$name.log" 2>&1
+  --snapshot-every 20000 --max-minutes "$minutes" --no-progress >> "$out/$name.log" 2>&1
 tools/env.sh python tools/eval_snapshots.py "$out/$name" --episodes 50 >> "$out/$name.log" 2>&1
