@@ -67,6 +67,7 @@ def line_plan(env, margin):
     dv = sim.robot.a_max * dt
     speeds = np.arange(0.0, env.obs_params.v_max + 1e-9, dv)  # (V,)
     ds = dv * dt                                                 # position grid, m
+    shifts = [int(round(v * dt / ds)) for v in speeds]           # cells moved per step
     cells = int(math.ceil(length / ds)) + 1
     crowd = copy.deepcopy(sim.crowd)
     reach = sim.robot.radius + crowd.radius + margin             # (N,)
@@ -83,14 +84,11 @@ def line_plan(env, margin):
         clear = (np.hypot(px, py) > reach).all(axis=1)           # (S,)
         nxt = np.zeros_like(alive)
         parent = np.full(alive.shape, -1, np.int64)
-        for j, v in enumerate(speeds):       # the speed held over this step
-            shift = int(round(v * dt / ds))
+        for j, shift in enumerate(shifts):   # the speed held over this step
             for i in (j - 1, j, j + 1):      # the speed before it
                 if 0 <= i < len(speeds):
-                    src = np.zeros(cells, bool)
-                    src[:cells - shift] = alive[:cells - shift, i]
                     moved = np.zeros(cells, bool)
-                    moved[shift:] = src[:cells - shift]
+                    moved[shift:] = alive[:cells - shift, i]
                     new = moved & clear & ~nxt[:, j]
                     nxt[:, j] |= new
                     parent[new, j] = i
@@ -102,7 +100,7 @@ def line_plan(env, margin):
             profile = []
             for parent in reversed(history):  # walk back: cell and speed of every step
                 profile.append(speeds[j])
-                cell, j = cell - int(round(speeds[j] * dt / ds)), parent[cell, j]
+                cell, j = cell - shifts[j], parent[cell, j]
             return profile[::-1]
         if not alive.any():
             return None

@@ -20,6 +20,8 @@ import sys
 from dataclasses import asdict
 from pathlib import Path
 
+from .policy.rewards import TTC_ZONE_SPEEDS
+
 # The actor the explorers drive with unless told: the one the launch files use.
 DEFAULT_MODEL = Path(__file__).resolve().parents[2] / "models" / "pretrained.npz"
 
@@ -42,7 +44,7 @@ def main(argv=None):
                     help="the observation also holds the bins of the scan 0.1 s before")
     tr.add_argument("--time-penalty", type=float, default=0.0,
                     help="cost per step added to the transfer reward (default 0)")
-    tr.add_argument("--ttc-zone-speed", choices=["robot", "relative"], default="robot",
+    tr.add_argument("--ttc-zone-speed", choices=TTC_ZONE_SPEEDS, default="robot",
                     help="size the TTC zones from the robot's speed (default) or each "
                          "other's speed relative to it")
     tr.add_argument("--snapshot-every", type=int, default=0, metavar="STEPS",

@@ -32,6 +32,8 @@ import numpy as np
 
 from ..params import check_choice, check_int, check_number
 
+TTC_ZONE_SPEEDS = ("robot", "relative")  # RewardParams.ttc_zone_speed: see 2. above
+
 
 @dataclass(frozen=True)
 class RewardParams:
@@ -61,7 +63,7 @@ class RewardParams:
         if self.t_warning < self.t_danger:
             from ..errors import ParameterError
             raise ParameterError("reward.t_warning must not be below reward.t_danger")
-        check_choice("reward.ttc_zone_speed", self.ttc_zone_speed, {"robot", "relative"})
+        check_choice("reward.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))
         check_int("reward.attribution_steps", self.attribution_steps, 0, 1000)
         check_number("reward.attribution_decay", self.attribution_decay, 0, 1)
 

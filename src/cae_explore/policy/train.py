@@ -4,8 +4,9 @@ Writes into ``out``: ``episodes.csv`` (one row per episode), ``checkpoint.pt`` (
 optimisers, counters, every ``checkpoint_every`` steps and at the end) and ``actor.npz``
 (the numpy actor); with ``snapshot_every`` also ``snapshots/actor_STEPS.npz``, the numpy
 actor every that many steps, so that a run can be judged over its course (transfers here
-lose training success as they go on; see tools/train_snapshots.sh). Started again with the same ``out``, it resumes from the checkpoint
-(the replay buffer is not saved: it refills; said in the log). One thread per process.
+lose training success as they go on; see tools/train_snapshots.sh). Started again with
+the same ``out``, it resumes from the checkpoint (the replay buffer is not saved: it
+refills; said in the log). One thread per process.
 The goal-distance curriculum grows the goal range from ``curriculum_start`` to
 ``curriculum_end`` metres over ``curriculum_steps`` steps (our choice, after
 DRL-robot-navigation's growing goal range).
@@ -23,7 +24,7 @@ from ..errors import ParameterError
 from ..params import check_bool, check_choice, check_int, check_number
 from .env import NavigationEnv
 from .observation import ObservationParams
-from .rewards import RewardParams
+from .rewards import TTC_ZONE_SPEEDS, RewardParams
 from .td3 import TD3, ReplayBuffer, TD3Config
 
 CSV_FIELDS = ["episode", "steps", "return", "length", "event", "wall_s"]
@@ -72,7 +73,7 @@ class TrainConfig:
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
-        check_choice("train.ttc_zone_speed", self.ttc_zone_speed, {"robot", "relative"})
+        check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))
 
 
 def train(config, progress=True):
@@ -149,14 +150,17 @@ def train(config, progress=True):
             bar.update(1)
         wall_s = wall_before + time.perf_counter() - wall0
         over_budget = config.max_minutes > 0 and wall_s >= 60.0 * config.max_minutes
-        if steps % config.checkpoint_every == 0 or steps == config.steps or over_budget:
+        save_now = steps % config.checkpoint_every == 0 or steps == config.steps or over_budget
+        snapshot_now = config.snapshot_every and steps % config.snapshot_every == 0
+        if save_now or snapshot_now:
+            actor = agent.actor.to_numpy_actor(env.obs_params, {"steps": steps})
+        if save_now:
             log_file.flush()
             _save(checkpoint, agent, steps, episode, wall_s, observation)
-            agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(out / "actor.npz")
-        if config.snapshot_every and steps % config.snapshot_every == 0:
+            actor.save(out / "actor.npz")
+        if snapshot_now:
             (out / "snapshots").mkdir(exist_ok=True)
-            agent.actor.to_numpy_actor(env.obs_params, {"steps": steps}).save(
-                out / "snapshots" / f"actor_{steps:07d}.npz")
+            actor.save(out / "snapshots" / f"actor_{steps:07d}.npz")
         if over_budget:
             print(f"stopped at the wall-time budget of {config.max_minutes:g} min: "
                   f"{steps} steps")
