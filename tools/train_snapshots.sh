@@ -9,6 +9,7 @@
 # WORLD=worlds/train_avoid.yaml trains on the avoidance-focused worlds instead.
 # ZONES=relative sizes the TTC zones from each person's speed relative to the robot instead
 # of the robot's own (rewards.py: a stopped robot otherwise sees no danger at all).
+# SEED= (default 3) seeds the run: the same recipe again with another seed shows its spread.
 # Resumable (run again to continue), one thread, a 60-minute budget (MINUTES= to change).
 #   NAME=c_motion_time PENALTY=0.1 tools/train_snapshots.sh   -> OUT/NAME, OUT/NAME/snapshots.csv
 #   NAME=c_motion_rel ZONES=relative tools/train_snapshots.sh
@@ -20,9 +21,10 @@ name=${NAME:-c_motion_time}
 zones=${ZONES:-robot}
 world=${WORLD:-worlds/train_dynamic.yaml}
 minutes=${MINUTES:-60}
+seed=${SEED:-3}
 mkdir -p "$out"
 bin/cae-explore train transfer --init models/pretrained_motion_checkpoint.pt \
   --world "$world" --reward transfer --out "$out/$name" --steps 240000 \
-  --seed 3 --motion-cue --time-penalty "$penalty" --ttc-zone-speed "$zones" \
+  --seed "$seed" --motion-cue --time-penalty "$penalty" --ttc-zone-speed "$zones" \
   --snapshot-every 20000 --max-minutes "$minutes" --no-progress >> "$out/$name.log" 2>&1
 tools/env.sh python tools/eval_snapshots.py "$out/$name" --episodes 50 >> "$out/$name.log" 2>&1
