@@ -41,7 +41,9 @@ def main(argv=None):
     tr.add_argument("--max-minutes", type=float, default=0.0,
                     help="stop (saved) at this much wall time, resumed parts included")
     tr.add_argument("--motion-cue", action="store_true",
-                    help="the observation also holds the bins of the scan 0.1 s before")
+                    help="the observation also holds the bins of an earlier scan")
+    tr.add_argument("--motion-lag", type=float, default=0.1, metavar="S",
+                    help="how much earlier that scan is, s (default 0.1)")
     tr.add_argument("--time-penalty", type=float, default=0.0,
                     help="cost per step added to the transfer reward (default 0)")
     tr.add_argument("--ttc-zone-speed", choices=TTC_ZONE_SPEEDS, default="robot",
@@ -102,6 +104,7 @@ def main(argv=None):
         reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                              seed=args.seed, init=args.init, motion_cue=args.motion_cue,
+                             motion_lag=args.motion_lag,
                              max_minutes=args.max_minutes, time_penalty=args.time_penalty,
                              snapshot_every=args.snapshot_every,
                              ttc_zone_speed=args.ttc_zone_speed)

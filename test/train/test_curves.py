@@ -81,3 +81,24 @@ def test_snapshots_every_n_steps_are_loadable_numpy_actors(tmp_path):
     assert action.shape == (2,) and np.all(np.abs(action) <= 1.0)
     with pytest.raises(ParameterError, match="snapshot_every"):
         TrainConfig(world=cfg.world, out=cfg.out, snapshot_every=-1)
+
+
+def test_a_transfer_may_change_the_motion_lag_but_a_resumed_run_may_not(tmp_path, capsys):
+    from cae_explore.policy.actor import NumpyActor
+    small = TD3Config(hidden1=32, hidden2=32, learning_starts=200, buffer_size=5000)
+    world = str(REPO / "worlds" / "train_static.yaml")
+    train(TrainConfig(world=world, out=str(tmp_path / "p"), steps=300, checkpoint_every=300,
+                      motion_cue=True, td3=small), progress=False)
+    init = str(tmp_path / "p" / "checkpoint.pt")
+    actor = train(TrainConfig(world=world, out=str(tmp_path / "t"), steps=300, init=init,
+                              checkpoint_every=300, motion_cue=True, motion_lag=0.5, td3=small),
+                  progress=False)
+    assert "motion lag of 0.1 s, this run uses 0.5 s" in capsys.readouterr().out
+    loaded = NumpyActor.load(actor)
+    assert loaded.observation.motion_lag == 0.5
+    assert "the same bins 0.5 s before" in loaded.meta["layout"]
+    with pytest.raises(ParameterError, match="motion-lag"):
+        train(TrainConfig(world=world, out=str(tmp_path / "t"), steps=600, checkpoint_every=300,
+                          motion_cue=True, motion_lag=0.3, td3=small), progress=False)
+    with pytest.raises(ParameterError, match="motion_lag"):
+        TrainConfig(world=world, out=str(tmp_path / "x"), motion_lag=0.0)

@@ -28,14 +28,15 @@ from ..params import check_bool, check_int, check_number
 
 OBSERVATION_LAYOUT = "20 frontal min-range bins / range_cap, goal distance / goal_cap, " \
                      "cos(goal bearing), sin(goal bearing), v / v_max, w / w_max"
-MOTION_LAYOUT = "20 frontal min-range bins / range_cap, the same bins 0.1 s before, " \
+MOTION_LAYOUT = "20 frontal min-range bins / range_cap, the same bins {lag:g} s before, " \
                 "goal distance / goal_cap, cos(goal bearing), sin(goal bearing), " \
                 "v / v_max, w / w_max"
 
 
 def observation_layout(params):
     """The layout string of :class:`ObservationParams` ``params`` (model cards, loading)."""
-    return MOTION_LAYOUT if params.motion_cue else OBSERVATION_LAYOUT
+    return MOTION_LAYOUT.format(lag=params.motion_lag) if params.motion_cue \
+        else OBSERVATION_LAYOUT
 
 
 @dataclass(frozen=True)

@@ -46,9 +46,11 @@ class TrainConfig:
     # for this many steps while the actor stays as it was (our choice: stale values would
     # otherwise pull the pretrained actor off course in the first updates).
     critic_warmup: int = 10_000
-    # The policy also sees the bins of the scan 0.1 s before (observation.motion_cue); a
-    # transfer must keep its initial model's observation.
+    # The policy also sees the bins of the scan motion_lag s before (observation.motion_cue,
+    # observation.motion_lag); a transfer must keep its initial model's layout, and may
+    # change the lag (the cue then means another interval; said in the log).
     motion_cue: bool = False
+    motion_lag: float = 0.1
     # Stop (with a checkpoint and the actor saved) once the job's wall time, resumed parts
     # included, reaches this many minutes; 0: no limit. For the issue's training budgets.
     max_minutes: float = 0.0
@@ -70,6 +72,7 @@ class TrainConfig:
         check_int("train.curriculum_steps", self.curriculum_steps, 1, 10 ** 9)
         check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
         check_bool("train.motion_cue", self.motion_cue)
+        check_number("train.motion_lag", self.motion_lag, 0, 1, "s", low_open=True)
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
@@ -81,7 +84,7 @@ def train(config, progress=True):
     torch.set_num_threads(1)
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    observation = ObservationParams(motion_cue=config.motion_cue)
+    observation = ObservationParams(motion_cue=config.motion_cue, motion_lag=config.motion_lag)
     env = NavigationEnv(config.world, reward=config.reward, observation=observation,
                         rewards=RewardParams(time_penalty=config.time_penalty,
                                              ttc_zone_speed=config.ttc_zone_speed))
@@ -100,7 +103,7 @@ def train(config, progress=True):
         _truncate_log(out / "episodes.csv", steps)
     elif config.init:
         state = torch.load(config.init, weights_only=False)
-        _check_observation(config.init, state, observation)
+        _check_observation(config.init, state, observation, new_lag_ok=True)
         agent.load_state_dict(state["agent"], networks_only=True)
         print(f"starting from {config.init} (networks only)")
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
@@ -183,13 +186,20 @@ def _truncate_log(path, steps):
         writer.writerows(rows)
 
 
-def _check_observation(path, state, observation):
+def _check_observation(path, state, observation, new_lag_ok=False):
     """A checkpoint trained on another observation cannot go on (its input layer differs).
-    Checkpoints from before motion cues carry no observation: theirs is the default."""
-    saved = state.get("observation", asdict(ObservationParams()))
-    if saved != asdict(observation):
+    Checkpoints from before motion cues carry no observation: theirs is the default.
+    ``new_lag_ok`` (a transfer's initial model): the motion lag may differ, since it
+    changes what the cue means, not its size; a resumed run must keep everything."""
+    saved = dict(state.get("observation", asdict(ObservationParams())))
+    wanted = asdict(observation)
+    if new_lag_ok and saved.get("motion_lag") != wanted["motion_lag"] and wanted["motion_cue"]:
+        print(f"{path}: trained with a motion lag of {saved.get('motion_lag')} s, "
+              f"this run uses {wanted['motion_lag']} s")
+        saved["motion_lag"] = wanted["motion_lag"]
+    if saved != wanted:
         raise ParameterError(f"{path}: trained with observation {saved}, this run uses "
-                             f"{asdict(observation)} (see --motion-cue)")
+                             f"{wanted} (see --motion-cue, --motion-lag)")
 
 
 def _save(path, agent, steps, episode, wall_s, observation):
