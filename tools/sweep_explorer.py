@@ -3,7 +3,7 @@
 paper experiment's numbers before anyone changes a default.
 
   tools/env.sh python tools/sweep_explorer.py WORLD... --param clusters.eps \
-      --values 0.5 1.0 2.0 [--trials 5] [--workers 2] [--model models/pretrained.npz]
+      --values 0.5 1.0 2.0 [--trials 5] [--first-seed 0] [--workers 2] [--model M]
 
 ``--param`` is an ExplorerParams field (``look_around_time``) or one of a group
 (``clusters.eps``, ``store.merge_radius``, ``selection.w_robot``, ...). Prints a row per
@@ -50,7 +50,10 @@ def main():
     parser.add_argument("worlds", nargs="+", help="names in worlds/ (corridor cafeteria ...)")
     parser.add_argument("--param", required=True)
     parser.add_argument("--values", nargs="+", type=float, required=True)
-    parser.add_argument("--trials", type=int, default=5, help="seeds 0..N-1")
+    parser.add_argument("--trials", type=int, default=5, help="seeds FIRST..FIRST+N-1")
+    parser.add_argument("--first-seed", type=int, default=0,
+                        help="first seed (the paper experiment runs 0-4: choose a setting "
+                             "on other seeds, say 100 on, and test it there)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--model", default=str(REPO / "models" / "pretrained.npz"))
     args = parser.parse_args()
@@ -63,7 +66,7 @@ def main():
         except ValueError as exc:  # ParameterError: out of range
             parser.error(str(exc))
     jobs = [(w, args.param, v, s, args.model) for w in args.worlds for v in args.values
-            for s in range(args.trials)]
+            for s in range(args.first_seed, args.first_seed + args.trials)]
     with ProcessPoolExecutor(args.workers) as pool:
         rows = list(pool.map(one_trial, jobs))
     for world, value, seed, r in rows:
