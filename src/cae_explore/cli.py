@@ -49,6 +49,9 @@ def main(argv=None):
     tr.add_argument("--ttc-zone-speed", choices=TTC_ZONE_SPEEDS, default="robot",
                     help="size the TTC zones from the robot's speed (default) or each "
                          "other's speed relative to it")
+    tr.add_argument("--exploration-noise", type=float, default=0.2, metavar="SIGMA",
+                    help="std of the Gaussian noise on the actions in training, in tanh "
+                         "units (default 0.2)")
     tr.add_argument("--snapshot-every", type=int, default=0, metavar="STEPS",
                     help="also keep the numpy actor every STEPS steps in OUT/snapshots/")
     rn = sub.add_parser("run", help="one headless exploration trial")
@@ -98,6 +101,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     if args.command == "train":
+        from .policy.td3 import TD3Config
         from .policy.train import TrainConfig, train
         if args.stage == "transfer" and not args.init:
             parser.error("train transfer needs --init CHECKPOINT")
@@ -107,7 +111,8 @@ def main(argv=None):
                              motion_lag=args.motion_lag,
                              max_minutes=args.max_minutes, time_penalty=args.time_penalty,
                              snapshot_every=args.snapshot_every,
-                             ttc_zone_speed=args.ttc_zone_speed)
+                             ttc_zone_speed=args.ttc_zone_speed,
+                             td3=TD3Config(exploration_noise=args.exploration_noise))
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial

@@ -145,3 +145,11 @@ def test_time_penalty_costs_exactly_its_amount_per_step_and_nothing_at_the_end()
         assert r1 == pytest.approx(r0 if end0 else r0 - 0.25, abs=1e-9)
         if end0 or cut0:
             break
+
+
+def test_hyperparameters_out_of_range_are_refused_by_name():
+    from cae_explore.errors import ParameterError
+    for bad in ({"exploration_noise": -0.1}, {"batch_size": 0}, {"gamma": 1.0}, {"tau": 0.0},
+                {"actor_lr": -1e-4}):
+        with pytest.raises(ParameterError, match="td3." + next(iter(bad))):
+            TD3Config(**bad)

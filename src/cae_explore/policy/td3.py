@@ -15,6 +15,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from ..params import check_int, check_number
 from .actor import NumpyActor
 
 
@@ -34,8 +35,19 @@ class TD3Config:
     policy_delay: int = 2
     batch_size: int = 40
     buffer_size: int = 1_000_000
-    exploration_noise: float = 0.2   # constant, as the IR-SIM variant
+    exploration_noise: float = 0.2   # constant, as the IR-SIM variant (tanh units)
     learning_starts: int = 2000      # random actions before the first update (our choice)
+
+    def __post_init__(self):
+        for name in ("hidden1", "hidden2", "policy_delay", "batch_size", "buffer_size"):
+            check_int(f"td3.{name}", getattr(self, name), 1, 10 ** 9)
+        check_int("td3.learning_starts", self.learning_starts, 0, 10 ** 9)
+        for name in ("actor_lr", "critic_lr"):
+            check_number(f"td3.{name}", getattr(self, name), 0, 1, low_open=True)
+        check_number("td3.gamma", self.gamma, 0, 1, high_open=True)
+        check_number("td3.tau", self.tau, 0, 1, low_open=True)
+        for name in ("policy_noise", "noise_clip", "exploration_noise"):
+            check_number(f"td3.{name}", getattr(self, name), 0, 2)
 
 
 class Actor(nn.Module):
