@@ -30,7 +30,8 @@ def main():
     with open(run / "episodes.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     last = rows[-1]
-    obs = ObservationParams(motion_cue=config.get("motion_cue", False))  # older runs: none
+    obs = ObservationParams(motion_cue=config.get("motion_cue", False),  # older runs: none
+                            motion_lag=config.get("motion_lag", 0.1))
     print(f"# Model card: {args.name}\n")
     print(f"Numpy actor (`{args.name}.npz`): {config['td3']['hidden1']}-{config['td3']['hidden2']}"
           " ReLU layers, tanh head; trained with TD3 (`cae_explore.policy.td3`).\n")
