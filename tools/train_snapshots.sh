@@ -12,12 +12,14 @@
 # SEED= (default 3) seeds the run: the same recipe again with another seed shows its spread.
 # LAG= (default 0.1) how many seconds before the current scan the cue's scan is.
 # NOISE= (default 0.2) the exploration noise on the actions, in tanh units.
+# TTC_COSTS="D W" (default "3 1") the per-step costs of the TTC danger and warning zones.
 # Resumable (run again to continue), one thread, a 60-minute budget (MINUTES= to change).
 #   NAME=c_motion_time PENALTY=0.1 tools/train_snapshots.sh   -> OUT/NAME, OUT/NAME/snapshots.csv
 #   NAME=c_motion_rel ZONES=relative tools/train_snapshots.sh
 #   NAME=c_motion_rel_s4 ZONES=relative SEED=4 tools/train_snapshots.sh
 #   NAME=c_motion_lag5 ZONES=relative LAG=0.5 tools/train_snapshots.sh
 #   NAME=c_motion_rel_n1 ZONES=relative NOISE=0.1 tools/train_snapshots.sh
+#   NAME=c_motion_rel_ttc01 ZONES=relative TTC_COSTS="0.3 0.1" MINUTES=25 tools/train_snapshots.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-runs/train}
@@ -29,9 +31,10 @@ minutes=${MINUTES:-60}
 seed=${SEED:-3}
 lag=${LAG:-0.1}
 noise=${NOISE:-0.2}
+ttc_costs=${TTC_COSTS:-3 1}
 mkdir -p "$out"
 bin/cae-explore train transfer --init models/pretrained_motion_checkpoint.pt \
   --world "$world" --reward transfer --out "$out/$name" --steps 240000 \
   --seed "$seed" --motion-cue --motion-lag "$lag" --time-penalty "$penalty" --ttc-zone-speed "$zones" \
-  --exploration-noise "$noise" --snapshot-every 20000 --max-minutes "$minutes" --no-progress >> "$out/$name.log" 2>&1
+  --exploration-noise "$noise" --ttc-costs $ttc_costs --snapshot-every 20000 --max-minutes "$minutes" --no-progress >> "$out/$name.log" 2>&1
 tools/env.sh python tools/eval_snapshots.py "$out/$name" --episodes 50 >> "$out/$name.log" 2>&1

@@ -49,6 +49,10 @@ def main(argv=None):
     tr.add_argument("--ttc-zone-speed", choices=TTC_ZONE_SPEEDS, default="robot",
                     help="size the TTC zones from the robot's speed (default) or each "
                          "other's speed relative to it")
+    tr.add_argument("--ttc-costs", type=float, nargs=2, default=None,
+                    metavar=("DANGER", "WARNING"),
+                    help="per-step costs of the TTC danger and warning zones "
+                         "(default 3 and 1)")
     tr.add_argument("--exploration-noise", type=float, default=0.2, metavar="SIGMA",
                     help="std of the Gaussian noise on the actions in training, in tanh "
                          "units (default 0.2)")
@@ -106,13 +110,16 @@ def main(argv=None):
         if args.stage == "transfer" and not args.init:
             parser.error("train transfer needs --init CHECKPOINT")
         reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
+        ttc_costs = ({} if args.ttc_costs is None
+                     else {"c_danger": args.ttc_costs[0], "c_warning": args.ttc_costs[1]})
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                              seed=args.seed, init=args.init, motion_cue=args.motion_cue,
                              motion_lag=args.motion_lag,
                              max_minutes=args.max_minutes, time_penalty=args.time_penalty,
                              snapshot_every=args.snapshot_every,
                              ttc_zone_speed=args.ttc_zone_speed,
-                             td3=TD3Config(exploration_noise=args.exploration_noise))
+                             td3=TD3Config(exploration_noise=args.exploration_noise),
+                             **ttc_costs)
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial

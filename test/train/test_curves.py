@@ -102,3 +102,16 @@ def test_a_transfer_may_change_the_motion_lag_but_a_resumed_run_may_not(tmp_path
                           motion_cue=True, motion_lag=0.3, td3=small), progress=False)
     with pytest.raises(ParameterError, match="motion_lag"):
         TrainConfig(world=world, out=str(tmp_path / "x"), motion_lag=0.0)
+
+
+def test_ttc_costs_from_the_command_line_reach_the_training_config(tmp_path):
+    import json
+    from cae_explore.cli import main
+    out = tmp_path / "ttc"
+    main(["train", "pretrain", "--world", str(REPO / "worlds" / "train_dynamic.yaml"),
+          "--reward", "transfer", "--out", str(out), "--steps", "30", "--no-progress",
+          "--ttc-costs", "0.3", "0.1"])
+    config = json.loads((out / "config.json").read_text())
+    assert (config["c_danger"], config["c_warning"]) == (0.3, 0.1)
+    with pytest.raises(ParameterError, match="train.c_warning"):
+        TrainConfig(world="w", out="o", c_warning=-1.0)

@@ -56,6 +56,10 @@ class TrainConfig:
     max_minutes: float = 0.0
     # Per-step cost added to the transfer reward (rewards.RewardParams.time_penalty).
     time_penalty: float = 0.0
+    # Per-step costs of a person or obstacle in the TTC danger / warning zone
+    # (rewards.RewardParams.c_danger, c_warning), at their reward defaults.
+    c_danger: float = RewardParams.c_danger
+    c_warning: float = RewardParams.c_warning
     # How the TTC zones are sized (rewards.RewardParams.ttc_zone_speed).
     ttc_zone_speed: str = "robot"
     # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
@@ -75,6 +79,8 @@ class TrainConfig:
         check_number("train.motion_lag", self.motion_lag, 0, 1, "s", low_open=True)
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
+        check_number("train.c_danger", self.c_danger, 0, 1e4, "per step")
+        check_number("train.c_warning", self.c_warning, 0, 1e4, "per step")
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
         check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))
 
@@ -87,6 +93,8 @@ def train(config, progress=True):
     observation = ObservationParams(motion_cue=config.motion_cue, motion_lag=config.motion_lag)
     env = NavigationEnv(config.world, reward=config.reward, observation=observation,
                         rewards=RewardParams(time_penalty=config.time_penalty,
+                                             c_danger=config.c_danger,
+                                             c_warning=config.c_warning,
                                              ttc_zone_speed=config.ttc_zone_speed))
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
