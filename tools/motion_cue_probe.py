@@ -25,15 +25,16 @@ STAND_STILL = np.array([-1.0, 0.0], np.float32)  # tanh outputs for v = 0, w = 0
 
 
 def largest_changes(world, lag, episodes, steps):
-    """``(K,)`` per step, the largest |current bin - cue bin| over the 20 bins."""
-    env = NavigationEnv(world, reward="transfer",
-                        observation=ObservationParams(motion_cue=True, motion_lag=lag))
+    """``(K,)`` per step, the largest |current bin - cue bin| over the bins."""
+    params = ObservationParams(motion_cue=True, motion_lag=lag)
+    env = NavigationEnv(world, reward="transfer", observation=params)
+    n = params.bins  # the layout: the current bins, then the cue's
     out = []
     for seed in range(episodes):
         env.reset(seed=seed)
         for _ in range(steps):
             obs, _, terminated, truncated, _ = env.step(STAND_STILL)
-            out.append(np.abs(obs[:20] - obs[20:40]).max())
+            out.append(np.abs(obs[:n] - obs[n:2 * n]).max())
             if terminated or truncated:
                 break
     return np.array(out)

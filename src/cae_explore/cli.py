@@ -20,7 +20,7 @@ import sys
 from dataclasses import asdict
 from pathlib import Path
 
-from .policy.rewards import TTC_ZONE_SPEEDS
+from .policy.rewards import TTC_ZONE_SPEEDS, RewardParams
 
 # The actor the explorers drive with unless told: the one the launch files use.
 DEFAULT_MODEL = Path(__file__).resolve().parents[2] / "models" / "pretrained.npz"
@@ -49,10 +49,10 @@ def main(argv=None):
     tr.add_argument("--ttc-zone-speed", choices=TTC_ZONE_SPEEDS, default="robot",
                     help="size the TTC zones from the robot's speed (default) or each "
                          "other's speed relative to it")
-    tr.add_argument("--ttc-costs", type=float, nargs=2, default=None,
-                    metavar=("DANGER", "WARNING"),
+    tr.add_argument("--ttc-costs", type=float, nargs=2, metavar=("DANGER", "WARNING"),
+                    default=[RewardParams.c_danger, RewardParams.c_warning],
                     help="per-step costs of the TTC danger and warning zones "
-                         "(default 3 and 1)")
+                         f"(default {RewardParams.c_danger:g} and {RewardParams.c_warning:g})")
     tr.add_argument("--exploration-noise", type=float, default=0.2, metavar="SIGMA",
                     help="std of the Gaussian noise on the actions in training, in tanh "
                          "units (default 0.2)")
@@ -110,16 +110,14 @@ def main(argv=None):
         if args.stage == "transfer" and not args.init:
             parser.error("train transfer needs --init CHECKPOINT")
         reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
-        ttc_costs = ({} if args.ttc_costs is None
-                     else {"c_danger": args.ttc_costs[0], "c_warning": args.ttc_costs[1]})
         config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                              seed=args.seed, init=args.init, motion_cue=args.motion_cue,
                              motion_lag=args.motion_lag,
                              max_minutes=args.max_minutes, time_penalty=args.time_penalty,
                              snapshot_every=args.snapshot_every,
                              ttc_zone_speed=args.ttc_zone_speed,
-                             td3=TD3Config(exploration_noise=args.exploration_noise),
-                             **ttc_costs)
+                             c_danger=args.ttc_costs[0], c_warning=args.ttc_costs[1],
+                             td3=TD3Config(exploration_noise=args.exploration_noise))
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":
         from .runner import run_trial
