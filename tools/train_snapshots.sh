@@ -13,6 +13,10 @@
 # LAG= (default 0.1) how many seconds before the current scan the cue's scan is.
 # NOISE= (default 0.2) the exploration noise on the actions, in tanh units.
 # TTC_COSTS="D W" (default "3 1") the per-step costs of the TTC danger and warning zones.
+# K_ATT= (default 2) the reward per metre of progress toward the goal: at 2, driving full
+# speed toward the goal earns 0.1 a step and the speed term v/2 0.25 in any direction, so
+# circling clear of people pays about as well as crossing their way (c_motion_rel_n1's env2
+# time-outs: it wanders near the start at 0.4 m/s).
 # Resumable (run again to continue), one thread, a 60-minute budget (MINUTES= to change).
 #   NAME=c_motion_time PENALTY=0.1 tools/train_snapshots.sh   -> OUT/NAME, OUT/NAME/snapshots.csv
 #   NAME=c_motion_rel ZONES=relative tools/train_snapshots.sh
@@ -20,6 +24,7 @@
 #   NAME=c_motion_lag5 ZONES=relative LAG=0.5 tools/train_snapshots.sh
 #   NAME=c_motion_rel_n1 ZONES=relative NOISE=0.1 tools/train_snapshots.sh
 #   NAME=c_motion_rel_ttc01 ZONES=relative TTC_COSTS="0.3 0.1" MINUTES=25 tools/train_snapshots.sh
+#   NAME=c_katt10 ZONES=relative NOISE=0.1 K_ATT=10 tools/train_snapshots.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-runs/train}
@@ -32,9 +37,11 @@ seed=${SEED:-3}
 lag=${LAG:-0.1}
 noise=${NOISE:-0.2}
 ttc_costs=${TTC_COSTS:-3 1}
+k_att=${K_ATT:-2}
 mkdir -p "$out"
 bin/cae-explore train transfer --init models/pretrained_motion_checkpoint.pt \
   --world "$world" --reward transfer --out "$out/$name" --steps 240000 \
   --seed "$seed" --motion-cue --motion-lag "$lag" --time-penalty "$penalty" --ttc-zone-speed "$zones" \
-  --exploration-noise "$noise" --ttc-costs $ttc_costs --snapshot-every 20000 --max-minutes "$minutes" --no-progress >> "$out/$name.log" 2>&1
+  --exploration-noise "$noise" --ttc-costs $ttc_costs --k-att "$k_att" \
+  --snapshot-every 20000 --max-minutes "$minutes" --no-progress >> "$out/$name.log" 2>&1
 tools/env.sh python tools/eval_snapshots.py "$out/$name" --episodes 50 >> "$out/$name.log" 2>&1

@@ -53,6 +53,9 @@ def main(argv=None):
                     default=[RewardParams.c_danger, RewardParams.c_warning],
                     help="per-step costs of the TTC danger and warning zones "
                          f"(default {RewardParams.c_danger:g} and {RewardParams.c_warning:g})")
+    tr.add_argument("--k-att", type=float, default=RewardParams.k_att, metavar="PER_M",
+                    help="transfer reward per metre of progress toward the goal "
+                         f"(default {RewardParams.k_att:g})")
     tr.add_argument("--exploration-noise", type=float, default=0.2, metavar="SIGMA",
                     help="std of the Gaussian noise on the actions in training, in tanh "
                          "units (default 0.2)")
@@ -117,6 +120,7 @@ def main(argv=None):
                              snapshot_every=args.snapshot_every,
                              ttc_zone_speed=args.ttc_zone_speed,
                              c_danger=args.ttc_costs[0], c_warning=args.ttc_costs[1],
+                             k_att=args.k_att,
                              td3=TD3Config(exploration_noise=args.exploration_noise))
         print(train(config, progress=not args.no_progress))
     elif args.command == "run":

@@ -104,14 +104,16 @@ def test_a_transfer_may_change_the_motion_lag_but_a_resumed_run_may_not(tmp_path
         TrainConfig(world=world, out=str(tmp_path / "x"), motion_lag=0.0)
 
 
-def test_ttc_costs_from_the_command_line_reach_the_training_config(tmp_path):
+def test_reward_costs_from_the_command_line_reach_the_training_config(tmp_path):
     import json
     from cae_explore.cli import main
     out = tmp_path / "ttc"
     main(["train", "pretrain", "--world", str(REPO / "worlds" / "train_dynamic.yaml"),
           "--reward", "transfer", "--out", str(out), "--steps", "30", "--no-progress",
-          "--ttc-costs", "0.3", "0.1"])
+          "--ttc-costs", "0.3", "0.1", "--k-att", "10"])
     config = json.loads((out / "config.json").read_text())
-    assert (config["c_danger"], config["c_warning"]) == (0.3, 0.1)
+    assert (config["c_danger"], config["c_warning"], config["k_att"]) == (0.3, 0.1, 10.0)
+    with pytest.raises(ParameterError, match="train.k_att"):
+        TrainConfig(world="w", out="o", k_att=-2.0)
     with pytest.raises(ParameterError, match="train.c_warning"):
         TrainConfig(world="w", out="o", c_warning=-1.0)

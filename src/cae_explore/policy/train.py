@@ -60,6 +60,9 @@ class TrainConfig:
     # (rewards.RewardParams.c_danger, c_warning), at their reward defaults.
     c_danger: float = RewardParams.c_danger
     c_warning: float = RewardParams.c_warning
+    # Reward per metre of progress toward the goal, the potential field's attraction
+    # (rewards.RewardParams.k_att), at its reward default.
+    k_att: float = RewardParams.k_att
     # How the TTC zones are sized (rewards.RewardParams.ttc_zone_speed).
     ttc_zone_speed: str = "robot"
     # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
@@ -81,6 +84,7 @@ class TrainConfig:
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
         check_number("train.c_danger", self.c_danger, 0, 1e4, "per step")
         check_number("train.c_warning", self.c_warning, 0, 1e4, "per step")
+        check_number("train.k_att", self.k_att, 0, 1e4, "per m")
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
         check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))
 
@@ -95,6 +99,7 @@ def train(config, progress=True):
                         rewards=RewardParams(time_penalty=config.time_penalty,
                                              c_danger=config.c_danger,
                                              c_warning=config.c_warning,
+                                             k_att=config.k_att,
                                              ttc_zone_speed=config.ttc_zone_speed))
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
