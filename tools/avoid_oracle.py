@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """How well can the avoidance scenes be done at all? A planner that cheats, for scale.
 
-Each 0.1 s it tries 5 speeds x 9 turn rates held for ``--horizon`` s, predicts the robot's
-arc and every pedestrian's straight walk from the simulator's ground truth (positions and
+The default method is the privileged teacher of ``cae_explore.policy.teacher``: each 0.1 s
+it tries 5 speeds x 9 turn rates held for ``--horizon`` s, predicts the robot's arc and
+every pedestrian's straight walk from the simulator's ground truth (positions and
 velocities the policy never sees), and takes the command with the most progress toward
 the goal among those keeping ``--margin`` m from people and walls; with none, the one with
 the most clearance. Same episodes as ``cae-explore eval-avoid`` (seeds from 2^31, 300 steps,
@@ -32,25 +33,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.evaluate import UNSEEN_SEED  # noqa: E402
-from cae_explore.sim.robot import integrate_arc  # noqa: E402
-
-
-def choose(env, commands, times, margin):
-    gt, (gx, gy) = env.result.ground_truth, env.sim.goal
-    people, radius = env.result.pedestrians, env.sim.robot.radius
-    px = people[:, 0] + people[:, 2] * times[:, None]  # (T, N) straight walks
-    py = people[:, 1] + people[:, 3] * times[:, None]
-    best, best_key = (0.0, 0.0), None
-    for v, w in commands:
-        rx, ry = np.array([integrate_arc(gt.x, gt.y, gt.yaw, v, w, t)[:2] for t in times]).T
-        gap = (np.hypot(px - rx[:, None], py - ry[:, None]) - people[:, 4]).min() - radius
-        wall = env.sim.world.clearance(np.stack([rx, ry], 1), reach=1.0).min() - radius
-        clear = min(gap, wall)
-        progress = math.hypot(gx - gt.x, gy - gt.y) - math.hypot(gx - rx[-1], gy - ry[-1])
-        key = (clear >= margin, progress if clear >= margin else clear)
-        if best_key is None or key > best_key:
-            best, best_key = (v, w), key
-    return best
+from cae_explore.policy.teacher import HorizonTeacher, TeacherParams  # noqa: E402
 
 
 def line_plan(env, margin):
@@ -117,8 +100,7 @@ def main():
     args = parser.parse_args()
     env = NavigationEnv(REPO / "worlds" / f"{args.world}.yaml", max_steps=300)
     v_max, w_max = env.obs_params.v_max, env.obs_params.w_max
-    commands = [(v, w) for v in np.linspace(0, v_max, 5) for w in np.linspace(-w_max, w_max, 9)]
-    times = np.arange(0.1, args.horizon + 1e-9, 0.1)
+    teacher = HorizonTeacher(v_max, w_max, TeacherParams(horizon=args.horizon, margin=args.margin))
     events = {"goal": 0, "collision": 0, "timeout": 0}
     arrivals = []  # s, of the successful episodes
     for k in range(args.episodes):
@@ -130,7 +112,7 @@ def main():
             if profile is not None:
                 v, w = (profile[env.steps] if env.steps < len(profile) else 0.0), 0.0
             else:
-                v, w = choose(env, commands, times, args.margin)
+                v, w = teacher.command(env)
             action = np.array([2 * v / v_max - 1, w / w_max], np.float32)
             _, _, terminated, truncated, info = env.step(action)
             if terminated or truncated:

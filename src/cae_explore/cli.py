@@ -3,6 +3,8 @@
 Commands:
     train pretrain --world W --out DIR [--steps N] [--seed S]
     train transfer --init CHECKPOINT --world W --out DIR [--reward transfer|static] ...
+    imitate --init CHECKPOINT --world W --out DIR [--iterations N] [--episodes N] ...
+        (teacher-student transfer: the actor learns a privileged teacher's actions)
     run WORLD [--method cae|gdae|dijkstra] [--seed N] [--time-limit S] [--out DIR]
         [--controller policy|simple] [--model NPZ]
         (headless trial: one JSON line; with --out: the bag, the map, a picture, summary.json)
@@ -61,6 +63,23 @@ def main(argv=None):
                          "units (default 0.2)")
     tr.add_argument("--snapshot-every", type=int, default=0, metavar="STEPS",
                     help="also keep the numpy actor every STEPS steps in OUT/snapshots/")
+    im = sub.add_parser("imitate", help="teacher-student transfer (DAgger) of a TD3 actor")
+    im.add_argument("--init", required=True, help="TD3 checkpoint whose actor is the student")
+    im.add_argument("--world", required=True)
+    im.add_argument("--out", required=True)
+    im.add_argument("--seed", type=int, default=0)
+    im.add_argument("--iterations", type=int, default=8)
+    im.add_argument("--episodes", type=int, default=50, help="per iteration (default 50)")
+    im.add_argument("--epochs", type=int, default=10,
+                    help="passes over all labels after each iteration (default 10)")
+    im.add_argument("--beta-decay", type=float, default=0.5,
+                    help="the teacher drives with probability BETA_DECAY^i in iteration i")
+    im.add_argument("--motion-cue", action="store_true",
+                    help="the student's observation holds the bins of an earlier scan")
+    im.add_argument("--motion-lag", type=float, default=0.1, metavar="S")
+    im.add_argument("--teacher-horizon", type=float, default=3.0, metavar="S")
+    im.add_argument("--teacher-margin", type=float, default=0.3, metavar="M")
+    im.add_argument("--quiet", action="store_true", help="no line per iteration")
     rn = sub.add_parser("run", help="one headless exploration trial")
     rn.add_argument("world")
     rn.add_argument("--method", choices=["cae", "gdae", "dijkstra"], default="cae")
@@ -123,6 +142,16 @@ def main(argv=None):
                              k_att=args.k_att,
                              td3=TD3Config(exploration_noise=args.exploration_noise))
         print(train(config, progress=not args.no_progress))
+    elif args.command == "imitate":
+        from .policy.imitation import ImitationConfig, imitate
+        from .policy.teacher import TeacherParams
+        config = ImitationConfig(world=args.world, out=args.out, init=args.init, seed=args.seed,
+                                 iterations=args.iterations, episodes=args.episodes,
+                                 epochs=args.epochs, beta_decay=args.beta_decay,
+                                 motion_cue=args.motion_cue, motion_lag=args.motion_lag,
+                                 teacher=TeacherParams(horizon=args.teacher_horizon,
+                                                       margin=args.teacher_margin))
+        print(imitate(config, progress=not args.quiet))
     elif args.command == "run":
         from .runner import run_trial
         out = Path(args.out) if args.out else None

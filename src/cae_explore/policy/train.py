@@ -108,7 +108,7 @@ def train(config, progress=True):
     checkpoint = out / "checkpoint.pt"
     if checkpoint.exists():
         state = torch.load(checkpoint, weights_only=False)
-        _check_observation(checkpoint, state, observation)
+        check_observation(checkpoint, state, observation)
         agent.load_state_dict(state["agent"])
         steps, episode, wall_before = state["steps"], state["episode"], state["wall_s"]
         rng = np.random.default_rng([config.seed, steps])
@@ -116,7 +116,7 @@ def train(config, progress=True):
         _truncate_log(out / "episodes.csv", steps)
     elif config.init:
         state = torch.load(config.init, weights_only=False)
-        _check_observation(config.init, state, observation, new_lag_ok=True)
+        check_observation(config.init, state, observation, new_lag_ok=True)
         agent.load_state_dict(state["agent"], networks_only=True)
         print(f"starting from {config.init} (networks only)")
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
@@ -172,7 +172,7 @@ def train(config, progress=True):
             actor = agent.actor.to_numpy_actor(env.obs_params, {"steps": steps})
         if save_now:
             log_file.flush()
-            _save(checkpoint, agent, steps, episode, wall_s, observation)
+            save_checkpoint(checkpoint, agent, steps, episode, wall_s, observation)
             actor.save(out / "actor.npz")
         if snapshot_now:
             (out / "snapshots").mkdir(exist_ok=True)
@@ -199,7 +199,7 @@ def _truncate_log(path, steps):
         writer.writerows(rows)
 
 
-def _check_observation(path, state, observation, new_lag_ok=False):
+def check_observation(path, state, observation, new_lag_ok=False):
     """A checkpoint trained on another observation cannot go on (its input layer differs).
     Checkpoints from before motion cues carry no observation: theirs is the default.
     ``new_lag_ok`` (a transfer's initial model): the motion lag may differ, since it
@@ -215,10 +215,12 @@ def _check_observation(path, state, observation, new_lag_ok=False):
                              f"{wanted} (see --motion-cue, --motion-lag)")
 
 
-def _save(path, agent, steps, episode, wall_s, observation):
+def save_checkpoint(path, agent, steps, episode, wall_s, observation, **extra):
+    """The agent and the counters a resume needs (``extra``: more of them, by name);
+    ``train transfer --init`` reads the same file (networks and observation only)."""
     tmp = path.with_suffix(".tmp")
     torch.save({"agent": agent.state_dict(), "steps": steps, "episode": episode,
-                "wall_s": wall_s, "observation": asdict(observation)}, tmp)
+                "wall_s": wall_s, "observation": asdict(observation), **extra}, tmp)
     tmp.replace(path)  # never a half-written checkpoint
 
 
