@@ -95,12 +95,18 @@ def main():
     parser.add_argument("world", help="env1 or env2 (any world name in worlds/)")
     parser.add_argument("--horizon", type=float, default=3.0, help="s")
     parser.add_argument("--margin", type=float, default=0.3, help="m")
+    parser.add_argument("--smoothness", type=float, default=0.0,
+                        help="m of progress a change of 1 m/s or rad/s costs (teacher)")
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--method", choices=["sample", "line"], default="sample")
+    parser.add_argument("--keep-right", type=float, default=0.0,
+                        help="m of progress a full right turn is worth (teacher)")
     args = parser.parse_args()
     env = NavigationEnv(REPO / "worlds" / f"{args.world}.yaml", max_steps=300)
     v_max, w_max = env.obs_params.v_max, env.obs_params.w_max
-    teacher = HorizonTeacher(v_max, w_max, TeacherParams(horizon=args.horizon, margin=args.margin))
+    teacher = HorizonTeacher(v_max, w_max, TeacherParams(horizon=args.horizon, margin=args.margin,
+                                                                  smoothness=args.smoothness,
+                                                                  keep_right=args.keep_right))
     events = {"goal": 0, "collision": 0, "timeout": 0}
     arrivals = []  # s, of the successful episodes
     for k in range(args.episodes):

@@ -79,6 +79,10 @@ def main(argv=None):
     im.add_argument("--motion-lag", type=float, default=0.1, metavar="S")
     im.add_argument("--teacher-horizon", type=float, default=3.0, metavar="S")
     im.add_argument("--teacher-margin", type=float, default=0.3, metavar="M")
+    im.add_argument("--teacher-smoothness", type=float, default=0.0, metavar="M",
+                    help="m of progress the teacher gives up per m/s or rad/s of change")
+    im.add_argument("--teacher-keep-right", type=float, default=0.0, metavar="M",
+                    help="m of progress a full right turn is worth to the teacher")
     im.add_argument("--quiet", action="store_true", help="no line per iteration")
     rn = sub.add_parser("run", help="one headless exploration trial")
     rn.add_argument("world")
@@ -150,7 +154,9 @@ def main(argv=None):
                                  epochs=args.epochs, beta_decay=args.beta_decay,
                                  motion_cue=args.motion_cue, motion_lag=args.motion_lag,
                                  teacher=TeacherParams(horizon=args.teacher_horizon,
-                                                       margin=args.teacher_margin))
+                                                       margin=args.teacher_margin,
+                                                       smoothness=args.teacher_smoothness,
+                                                       keep_right=args.teacher_keep_right))
         print(imitate(config, progress=not args.quiet))
     elif args.command == "run":
         from .runner import run_trial

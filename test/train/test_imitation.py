@@ -130,3 +130,16 @@ def test_imitation_config_is_checked():
         ImitationConfig(world="w", out="o", init="")
     with pytest.raises(ParameterError, match="imitation.beta_decay"):
         ImitationConfig(world="w", out="o", init="c", beta_decay=1.5)
+
+
+def test_teacher_smoothness_holds_the_command_and_keep_right_picks_the_right_side():
+    env = NavigationEnv(ENV1)
+    env.reset(seed=5)
+    # Standing still is safe at the start; a large enough change cost keeps it.
+    assert _teacher(env, smoothness=100.0).command(env) == (0.0, 0.0)
+    teacher = _teacher(env, margin=0.3, keep_right=1.0)
+    v_max = env.obs_params.v_max
+    while _clearance_of(env, teacher, v_max, 0.0) >= 0.3:
+        env.step(np.array([1.0, 0.0], np.float32))
+    v, w = teacher.command(env)
+    assert w < 0.0 and _clearance_of(env, teacher, v, w) >= 0.3

@@ -3,8 +3,13 @@
 Each 0.1 s step it tries ``speeds x turns`` constant commands held for ``horizon`` s,
 predicts the robot's arc and every person's straight walk from the simulator's ground
 truth (positions and velocities), and takes the command with the most progress toward the
-goal among those keeping ``margin`` m from people and walls all along; with none, the one
-with the most clearance. It drives in :class:`~cae_explore.policy.env.NavigationEnv` and
+goal among those keeping ``margin`` m from people and walls all along, less
+``smoothness`` per m/s and rad/s it differs from the command now driven (so that its
+labels follow from what the student sees, its previous action, and do not flip from one
+side to the other), and plus ``keep_right`` m for a full right turn (scaled by the turn
+rate; so that, like people passing each other, it dodges to its right when both sides
+would do, and its student is not taught left and right in the same state, which a mean
+squared error averages into straight on); with none, the one with the most clearance. It drives in :class:`~cae_explore.policy.env.NavigationEnv` and
 labels the states a student visits (:mod:`~cae_explore.policy.imitation`); it is not a
 method for the robot, which has no ground truth. Our design: the paper has no teacher.
 """
@@ -19,18 +24,25 @@ from ..params import check_int, check_number
 class TeacherParams:
     """Attributes: horizon (s) each command is held in the prediction; margin (m) the
     clearance a command must keep from people and walls; speeds and turns: how many
-    evenly spaced values of v in [0, v_max] and w in [-w_max, w_max] are tried."""
+    evenly spaced values of v in [0, v_max] and w in [-w_max, w_max] are tried;
+    smoothness: m of progress a change of 1 m/s or 1 rad/s from the command now driven
+    costs (0: none); keep_right: m of progress a full right turn (w = -w_max) is worth,
+    less for slower right turns, nothing for left ones (0: no side preferred)."""
 
     horizon: float = 3.0
     margin: float = 0.3
     speeds: int = 5
     turns: int = 9
+    smoothness: float = 0.0
+    keep_right: float = 0.0
 
     def __post_init__(self):
         check_number("teacher.horizon", self.horizon, 0.1, 30.0, "s")
         check_number("teacher.margin", self.margin, 0.0, 5.0, "m")
         check_int("teacher.speeds", self.speeds, 2, 100)
         check_int("teacher.turns", self.turns, 1, 101)
+        check_number("teacher.smoothness", self.smoothness, 0.0, 100.0, "m per m/s or rad/s")
+        check_number("teacher.keep_right", self.keep_right, 0.0, 100.0, "m")
 
 
 class HorizonTeacher:
@@ -58,6 +70,10 @@ class HorizonTeacher:
             gap = np.hypot(px[None] - x[:, :, None], py[None] - y[:, :, None]) - people[:, 4]
             clear = np.minimum(clear, gap.min(axis=(1, 2)) - radius)
         progress = np.hypot(gx - gt.x, gy - gt.y) - np.hypot(gx - x[:, -1], gy - y[:, -1])
+        v_now, w_now = env.action_prev
+        progress = progress - self.params.smoothness * (np.abs(self.v - v_now)
+                                                        + np.abs(self.w - w_now))
+        progress = progress + self.params.keep_right * np.maximum(-self.w, 0.0) / self.w_max
         safe = clear >= self.params.margin
         best = int(np.argmax(np.where(safe, progress, -np.inf))) if safe.any() \
             else int(np.argmax(clear))
