@@ -48,6 +48,11 @@ def main():
           f"wall time {float(last['wall_s']) / 60:.1f} min on one core of this 2-core machine.")
     print(f"- Curriculum: goals within {config['curriculum_start']} -> {config['curriculum_end']} m "
           f"over {config['curriculum_steps']} steps. TD3: {json.dumps(config['td3'])}.")
+    reward_keys = ("time_penalty", "ttc_zone_speed", "c_danger", "c_warning", "k_att")
+    settings = {k: config[k] for k in reward_keys if k in config}  # older runs: fewer
+    if config["reward"] == "transfer" and settings:
+        print("- Transfer reward settings (`cae_explore.policy.rewards.RewardParams`, the rest "
+              f"at their defaults): {json.dumps(settings)}.")
     tail = rows[-200:]
     events = [r["event"] for r in tail]
     print(f"- Last {len(tail)} training episodes: goal {events.count('goal')}, collision "
