@@ -8,7 +8,9 @@ episodes), so a snapshot chosen here is then tested on episodes it was not chose
 Writes ``RUN/snapshots.csv`` (a row per snapshot and world) and prints the snapshot with
 the best mean success over env1 and env2.
 
-Run: tools/env.sh python tools/eval_snapshots.py RUN [--episodes N]
+Run: tools/env.sh python tools/eval_snapshots.py RUN [--episodes N] [--steps STEPS...]
+(``--steps``: judge only the snapshots of those step counts; ``snapshots.csv`` then holds
+only them.)
 """
 import argparse
 import csv
@@ -28,10 +30,16 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run", type=Path, help="a training run's output directory")
     parser.add_argument("--episodes", type=int, default=50, help="per snapshot and world")
+    parser.add_argument("--steps", type=int, nargs="+", help="only these snapshots")
     args = parser.parse_args()
     snapshots = sorted((args.run / "snapshots").glob("actor_*.npz"))
     if not snapshots:
         parser.error(f"{args.run / 'snapshots'}: no actor_STEPS.npz (train with --snapshot-every)")
+    if args.steps:
+        missing = set(args.steps) - {int(p.stem.split("_")[1]) for p in snapshots}
+        if missing:
+            parser.error(f"{args.run / 'snapshots'}: no snapshot at steps {sorted(missing)}")
+        snapshots = [p for p in snapshots if int(p.stem.split("_")[1]) in args.steps]
     try:
         own = Path(json.loads((args.run / "config.json").read_text())["world"])
     except (OSError, ValueError, KeyError, TypeError) as exc:

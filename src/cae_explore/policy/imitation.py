@@ -17,8 +17,8 @@ episodes' outcomes, samples, fit loss), ``data.npz`` (every label so far),
 ``checkpoint.pt`` (in the TD3 trainer's format: a ``train transfer --init`` can go on from
 it with the transfer reward), ``actor.npz`` and ``snapshots/actor_STEPS.npz`` (after each
 iteration; STEPS counts the environment steps driven so far, as the TD3 snapshots do).
-Started again with the same ``out``, it resumes after the last finished iteration. One
-thread.
+Started again with the same ``out``, it resumes after the last finished iteration (with a
+fresh Adam state: the optimiser is not saved). One thread.
 """
 import csv
 import json
