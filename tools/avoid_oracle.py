@@ -33,6 +33,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.evaluate import UNSEEN_SEED  # noqa: E402
+from cae_explore.policy.observation import unscale_action  # noqa: E402
 from cae_explore.policy.teacher import HorizonTeacher, TeacherParams  # noqa: E402
 
 
@@ -103,10 +104,9 @@ def main():
                         help="m of progress a full right turn is worth (teacher)")
     args = parser.parse_args()
     env = NavigationEnv(REPO / "worlds" / f"{args.world}.yaml", max_steps=300)
-    v_max, w_max = env.obs_params.v_max, env.obs_params.w_max
-    teacher = HorizonTeacher(v_max, w_max, TeacherParams(horizon=args.horizon, margin=args.margin,
-                                                                  smoothness=args.smoothness,
-                                                                  keep_right=args.keep_right))
+    teacher = HorizonTeacher(env.obs_params, TeacherParams(
+        horizon=args.horizon, margin=args.margin, smoothness=args.smoothness,
+        keep_right=args.keep_right))
     events = {"goal": 0, "collision": 0, "timeout": 0}
     arrivals = []  # s, of the successful episodes
     for k in range(args.episodes):
@@ -119,7 +119,7 @@ def main():
                 v, w = (profile[env.steps] if env.steps < len(profile) else 0.0), 0.0
             else:
                 v, w = teacher.command(env)
-            action = np.array([2 * v / v_max - 1, w / w_max], np.float32)
+            action = unscale_action(v, w, env.obs_params)
             _, _, terminated, truncated, info = env.step(action)
             if terminated or truncated:
                 events[info["event"]] += 1

@@ -26,6 +26,11 @@ from cae_explore.policy.evaluate import UNSEEN_SEED, evaluate  # noqa: E402
 VALIDATION_SEED = UNSEEN_SEED + 10 ** 6
 
 
+def steps_of(snapshot):
+    """The step count in a snapshot's name, ``actor_STEPS.npz``."""
+    return int(snapshot.stem.split("_")[1])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run", type=Path, help="a training run's output directory")
@@ -36,10 +41,10 @@ def main():
     if not snapshots:
         parser.error(f"{args.run / 'snapshots'}: no actor_STEPS.npz (train with --snapshot-every)")
     if args.steps:
-        missing = set(args.steps) - {int(p.stem.split("_")[1]) for p in snapshots}
+        missing = set(args.steps) - {steps_of(p) for p in snapshots}
         if missing:
             parser.error(f"{args.run / 'snapshots'}: no snapshot at steps {sorted(missing)}")
-        snapshots = [p for p in snapshots if int(p.stem.split("_")[1]) in args.steps]
+        snapshots = [p for p in snapshots if steps_of(p) in args.steps]
     try:
         own = Path(json.loads((args.run / "config.json").read_text())["world"])
     except (OSError, ValueError, KeyError, TypeError) as exc:
@@ -48,7 +53,7 @@ def main():
     worlds = [REPO / "worlds" / "env1.yaml", REPO / "worlds" / "env2.yaml", own]
     rows = []
     for snapshot in snapshots:
-        steps = int(snapshot.stem.split("_")[1])
+        steps = steps_of(snapshot)
         for world in worlds:
             s = evaluate(snapshot, world, args.episodes, seed=VALIDATION_SEED)
             rows.append({"steps": steps, "world": s.world, "episodes": s.episodes,

@@ -21,8 +21,7 @@ ENV1 = REPO / "worlds" / "env1.yaml"
 
 
 def _teacher(env, **kw):
-    p = env.obs_params
-    return HorizonTeacher(p.v_max, p.w_max, TeacherParams(**kw), env.dt)
+    return HorizonTeacher(env.obs_params, TeacherParams(**kw), env.dt)
 
 
 def test_teacher_arcs_are_the_simulators_arcs():

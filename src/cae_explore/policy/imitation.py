@@ -36,7 +36,7 @@ from .env import NavigationEnv
 from .observation import ObservationParams
 from .td3 import TD3, TD3Config
 from .teacher import HorizonTeacher, TeacherParams
-from .train import check_observation, save_checkpoint
+from .train import check_observation, keep_log_rows, save_checkpoint
 
 ITERATION_FIELDS = ["iteration", "beta", "episodes", "goal", "collision", "timeout",
                     "steps", "samples", "loss", "wall_s"]
@@ -91,7 +91,7 @@ def imitate(config, progress=True):
     out.mkdir(parents=True, exist_ok=True)
     observation = ObservationParams(motion_cue=config.motion_cue, motion_lag=config.motion_lag)
     env = NavigationEnv(config.world, observation=observation, max_steps=config.max_steps)
-    teacher = HorizonTeacher(observation.v_max, observation.w_max, config.teacher, env.dt)
+    teacher = HorizonTeacher(observation, config.teacher, env.dt)
     checkpoint = out / "checkpoint.pt"
     source = checkpoint if checkpoint.exists() else Path(config.init)
     state = torch.load(source, weights_only=False)
@@ -110,8 +110,7 @@ def imitate(config, progress=True):
             labels_obs, labels_act = data["obs"], data["action"]
         print(f"resuming {out} after iteration {first} ({len(labels_obs)} labels)")
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
-    log_path = out / "iterations.csv"
-    _keep_rows(log_path, first)
+    keep_log_rows(out / "iterations.csv", ITERATION_FIELDS, "iteration", first)
     wall0 = time.perf_counter()
     for iteration in range(first, config.iterations):
         rng = np.random.default_rng([config.seed, iteration])
@@ -190,14 +189,3 @@ def _save_iteration(out, agent, observation, labels_obs, labels_act, row, episod
             writer.writeheader()
         writer.writerow(row)
 
-
-def _keep_rows(path, iterations):
-    """Drop log rows of iterations after the checkpoint (they will be run again)."""
-    if not path.exists():
-        return
-    with open(path, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if int(r["iteration"]) <= iterations]
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, ITERATION_FIELDS)
-        writer.writeheader()
-        writer.writerows(rows)

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import check_int, check_number
+from .observation import ObservationParams, unscale_action
 
 
 @dataclass(frozen=True)
@@ -46,10 +47,12 @@ class TeacherParams:
 
 
 class HorizonTeacher:
-    """``teacher(env) -> action (2,)`` in the policy's tanh units, for the env's state now."""
+    """``teacher(env) -> action (2,)`` in the policy's tanh units, for the env's state now;
+    the limits v_max, w_max are the observation's (the student's action scaling)."""
 
-    def __init__(self, v_max, w_max, params=TeacherParams(), dt=0.1):
-        self.params, self.v_max, self.w_max = params, v_max, w_max
+    def __init__(self, observation=ObservationParams(), params=TeacherParams(), dt=0.1):
+        self.params, self.observation = params, observation
+        v_max, w_max = observation.v_max, observation.w_max
         v, w = np.meshgrid(np.linspace(0.0, v_max, params.speeds),
                            np.linspace(-w_max, w_max, params.turns), indexing="ij")
         self.v, self.w = v.ravel(), w.ravel()                     # (C,) m/s, rad/s
@@ -73,15 +76,15 @@ class HorizonTeacher:
         v_now, w_now = env.action_prev
         progress = progress - self.params.smoothness * (np.abs(self.v - v_now)
                                                         + np.abs(self.w - w_now))
-        progress = progress + self.params.keep_right * np.maximum(-self.w, 0.0) / self.w_max
+        progress = progress + self.params.keep_right * np.maximum(-self.w, 0.0) \
+            / self.observation.w_max
         safe = clear >= self.params.margin
         best = int(np.argmax(np.where(safe, progress, -np.inf))) if safe.any() \
             else int(np.argmax(clear))
         return float(self.v[best]), float(self.w[best])
 
     def __call__(self, env):
-        v, w = self.command(env)
-        return np.array([2.0 * v / self.v_max - 1.0, w / self.w_max], np.float32)
+        return unscale_action(*self.command(env), self.observation)
 
     def _arcs(self, x0, y0, yaw0):
         """Positions ``(C, T)`` along each command's arc (exact, as the simulator drives)."""

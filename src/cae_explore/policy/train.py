@@ -113,7 +113,7 @@ def train(config, progress=True):
         steps, episode, wall_before = state["steps"], state["episode"], state["wall_s"]
         rng = np.random.default_rng([config.seed, steps])
         print(f"resuming {out} at step {steps} (episode {episode}); the replay buffer refills")
-        _truncate_log(out / "episodes.csv", steps)
+        keep_log_rows(out / "episodes.csv", CSV_FIELDS, "steps", steps)
     elif config.init:
         state = torch.load(config.init, weights_only=False)
         check_observation(config.init, state, observation, new_lag_ok=True)
@@ -187,14 +187,15 @@ def train(config, progress=True):
     return out / "actor.npz"
 
 
-def _truncate_log(path, steps):
-    """Drop log rows written after the checkpoint (they will be played again)."""
+def keep_log_rows(path, fields, column, last):
+    """Drop the CSV log's rows whose ``column`` exceeds ``last``: written after the
+    checkpoint, they will be played again on resume."""
     if not path.exists():
         return
     with open(path, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if int(r["steps"]) <= steps]
+        rows = [r for r in csv.DictReader(f) if int(r[column]) <= last]
     with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, CSV_FIELDS)
+        writer = csv.DictWriter(f, fields)
         writer.writeheader()
         writer.writerows(rows)
 
