@@ -61,6 +61,8 @@ def main(argv=None):
     tr.add_argument("--exploration-noise", type=float, default=0.2, metavar="SIGMA",
                     help="std of the Gaussian noise on the actions in training, in tanh "
                          "units (default 0.2)")
+    tr.add_argument("--batch-size", type=int, default=40, metavar="N",
+                    help="transitions per TD3 update (default 40, DRL-robot-navigation's)")
     tr.add_argument("--snapshot-every", type=int, default=0, metavar="STEPS",
                     help="also keep the numpy actor every STEPS steps in OUT/snapshots/")
     im = sub.add_parser("imitate", help="teacher-student transfer (DAgger) of a TD3 actor")
@@ -144,7 +146,8 @@ def main(argv=None):
                              ttc_zone_speed=args.ttc_zone_speed,
                              c_danger=args.ttc_costs[0], c_warning=args.ttc_costs[1],
                              k_att=args.k_att,
-                             td3=TD3Config(exploration_noise=args.exploration_noise))
+                             td3=TD3Config(exploration_noise=args.exploration_noise,
+                                           batch_size=args.batch_size))
         print(train(config, progress=not args.no_progress))
     elif args.command == "imitate":
         from .policy.imitation import ImitationConfig, imitate

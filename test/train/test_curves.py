@@ -110,9 +110,10 @@ def test_reward_costs_from_the_command_line_reach_the_training_config(tmp_path):
     out = tmp_path / "ttc"
     main(["train", "pretrain", "--world", str(REPO / "worlds" / "train_dynamic.yaml"),
           "--reward", "transfer", "--out", str(out), "--steps", "30", "--no-progress",
-          "--ttc-costs", "0.3", "0.1", "--k-att", "10"])
+          "--ttc-costs", "0.3", "0.1", "--k-att", "10", "--batch-size", "64"])
     config = json.loads((out / "config.json").read_text())
     assert (config["c_danger"], config["c_warning"], config["k_att"]) == (0.3, 0.1, 10.0)
+    assert config["td3"]["batch_size"] == 64
     with pytest.raises(ParameterError, match="train.k_att"):
         TrainConfig(world="w", out="o", k_att=-2.0)
     with pytest.raises(ParameterError, match="train.c_warning"):
