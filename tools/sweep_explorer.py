@@ -41,6 +41,25 @@ def one_trial(job):
     return world, value, seed, result
 
 
+def number_or_word(text):
+    """``--values`` items: numbers, words for the choices (``selection.distance map``), or
+    comma lists for the tuples (``clusters.pull_in 0.75,0.5``; ``none``: empty)."""
+    if text == "none":
+        return ()
+    if "," in text:
+        return tuple(float(part) for part in text.split(",") if part)
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def show(value):
+    if isinstance(value, tuple):
+        return ",".join(f"{v:g}" for v in value) or "none"
+    return f"{value:g}" if isinstance(value, float) else value
+
+
 def mean(values):
     return sum(values) / len(values) if values else float("nan")
 
@@ -49,7 +68,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("worlds", nargs="+", help="names in worlds/ (corridor cafeteria ...)")
     parser.add_argument("--param", required=True)
-    parser.add_argument("--values", nargs="+", type=float, required=True)
+    parser.add_argument("--values", nargs="+", type=number_or_word, required=True)
     parser.add_argument("--trials", type=int, default=5, help="seeds FIRST..FIRST+N-1")
     parser.add_argument("--first-seed", type=int, default=0,
                         help="first seed (the paper experiment runs 0-4: choose a setting "
@@ -70,13 +89,13 @@ def main():
     with ProcessPoolExecutor(args.workers) as pool:
         rows = list(pool.map(one_trial, jobs))
     for world, value, seed, r in rows:
-        print(f"{world} {args.param}={value:g} seed {seed}: {r.outcome}, {r.time_s:.1f} s, "
+        print(f"{world} {args.param}={show(value)} seed {seed}: {r.outcome}, {r.time_s:.1f} s, "
               f"{r.distance_m:.1f} m, {r.candidates} candidates")
     for world in args.worlds:
         for value in args.values:
             runs = [r for w, v, _, r in rows if w == world and v == value]
             done = [r for r in runs if r.reached]
-            print(f"{world} {args.param}={value:g}: reached {len(done)}/{len(runs)}, time "
+            print(f"{world} {args.param}={show(value)}: reached {len(done)}/{len(runs)}, time "
                   f"{mean([r.time_s for r in done]):.1f} s, distance "
                   f"{mean([r.distance_m for r in done]):.1f} m, candidates "
                   f"{mean([r.candidates for r in runs]):.0f}")

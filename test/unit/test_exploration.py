@@ -121,14 +121,14 @@ def test_frontier_pooling_equals_the_block_reduction():
     unknown when all are (< 0), the grid padded with unknown to whole blocks."""
     import numpy as np
 
-    from cae_explore.planning.frontier import _pool
+    from cae_explore.planning.graph import pool_blocks
     rng = np.random.default_rng(0)
     for _ in range(200):
         h, w, f = int(rng.integers(1, 40)), int(rng.integers(1, 40)), int(rng.integers(1, 5))
         data = rng.choice(np.array([-1, 0, 30, 60, 100], np.int8), (h, w))
         padded = np.pad(data, ((0, -h % f), (0, -w % f)), constant_values=-1)
         blocks = padded.reshape(padded.shape[0] // f, f, padded.shape[1] // f, f)
-        occupied, unknown, factor = _pool(data, f)
+        occupied, unknown, factor = pool_blocks(data, f)
         assert factor == f
         assert np.array_equal(occupied, (blocks >= 50).any(axis=(1, 3)))
         assert np.array_equal(unknown, (blocks < 0).all(axis=(1, 3)))

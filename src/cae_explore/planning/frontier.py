@@ -29,7 +29,7 @@ from scipy.ndimage import distance_transform_edt
 from scipy.sparse.csgraph import dijkstra
 
 from ..params import check_bool, check_number
-from .graph import grid_graph, trace_path
+from .graph import cell_centres, grid_graph, pool_blocks, trace_path
 
 
 @dataclass(frozen=True)
@@ -90,7 +90,7 @@ def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=
 
 def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     """Steps 1-3 on the OccupancyGrid-style ``data`` ``(H, W)`` laid out as ``grid``."""
-    cells = _pool(data, max(1, int(round(params.resolution / grid.resolution))))
+    cells = pool_blocks(data, max(1, int(round(params.resolution / grid.resolution))))
     if cells is None:
         return None
     occupied, unknown, res = cells[0], cells[1], grid.resolution * cells[2]
@@ -99,7 +99,7 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     clearance = distance_transform_edt(~occupied) * res
     traversable = free & (clearance > params.robot_radius + params.inflation)
     frontier = traversable & _touches(unknown)
-    centres = _centres(grid.origin, res, ny, nx)
+    centres = cell_centres(grid.origin, res, ny, nx)
     start = _nearest_traversable(traversable, centres, robot_xy)
     if start is None or not frontier.any():
         return None
@@ -129,27 +129,6 @@ def carrot(path, robot_xy, lookahead):
     return path[min(nearest + k, len(path) - 1)].copy()
 
 
-def _pool(data, factor):
-    """``(occupied, unknown, factor)`` bool rasters of ``data`` in blocks of factor^2 cells."""
-    h, w = data.shape
-    if h == 0 or w == 0:
-        return None
-    ph, pw = -h % factor, -w % factor
-    padded = np.pad(data, ((0, ph), (0, pw)), constant_values=-1)
-    occupied_cells, unknown_cells = padded >= 50, padded < 0
-    # A block's cells are the factor^2 strided views' elements at its index: or-ing (and-
-    # ing) the views is a reduction over the blocks that numpy does fast, unlike a
-    # reduction over two axes of a 4-D view.
-    occupied = occupied_cells[::factor, ::factor].copy()
-    unknown = unknown_cells[::factor, ::factor].copy()
-    for i in range(factor):
-        for j in range(factor):
-            if i or j:
-                occupied |= occupied_cells[i::factor, j::factor]
-                unknown &= unknown_cells[i::factor, j::factor]
-    return occupied, unknown, factor
-
-
 def _touches(mask):
     """Cells with a 4-neighbour in ``mask``."""
     out = np.zeros_like(mask)
@@ -158,12 +137,6 @@ def _touches(mask):
     out[:, 1:] |= mask[:, :-1]
     out[:, :-1] |= mask[:, 1:]
     return out
-
-
-def _centres(origin, res, ny, nx):
-    gx, gy = np.meshgrid(origin[0] + (np.arange(nx) + 0.5) * res,
-                         origin[1] + (np.arange(ny) + 0.5) * res)
-    return np.stack([gx.ravel(), gy.ravel()], axis=1)
 
 
 def _nearest_traversable(traversable, centres, robot_xy, reach=2.0):

@@ -30,3 +30,34 @@ def trace_path(pred, source, target):
     while path[-1] != source:
         path.append(pred[path[-1]])
     return np.array(path[::-1])
+
+
+def pool_blocks(data, factor):
+    """``(occupied, unknown, factor)`` bool rasters of the OccupancyGrid-style ``data`` ``(H, W)``
+    (-1 unknown, >= 50 occupied) in blocks of factor^2 cells: a block is occupied if any of its
+    cells is, unknown if all are; None for an empty raster."""
+    h, w = data.shape
+    if h == 0 or w == 0:
+        return None
+    ph, pw = -h % factor, -w % factor
+    padded = np.pad(data, ((0, ph), (0, pw)), constant_values=-1)
+    occupied_cells, unknown_cells = padded >= 50, padded < 0
+    # A block's cells are the factor^2 strided views' elements at its index: or-ing (and-
+    # ing) the views is a reduction over the blocks that numpy does fast, unlike a
+    # reduction over two axes of a 4-D view.
+    occupied = occupied_cells[::factor, ::factor].copy()
+    unknown = unknown_cells[::factor, ::factor].copy()
+    for i in range(factor):
+        for j in range(factor):
+            if i or j:
+                occupied |= occupied_cells[i::factor, j::factor]
+                unknown &= unknown_cells[i::factor, j::factor]
+    return occupied, unknown, factor
+
+
+def cell_centres(origin, res, ny, nx):
+    """``(ny * nx, 2)`` centres (m) of the cells of a raster with lower-left corner ``origin``
+    and cell size ``res``, in node order ``iy * nx + ix``."""
+    gx, gy = np.meshgrid(origin[0] + (np.arange(nx) + 0.5) * res,
+                         origin[1] + (np.arange(ny) + 0.5) * res)
+    return np.stack([gx.ravel(), gy.ravel()], axis=1)

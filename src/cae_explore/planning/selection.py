@@ -6,7 +6,10 @@ Two heuristics:
   - w_unknown x (unknown fraction of the map round c) + penalties`` where the penalties
   grow near visited candidates and near failed ones / blacklisted areas (Gaussian bumps).
   It prefers candidates that lead toward the goal, are near, open onto unexplored space,
-  and do not send the robot back where it was.
+  and do not send the robot back where it was. With ``distance = "map"`` the two
+  distances are shortest paths over the built map, unknown space passable
+  (:mod:`.geodesic`), so a candidate behind a wall seen so far, or at the mouth of a dead
+  end, costs what the way round costs; ``"straight"``: straight lines.
 * ``gdae``: GDAE / IDLE's published form,
   ``tanh(exp((d_rc/l1)^2) / exp((l2/l1)^2)) l2 + d_cg + min(50, exp(mean map value))``
   over a 15 x 15 cell window, with map values unknown 0, free 1, obstacle 5.
@@ -19,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import check_choice, check_number
+from .geodesic import map_distances
 from .store import FAILED, VISITED
 
 
@@ -34,6 +38,12 @@ class SelectionParams:
         l1, l2: GDAE's distance scales, m.
         switch_ratio: a new candidate replaces the current waypoint only if its cost is
             below switch_ratio x the current one (hysteresis), (0, 1].
+        distance: ``map`` or ``straight``, how cae measures d(c, goal) and d(robot, c).
+        map_cell: planning cell of the map distances, m.
+        map_clearance: cells nearer an obstacle than this are not passable, m (the robot
+            radius 0.177 plus 0.08, as the frontier planner's).
+        unreachable_cost: added (m) to a candidate no path over the map reaches, or from
+            which none reaches the goal (it is then measured in straight lines).
     """
 
     heuristic: str = "cae"
@@ -46,9 +56,17 @@ class SelectionParams:
     l1: float = 5.0
     l2: float = 10.0
     switch_ratio: float = 0.8
+    distance: str = "map"
+    map_cell: float = 0.2
+    map_clearance: float = 0.257
+    unreachable_cost: float = 100.0
 
     def __post_init__(self):
         check_choice("selection.heuristic", self.heuristic, {"cae", "gdae"})
+        check_choice("selection.distance", self.distance, {"map", "straight"})
+        check_number("selection.map_cell", self.map_cell, 0.01, 5, "m")
+        check_number("selection.map_clearance", self.map_clearance, 0, 5, "m")
+        check_number("selection.unreachable_cost", self.unreachable_cost, 0, 1e6, "m")
         for name in ("w_robot", "w_unknown", "visited_penalty", "failed_penalty"):
             check_number(f"selection.{name}", getattr(self, name), 0, 1000)
         for name in ("window", "penalty_sigma", "l1", "l2"):
@@ -74,6 +92,12 @@ def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=(
         near = np.tanh(np.exp((d_rc / l1) ** 2) / math.exp((l2 / l1) ** 2)) * l2
         info = np.minimum(50.0, np.exp(_window_values(grid, c, 7, gdae=True)))
         return near + d_cg + info
+    if params.distance == "map" and grid is not None:
+        map_cg, map_rc = map_distances(grid, goal_xy, robot_xy, c, params.map_cell,
+                                       params.map_clearance)
+        lost = ~(np.isfinite(map_cg) & np.isfinite(map_rc))
+        d_cg = np.where(lost, d_cg + params.unreachable_cost, map_cg)
+        d_rc = np.where(lost, d_rc, map_rc)
     cost = d_cg + params.w_robot * d_rc
     if grid is not None:
         half = max(1, int(round(params.window / grid.resolution)))
