@@ -5,7 +5,7 @@ import pytest
 from cae_explore.errors import ParameterError
 from cae_explore.mapping import GridParams, OccupancyGrid
 from cae_explore.planning import CandidateStore, SelectionParams, candidate_costs
-from cae_explore.planning.geodesic import map_distances
+from cae_explore.planning.geodesic import distances_to_goal
 
 
 def grid_with_walls(walls):
@@ -21,14 +21,11 @@ def grid_with_walls(walls):
 def test_on_an_open_map_the_map_distance_is_the_straight_one():
     grid = grid_with_walls(np.zeros((100, 100), bool))
     points = np.array([[1.0, 1.0], [8.0, 2.0], [5.0, 9.0]])
-    goal, robot = np.array([9.0, 9.0]), np.array([1.0, 5.0])
-    to_goal, to_robot = map_distances(grid, goal, robot, points, 0.2, 0.25)
-    straight_goal = np.hypot(*(points - goal).T)
-    straight_robot = np.hypot(*(points - robot).T)
+    goal = np.array([9.0, 9.0])
+    to_goal = distances_to_goal(grid, goal, points, 0.2, 0.25)
+    straight = np.hypot(*(points - goal).T)
     # 8-connected cell paths: at most 8 % longer than a straight line, plus a cell or two.
-    assert np.all(to_goal >= straight_goal - 0.45) and np.all(to_goal <= 1.09 * straight_goal + 0.45)
-    assert np.all(to_robot >= straight_robot - 0.45)
-    assert np.all(to_robot <= 1.09 * straight_robot + 0.45)
+    assert np.all(to_goal >= straight - 0.45) and np.all(to_goal <= 1.09 * straight + 0.45)
 
 
 def test_a_wall_seen_between_a_candidate_and_the_goal_costs_the_way_round():
@@ -38,7 +35,7 @@ def test_a_wall_seen_between_a_candidate_and_the_goal_costs_the_way_round():
     grid = grid_with_walls(walls)
     goal, robot = np.array([2.0, 8.0]), np.array([5.0, 2.0])
     points = np.array([[2.0, 4.0], [9.0, 4.0]])
-    to_goal, _ = map_distances(grid, goal, robot, points, 0.2, 0.25)
+    to_goal = distances_to_goal(grid, goal, points, 0.2, 0.25)
     # (2, 4) is 4 m from the goal in a line but must go round the wall's end at x = 8 m.
     way_round = np.hypot(8.3 - 2.0, 5.0 - 4.0) + np.hypot(8.3 - 2.0, 8.0 - 5.0)
     assert to_goal[0] > 0.95 * way_round
@@ -52,8 +49,7 @@ def test_a_wall_seen_between_a_candidate_and_the_goal_costs_the_way_round():
 def test_the_goal_and_points_outside_the_map_are_reached_through_unknown_space():
     grid = grid_with_walls(np.zeros((100, 100), bool))
     goal = np.array([25.0, -7.0])              # far outside the 10 x 10 m map
-    to_goal, _ = map_distances(grid, goal, np.array([5.0, 5.0]),
-                               np.array([[5.0, 5.0], [12.0, 5.0]]), 0.2, 0.25)
+    to_goal = distances_to_goal(grid, goal, np.array([[5.0, 5.0], [12.0, 5.0]]), 0.2, 0.25)
     straight = np.hypot(*(np.array([[5.0, 5.0], [12.0, 5.0]]) - goal).T)
     assert np.all(np.isfinite(to_goal)) and np.all(to_goal <= 1.09 * straight + 0.45)
 
@@ -64,8 +60,8 @@ def test_a_candidate_sealed_off_by_walls_is_unreachable_and_costs_extra():
     grid = grid_with_walls(walls)
     goal, robot = np.array([1.0, 1.0]), np.array([3.0, 1.0])
     points = np.array([[7.5, 7.5], [3.0, 3.0]])
-    to_goal, to_robot = map_distances(grid, goal, robot, points, 0.2, 0.25)
-    assert np.isinf(to_goal[0]) and np.isinf(to_robot[0]) and np.isfinite(to_goal[1])
+    to_goal = distances_to_goal(grid, goal, points, 0.2, 0.25)
+    assert np.isinf(to_goal[0]) and np.isfinite(to_goal[1])
     params = SelectionParams(w_unknown=0.0)
     costs = candidate_costs(params, _store(points), np.arange(2), robot, goal, grid)
     straight = candidate_costs(SelectionParams(w_unknown=0.0, distance="straight"),

@@ -1,14 +1,14 @@
 """Distances over the built map, for the selection heuristic: how far a candidate really is
-from the goal (and from the robot) once the walls seen so far are in the way.
+from the goal once the walls seen so far are in the way.
 
 A straight-line distance to the goal ranks a candidate at the mouth of a dead end, or on the
 near side of a long wall, as well as one on the way round it. Here the map is pooled to
 ``cell`` blocks (occupied if any map cell is, unknown if all are); cells nearer than
 ``clearance`` to an occupied block are blocked, every other cell, unknown ones included,
 is passable (optimistic: the unseen part of the building may be open). One Dijkstra from
-the goal's cell and one from the robot's (8-connected, scipy's csgraph) give both
-distances for every candidate. The raster is cut (or grown with unknown cells) to the box
-round its known cells, the goal, the robot and every candidate. A point whose cell is blocked (a candidate next to a
+the goal's cell (8-connected, scipy's csgraph) gives the distance of every candidate. The
+raster is cut (or grown with unknown cells) to the box round its known cells, the goal
+and every candidate. A point whose cell is blocked (a candidate next to a
 wall, at this coarse cell) takes its least distance over the 3 x 3 cells round it; one no
 path reaches gets ``inf``. All in the grid's (odom) frame, m. Our choice: the paper's
 heuristic is lost.
@@ -20,20 +20,20 @@ from scipy.sparse.csgraph import dijkstra
 from .graph import grid_graph, pool_blocks
 
 
-def map_distances(grid, goal_xy, robot_xy, points_xy, cell, clearance):
-    """Shortest-path distances over the built map.
+def distances_to_goal(grid, goal_xy, points_xy, cell, clearance):
+    """Shortest-path distances from points to the goal over the built map.
 
     Args:
         grid: :class:`~cae_explore.mapping.OccupancyGrid`.
-        goal_xy, robot_xy: ``(2,)`` m. points_xy: ``(P, 2)`` m, the candidates.
+        goal_xy: ``(2,)`` m. points_xy: ``(P, 2)`` m, the candidates.
         cell: planning cell, m (the map is pooled to about this).
         clearance: blocks nearer than this to an occupied block are blocked, m.
     Returns:
-        ``(to_goal, to_robot)``, each ``(P,)`` m; ``inf`` where no path reaches.
+        ``(P,)`` m; ``inf`` where no path reaches.
     """
     points = np.asarray(points_xy, np.float64).reshape(-1, 2)
     if len(points) == 0:
-        return np.zeros(0), np.zeros(0)
+        return np.zeros(0)
     factor = max(1, int(round(cell / grid.resolution)))
     pooled = pool_blocks(grid.to_msg_data(), factor)
     res = grid.resolution * factor
@@ -42,22 +42,19 @@ def map_distances(grid, goal_xy, robot_xy, points_xy, cell, clearance):
     else:
         occupied, known = pooled[0], ~pooled[1]
     occupied, origin = _window(occupied, known, grid.origin, res,
-                               np.vstack([points, goal_xy, robot_xy]))
+                               np.vstack([points, goal_xy]))
     ny, nx = occupied.shape
     passable = distance_transform_edt(~occupied) * res > clearance
-    goal_cell, robot_cell = _cell(goal_xy, origin, res), _cell(robot_xy, origin, res)
-    # The goal and the robot are where the paths start, blocked or not (a goal drawn next
-    # to a wall; the robot brushing one at this cell size).
-    passable[goal_cell[1], goal_cell[0]] = passable[robot_cell[1], robot_cell[0]] = True
-    sources = [goal_cell[1] * nx + goal_cell[0], robot_cell[1] * nx + robot_cell[0]]
-    lengths = dijkstra(grid_graph(passable, res), directed=False, indices=sources)
+    gx, gy = _cell(goal_xy, origin, res)
+    passable[gy, gx] = True  # where the paths start, blocked or not (a goal by a wall)
+    lengths = dijkstra(grid_graph(passable, res), directed=False, indices=gy * nx + gx)
     ix, iy = _cell(points, origin, res)
-    best = np.full((2, len(points)), np.inf)
+    best = np.full(len(points), np.inf)
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
             jx, jy = np.clip(ix + dx, 0, nx - 1), np.clip(iy + dy, 0, ny - 1)
-            best = np.minimum(best, lengths[:, jy * nx + jx])
-    return best[0], best[1]
+            best = np.minimum(best, lengths[jy * nx + jx])
+    return best
 
 
 def _cell(xy, origin, res):

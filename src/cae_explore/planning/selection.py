@@ -6,10 +6,12 @@ Two heuristics:
   - w_unknown x (unknown fraction of the map round c) + penalties`` where the penalties
   grow near visited candidates and near failed ones / blacklisted areas (Gaussian bumps).
   It prefers candidates that lead toward the goal, are near, open onto unexplored space,
-  and do not send the robot back where it was. With ``distance = "map"`` the two
-  distances are shortest paths over the built map, unknown space passable
-  (:mod:`.geodesic`), so a candidate behind a wall seen so far, or at the mouth of a dead
-  end, costs what the way round costs; ``"straight"``: straight lines.
+  and do not send the robot back where it was. With ``distance = "map"`` d(c, goal) is the
+  shortest path over the built map, unknown space passable (:mod:`.geodesic`), so a
+  candidate behind a wall seen so far, or at the mouth of a dead end, costs what the way
+  round costs; ``"straight"``: a straight line. d(robot, c) is always straight: a
+  candidate is made in the robot's line of sight (measuring it over the map too cost a
+  second Dijkstra and did not shorten the runs in 30 trials, session 9).
 * ``gdae``: GDAE / IDLE's published form,
   ``tanh(exp((d_rc/l1)^2) / exp((l2/l1)^2)) l2 + d_cg + min(50, exp(mean map value))``
   over a 15 x 15 cell window, with map values unknown 0, free 1, obstacle 5.
@@ -22,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import check_choice, check_number
-from .geodesic import map_distances
+from .geodesic import distances_to_goal
 from .store import FAILED, VISITED
 
 
@@ -38,12 +40,12 @@ class SelectionParams:
         l1, l2: GDAE's distance scales, m.
         switch_ratio: a new candidate replaces the current waypoint only if its cost is
             below switch_ratio x the current one (hysteresis), (0, 1].
-        distance: ``map`` or ``straight``, how cae measures d(c, goal) and d(robot, c).
+        distance: ``map`` or ``straight``, how cae measures d(c, goal).
         map_cell: planning cell of the map distances, m.
         map_clearance: cells nearer an obstacle than this are not passable, m (the robot
             radius 0.177 plus 0.08, as the frontier planner's).
-        unreachable_cost: added (m) to a candidate no path over the map reaches, or from
-            which none reaches the goal (it is then measured in straight lines).
+        unreachable_cost: added (m) to the straight d(c, goal) of a candidate from which no
+            path over the map reaches the goal.
     """
 
     heuristic: str = "cae"
@@ -93,11 +95,8 @@ def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=(
         info = np.minimum(50.0, np.exp(_window_values(grid, c, 7, gdae=True)))
         return near + d_cg + info
     if params.distance == "map" and grid is not None:
-        map_cg, map_rc = map_distances(grid, goal_xy, robot_xy, c, params.map_cell,
-                                       params.map_clearance)
-        lost = ~(np.isfinite(map_cg) & np.isfinite(map_rc))
-        d_cg = np.where(lost, d_cg + params.unreachable_cost, map_cg)
-        d_rc = np.where(lost, d_rc, map_rc)
+        over_map = distances_to_goal(grid, goal_xy, c, params.map_cell, params.map_clearance)
+        d_cg = np.where(np.isfinite(over_map), over_map, d_cg + params.unreachable_cost)
     cost = d_cg + params.w_robot * d_rc
     if grid is not None:
         half = max(1, int(round(params.window / grid.resolution)))
