@@ -13,6 +13,7 @@ def test_merge_within_radius_and_refuse_near_deleted():
     store.state[1] = DELETED
     assert store.add([[1.5, 0.0]], 0, 1.0) == 0   # 0.4 m from a deleted one
     assert store.add([[1.95, 0.0]], 0, 1.0) == 1  # 0.85 m from the deleted one, fine
+    assert (store.generated, store.stored) == (5, 3)  # offered, and kept as distinct
 
 
 def test_prune_deletes_open_candidates_next_to_a_hit():

@@ -56,6 +56,11 @@ class CandidateStore:
     def __len__(self):
         return len(self.xy)
 
+    @property
+    def stored(self):
+        """How many distinct candidates were ever stored (offers not merged into another)."""
+        return self._next_id
+
     def open_indices(self):
         return np.nonzero(self.state == OPEN)[0]
 
