@@ -112,6 +112,10 @@ def main(argv=None):
     av.add_argument("--max-steps", type=int, default=300,
                     help="episode limit in 0.1 s steps (default 300 = 30 s)")
     av.add_argument("--out", required=True)
+    for parser_ in (ev, av):
+        parser_.add_argument("--safety", action="store_true",
+                             help="pass the actions through the safety layer first, as the "
+                                  "policy node does")
     pt = sub.add_parser("plot-training", help="average-reward curves from training logs")
     pt.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
     pt.add_argument("--out", required=True)
@@ -212,9 +216,11 @@ def main(argv=None):
         summaries = []
         for world in worlds:
             for model in args.models:
-                csv_path = out / f"{Path(model).stem}_{Path(world).stem}.csv" if out else None
+                stem = Path(model).stem + ("_safety" if args.safety else "")
+                csv_path = out / f"{stem}_{Path(world).stem}.csv" if out else None
                 summaries.append(evaluate(model, world, args.episodes,
-                                          max_steps=args.max_steps, per_episode_csv=csv_path))
+                                          max_steps=args.max_steps, per_episode_csv=csv_path,
+                                          safety=args.safety))
                 print(json.dumps(asdict(summaries[-1])), flush=True)
         table = summaries_table(summaries)
         print(table)

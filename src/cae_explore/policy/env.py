@@ -98,6 +98,11 @@ class NavigationEnv(gym.Env):
                 "goal_distance": d_goal, "min_distance": d_min}
         return self._observe(result), float(reward), event is not None, truncated, info
 
+    @property
+    def beams(self):
+        """:class:`~cae_explore.perception.Beams` of the scan behind the last observation."""
+        return self._beams
+
     # ---------------------------------------------------------------- internals
 
     def _observe(self, result):

@@ -1,7 +1,10 @@
 """Seeded evaluation of an actor: success, collision and timeout rates, closeness to people.
 
 ``evaluate(model, world, episodes)`` runs the numpy actor (what the robot runs) in
-:class:`~cae_explore.policy.env.NavigationEnv` for seeded episodes. Seeds start at
+:class:`~cae_explore.policy.env.NavigationEnv` for seeded episodes; with ``safety`` its
+commands pass the :class:`~cae_explore.safety.SafetyLayer` first, as in the policy node and
+the headless runner, so the figures are the whole local controller's rather than the
+model's alone. Seeds start at
 ``UNSEEN_SEED`` = 2^31, above every seed the trainer draws (it draws below 2^31 - 1), so
 training worlds evaluated here are layouts the policy never saw.
 """
@@ -13,8 +16,10 @@ from pathlib import Path
 import numpy as np
 
 from ..params import check_int
+from ..safety import SafetyLayer, SafetyParams
 from .actor import NumpyActor
 from .env import NavigationEnv
+from .observation import scale_action, unscale_action
 
 UNSEEN_SEED = 2 ** 31
 
@@ -32,19 +37,29 @@ class EvalSummary:
 
 
 def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=300,
-             goal_range=None, per_episode_csv=None):
+             goal_range=None, per_episode_csv=None, safety=False):
     check_int("eval.episodes", episodes, 1, 10 ** 6)
     actor = NumpyActor.load(model_path)
     env = NavigationEnv(world_path, observation=actor.observation, max_steps=max_steps)
+    limits = actor.observation
+    if safety:  # the layer's defaults, within the model's own speed limits
+        safety_params = SafetyParams(v_max=limits.v_max, w_max=limits.w_max)
     if goal_range is not None:
         env.set_goal_range(*goal_range)
     events, times, closest = [], [], math.inf
     rows = []
     for k in range(episodes):
         obs, _ = env.reset(seed=seed + k)
+        layer = SafetyLayer(safety_params) if safety else None
         ep_closest = math.inf
         while True:
-            obs, _, terminated, truncated, info = env.step(actor(obs))
+            action = actor(obs)
+            if layer is not None:  # the scan and odometry are this step's: never stale
+                now = env.steps * env.dt
+                v, w = layer.filter(now, *scale_action(action, limits), env.beams.points(),
+                                    now, now)
+                action = unscale_action(v, w, limits)
+            obs, _, terminated, truncated, info = env.step(action)
             peds = env.result.pedestrians
             if len(peds):
                 gt = env.result.ground_truth
@@ -67,7 +82,8 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=3
             writer.writeheader()
             writer.writerows(rows)
     n = len(events)
-    return EvalSummary(model=Path(model_path).name, world=Path(world_path).stem, episodes=n,
+    name = Path(model_path).name + (" + safety layer" if safety else "")
+    return EvalSummary(model=name, world=Path(world_path).stem, episodes=n,
                        success=events.count("goal") / n, collision=events.count("collision") / n,
                        timeout=events.count("timeout") / n,
                        min_pedestrian_distance_m=closest if math.isfinite(closest) else float("nan"),
