@@ -93,5 +93,6 @@ frontier:                   # last resort before "unreachable": a path over the 
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8,
 #             distance: map, map_cell: 0.2, map_clearance: 0.257, unreachable_cost: 100.0}
-#   (by default each method uses its own heuristic; distance: map measures cae's distances
-#   as shortest paths over the built map, unknown space passable; straight: straight lines)
+#   (by default each method uses its own heuristic; distance: map measures cae's
+#   candidate-goal distance as the shortest path over the built map, unknown space
+#   passable; straight: a straight line)
