@@ -64,15 +64,20 @@ def go_to_point(params, pose, waypoint, beams):
 def free_distance(points, headings, half_width):
     """How far a corridor of ``half_width`` is free along each heading (robot frame), m.
 
-    ``points`` ``(H, 2)`` obstacles, ``headings`` ``(K,)`` rad. ``inf`` where nothing blocks.
+    ``points`` ``(H, 2)`` obstacles, ``headings`` ``(K,)`` rad. ``inf`` where nothing blocks;
+    negative where a point ahead is already nearer than ``half_width``.
     """
     if len(points) == 0:
         return np.full(len(headings), np.inf)
     c, s = np.cos(headings), np.sin(headings)
     along = points[:, 0, None] * c + points[:, 1, None] * s          # (H, K)
     across = -points[:, 0, None] * s + points[:, 1, None] * c
-    blocks = (np.abs(across) < half_width) & (along > -half_width)
-    # The robot's front touches the point when its centre is this far along the heading.
+    # Only points ahead can be driven into: moving along the heading takes the robot away
+    # from one with along <= 0, even one already nearer than half_width (a robot pressed
+    # against a corner must be able to leave it, not find every heading blocked).
+    blocks = (np.abs(across) < half_width) & (along > 0.0)
+    # The robot's front touches the point when its centre is this far along the heading
+    # (negative: it already overlaps the corridor's disc, so the heading is blocked).
     reach = along - np.sqrt(np.maximum(half_width ** 2 - across ** 2, 0.0))
     return np.where(blocks, reach, np.inf).min(axis=0)
 
