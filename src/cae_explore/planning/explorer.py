@@ -143,6 +143,7 @@ class Explorer:
         self._frontier_failing_since = None  # time of the first of the plans in a row that
         # found no frontier (None: the last plan found one)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
+        self._costs_memo = None  # (key, costs) of the last open_costs call
 
     # ------------------------------------------------------------------ public
 
@@ -207,6 +208,24 @@ class Explorer:
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
         return Decision(DRIVE, waypoint=self.waypoint.copy())
+
+    def open_costs(self, robot):
+        """``(indices, costs)``: the store's open candidates and their heuristic costs
+        (:func:`~.selection.candidate_costs`) for the robot at ``robot`` (odom xy, m).
+
+        Remembered until the robot, the store, the map or the blacklist change:
+        the map distances cost a Dijkstra, and one update may ask twice (a cheaper
+        candidate found, then the selection)."""
+        idx = self.store.open_indices()
+        data = self.grid.to_msg_data()  # replaced, not changed in place, when the map changes
+        key = (float(robot[0]), float(robot[1]), self.store.ids.tobytes(),
+               self.store.state.tobytes(), len(self.blacklist))
+        memo = self._costs_memo
+        if memo is None or memo[0] != key or memo[1] is not data:
+            costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
+                                    self.grid, self.blacklist)
+            self._costs_memo = memo = (key, data, costs)
+        return idx, memo[2]
 
     def finish(self, outcome):
         """End the run with ``outcome`` (reached, unreachable, timeout, collision)."""
@@ -287,11 +306,9 @@ class Explorer:
         index = None if self.waypoint_id is None else self.store.index_of(self.waypoint_id)
         if index is None:
             return False
-        idx = self.store.open_indices()
-        if len(idx) < 2:
+        if len(self.store.open_indices()) < 2:
             return False
-        costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
-                                self.grid, self.blacklist)
+        idx, costs = self.open_costs(robot)
         mine = costs[idx == index]
         return len(mine) == 1 and costs.min() < self.params.selection.switch_ratio * mine[0]
 
@@ -308,8 +325,7 @@ class Explorer:
                     return
                 self.state, self._look_started, self._looked = LOOK_AROUND, time, True
             return
-        costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
-                                self.grid, self.blacklist)
+        idx, costs = self.open_costs(robot)
         best = idx[int(np.argmin(costs))]
         self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)

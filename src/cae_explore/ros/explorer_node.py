@@ -30,7 +30,6 @@ from cae_explore.msg import CandidateArray, ExplorationStatus
 from cae_explore.params import check_bool, check_choice, check_number
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.planning.config import explorer_params_from_dict
-from cae_explore.planning.selection import candidate_costs
 from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.perception.odometry import OdometryGate
 from cae_explore.perception.stamps import StampOrder
@@ -210,11 +209,8 @@ class ExplorerNode:
                 return
             store = ex.store
             costs = np.full(len(store), np.nan)
-            idx = store.open_indices()
-            if len(idx):
-                costs[idx] = candidate_costs(ex.params.selection, store, idx,
-                                             np.array(self.odom[:2]), ex.goal, ex.grid,
-                                             ex.blacklist)
+            idx, open_costs = ex.open_costs(np.array(self.odom[:2]))
+            costs[idx] = open_costs
             stamp = rospy.Time.now()
             frame = self.p["odom_frame"]
             self.pub_candidates.publish(convert.candidates_msg(store, costs, frame, stamp))
