@@ -12,7 +12,11 @@ fi
 export PYENV_VERSION=system
 # catkin's setup scripts reference unset variables; source them without nounset.
 _cae_nounset=$(set +o | grep nounset); set +u
+# Sourced with no arguments: catkin's setup script reads its caller's ("--help" in
+# "tools/env.sh cae-explore run --help" would go to its own option parser).
+_cae_args=("$@"); set --
 source "$_cae_repo/build/ws/devel/setup.bash"
+set -- "${_cae_args[@]}"; unset _cae_args
 eval "$_cae_nounset"
 export PATH="$_cae_repo/.venv/bin:/usr/bin:$PATH"
 export ROS_HOME="$_cae_repo/build/ros_home"
