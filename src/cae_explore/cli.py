@@ -17,11 +17,11 @@ Commands:
     bench WORLD... --methods cae gdae dijkstra --trials N --workers K --out DIR [--bags]
 """
 import argparse
-import json
 import sys
 from dataclasses import asdict
 from pathlib import Path
 
+from . import jsonout
 from .policy.rewards import TTC_ZONE_SPEEDS, RewardParams
 
 # The actor the explorers drive with unless told: the one the launch files use.
@@ -176,7 +176,7 @@ def main(argv=None):
                                           policy=_policy(args, parser))
         if out:
             _save_run_files(out, result, explorer, sim)
-        print(json.dumps(asdict(result)))
+        print(jsonout.dumps(asdict(result)))
     elif args.command == "analyze":
         from .analysis.bags import analyze_bags
         from .analysis.tables import world_tables, write_results
@@ -221,7 +221,7 @@ def main(argv=None):
                 summaries.append(evaluate(model, world, args.episodes,
                                           max_steps=args.max_steps, per_episode_csv=csv_path,
                                           safety=args.safety))
-                print(json.dumps(asdict(summaries[-1])), flush=True)
+                print(jsonout.dumps(asdict(summaries[-1])), flush=True)
         table = summaries_table(summaries)
         print(table)
         if out:
@@ -245,9 +245,9 @@ def main(argv=None):
                                                             args.window)
             verdict = ("pays" if n_transfer is not None and n_transfer <= n_scratch / 2
                        else "does NOT pay")
-            print(json.dumps({"scratch_final_average": round(final, 3),
-                              "scratch_steps": n_scratch, "transfer_steps": n_transfer,
-                              "transfer": verdict}))
+            print(jsonout.dumps({"scratch_final_average": round(final, 3),
+                                 "scratch_steps": n_scratch, "transfer_steps": n_transfer,
+                                 "transfer": verdict}))
     return 0
 
 
@@ -284,7 +284,7 @@ def _save_run_files(out, result, explorer, sim):
     if len(explorer.store):
         canvas.dots(to_world(explorer.store.xy), (0, 170, 0), 3)
     canvas.save(out / "trajectory.png")
-    (out / "summary.json").write_text(json.dumps(asdict(result), indent=2))
+    (out / "summary.json").write_text(jsonout.dumps(asdict(result), indent=2))
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
 """Bags: a headless run's bag analyses to the run's own numbers; bad bags are named."""
+import json
 from pathlib import Path
 
 import pytest
@@ -52,6 +53,11 @@ def test_report_writes_the_map_the_picture_and_the_summary(run, tmp_path):
     # The saved map is the explorer's own: the same known area as the run reported.
     assert grid.known_area() == pytest.approx(result.map_area_m2, rel=1e-6)
     assert row["reached"] == 1
+    # Strict JSON: what a bag does not hold (clearance, wall time) is null, not NaN.
+    summary = json.loads((tmp_path / "report" / "summary.json").read_text(),
+                         parse_constant=lambda name: pytest.fail(f"summary.json has {name}"))
+    assert summary["min_clearance_m"] is None and summary["wall_s"] is None
+    assert summary["distance_m"] == pytest.approx(result.distance_m, rel=0.02)
 
 
 def test_world_figures_one_per_world_with_a_panel_per_method(run, tmp_path):

@@ -6,12 +6,12 @@ built map with the start, the goal and the candidate points) and ``summary.json`
 results row). ``world_figure(runs, png)`` draws one panel per method for one world, as
 the paper's Figs. 10-12 do. Offline only (rosbags, matplotlib).
 """
-import json
 from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
+from .. import jsonout
 from ..mapping import save_map_files
 from .bags import BagError, read_bag
 
@@ -38,7 +38,7 @@ def write_run_report(bag, out):
     fig.tight_layout()
     fig.savefig(out / "trajectory.png", dpi=120)
     plt.close(fig)
-    (out / "summary.json").write_text(json.dumps(run.row, indent=2))
+    (out / "summary.json").write_text(jsonout.dumps(run.row, indent=2))
     return run.row
 
 
