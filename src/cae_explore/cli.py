@@ -22,6 +22,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 from . import jsonout
+from .errors import CaeError
 from .policy.rewards import TTC_ZONE_SPEEDS, RewardParams
 
 # The actor the explorers drive with unless told: the one the launch files use.
@@ -135,7 +136,14 @@ def main(argv=None):
     bn.add_argument("--bags", action="store_true",
                     help="also write each trial's bag to OUT/bags/ (for analyze)")
     args = parser.parse_args(argv)
+    try:
+        return _dispatch(args, parser)
+    except CaeError as exc:  # a bad file or value: its message, not a traceback
+        parser.exit(2, f"cae-explore {args.command}: error: {exc}\n")
 
+
+def _dispatch(args, parser):
+    """Run the parsed command; returns the exit status."""
     if args.command == "train":
         from .policy.td3 import TD3Config
         from .policy.train import TrainConfig, train

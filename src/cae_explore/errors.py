@@ -17,6 +17,11 @@ class WorldError(CaeError, ValueError):
         where = f"{self.path}: {key}" if key else self.path
         super().__init__(f"{where}: {problem}")
 
+    def __reduce__(self):
+        # Rebuilt from the three fields (the default would call __init__ with the message
+        # alone): a worker process of the benchmark hands its error back to the parent.
+        return type(self), (self.path, self.key, self.problem)
+
 
 class MapImageError(CaeError, ValueError):
     """An occupancy image (PGM or PNG) cannot be decoded."""

@@ -4,6 +4,8 @@ from dataclasses import asdict
 from multiprocessing import get_context
 from pathlib import Path
 
+from ..errors import ParameterError
+from ..params import check_int
 from .tables import world_tables, write_results
 
 
@@ -26,6 +28,13 @@ def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progr
     ``bags``: also write every trial's bag to ``out/bags/WORLD_METHOD_SEED.bag`` (for
     ``cae-explore analyze``).
     """
+    check_int("bench.trials", trials, 1, 10 ** 6)
+    check_int("bench.workers", workers, 1, 1024)
+    if not worlds or not methods:
+        raise ParameterError("bench: needs at least one world and one method")
+    from ..sim import load_world
+    for world in worlds:  # a bad world file fails here, named, before any trial starts
+        load_world(world)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     if bags:

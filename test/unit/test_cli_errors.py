@@ -1,0 +1,67 @@
+"""The command line names a bad file or value in one line (exit status 2), never with a
+traceback, and a benchmark with a bad world fails before any trial starts."""
+import csv
+import pickle
+
+import pytest
+
+from cae_explore import cli
+from cae_explore.errors import WorldError
+
+
+def error_of(capsys, *argv):
+    with pytest.raises(SystemExit) as stop:
+        cli.main(list(argv))
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    return err
+
+
+def test_a_missing_world_file_is_named(capsys, tmp_path):
+    err = error_of(capsys, "run", str(tmp_path / "nope.yaml"))
+    assert "cae-explore run: error:" in err and "nope.yaml: cannot read the world file" in err
+
+
+def test_a_file_that_is_not_yaml_is_named(capsys, repo):
+    err = error_of(capsys, "run", str(repo / "README.md"))
+    assert "README.md: not valid YAML" in err
+
+
+def test_a_negative_seed_is_refused(capsys, repo):
+    err = error_of(capsys, "run", str(repo / "test" / "data" / "u_trap.yaml"), "--seed", "-1")
+    assert "seed: -1 is out of range" in err
+
+
+def test_bench_refuses_no_trials_and_no_workers(capsys, repo, tmp_path):
+    world = str(repo / "test" / "data" / "u_trap.yaml")
+    err = error_of(capsys, "bench", world, "--trials", "0", "--out", str(tmp_path))
+    assert "bench.trials: 0 is out of range" in err
+    err = error_of(capsys, "bench", world, "--workers", "0", "--out", str(tmp_path))
+    assert "bench.workers: 0 is out of range" in err
+
+
+def test_bench_names_a_bad_world_before_starting_trials(capsys, repo, tmp_path):
+    # (It used to hang: the worker's error could not be unpickled in the parent.)
+    good = str(repo / "test" / "data" / "u_trap.yaml")
+    err = error_of(capsys, "bench", good, str(tmp_path / "nope.yaml"), "--trials", "1",
+                   "--out", str(tmp_path / "out"))
+    assert "nope.yaml: cannot read the world file" in err
+    assert not (tmp_path / "out" / "results.csv").exists()
+
+
+def test_world_errors_survive_the_trip_to_another_process():
+    error = pickle.loads(pickle.dumps(WorldError("a.yaml", "walls", "not a list")))
+    assert (error.path, error.key, error.problem) == ("a.yaml", "walls", "not a list")
+    assert str(error) == "a.yaml: walls: not a list"
+
+
+def test_bench_writes_a_row_per_trial(repo, tmp_path):
+    world = str(repo / "test" / "data" / "u_trap.yaml")
+    assert cli.main(["bench", world, "--methods", "cae", "--trials", "1", "--workers", "1",
+                     "--controller", "simple", "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "results.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [(r["world"], r["method"], r["seed"], r["outcome"]) for r in rows] == [
+        ("u_trap", "cae", "0", "reached")]
+    assert "u_trap" in (tmp_path / "table.md").read_text()
