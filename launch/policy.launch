@@ -2,7 +2,9 @@
   <!-- The TD3 policy driving to the explorer's local goal (explorer with controller external). -->
   <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
   <arg name="laser_mount" default="parameters"/>  <!-- or tf -->
-  <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen">
+  <!-- required: a policy that cannot start (missing or mismatched model) ends the launch
+       instead of leaving the robot without commands. -->
+  <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen" required="true">
     <rosparam command="load" file="$(find cae_explore)/params/policy.yaml"/>
     <param name="model" value="$(arg model)"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>

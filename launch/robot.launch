@@ -10,7 +10,10 @@
   <!-- parameters: the profile's laser_x/y/yaw/upside_down; tf: the robot's own TF tree -->
   <arg name="laser_mount" default="parameters"/>
 
-  <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen">
+  <!-- Both required: either refusing to start (a bad parameter, a missing model) ends the
+       launch with its message, instead of leaving the other one running alone. -->
+  <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen"
+        required="true">
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
     <rosparam command="load"
               file="$(find cae_explore)/params/profiles/$(arg profile)/explorer.yaml"/>
@@ -19,7 +22,7 @@
     <param name="laser_mount" value="$(arg laser_mount)"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
-  <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen">
+  <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen" required="true">
     <rosparam command="load" file="$(find cae_explore)/params/policy.yaml"/>
     <rosparam command="load"
               file="$(find cae_explore)/params/profiles/$(arg profile)/policy.yaml"/>
