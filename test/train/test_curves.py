@@ -118,3 +118,27 @@ def test_reward_costs_from_the_command_line_reach_the_training_config(tmp_path):
         TrainConfig(world="w", out="o", k_att=-2.0)
     with pytest.raises(ParameterError, match="train.c_warning"):
         TrainConfig(world="w", out="o", c_warning=-1.0)
+
+
+def test_bad_training_logs_are_named(tmp_path):
+    from cae_explore.policy.curves import TrainingLogError
+    with pytest.raises(TrainingLogError, match="cannot read the training log"):
+        read_episodes(tmp_path / "nowhere")
+    (tmp_path / "episodes.csv").write_text("steps,return,event\n")
+    with pytest.raises(TrainingLogError, match="no episodes logged yet"):
+        read_episodes(tmp_path)
+    (tmp_path / "episodes.csv").write_text("a,b\n1,2\n")
+    with pytest.raises(TrainingLogError, match="not a training log"):
+        read_episodes(tmp_path)
+
+
+def test_a_missing_or_broken_initial_checkpoint_is_named(tmp_path):
+    from cae_explore.policy.actor import PolicyModelError
+    world = str(REPO / "worlds" / "train_static.yaml")
+    with pytest.raises(ParameterError, match="no such checkpoint file"):
+        TrainConfig(world=world, out=str(tmp_path / "a"), init=str(tmp_path / "nope.pt"))
+    broken = tmp_path / "broken.pt"
+    broken.write_bytes(b"not a checkpoint")
+    with pytest.raises(PolicyModelError, match="broken.pt: not a readable checkpoint"):
+        train(TrainConfig(world=world, out=str(tmp_path / "b"), steps=10, init=str(broken)),
+              progress=False)

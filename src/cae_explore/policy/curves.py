@@ -4,14 +4,27 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import CaeError
+
+
+class TrainingLogError(CaeError, ValueError):
+    """A run's episodes.csv is missing, empty or not a training log."""
+
 
 def read_episodes(run_dir):
     """``(steps (E,), returns (E,), events (E,))`` from a run's episodes.csv."""
     path = Path(run_dir) / "episodes.csv"
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as exc:
+        raise TrainingLogError(f"{path}: cannot read the training log ({exc.strerror})") \
+            from None
     if not rows:
-        raise ValueError(f"{path}: no episodes logged yet")
+        raise TrainingLogError(f"{path}: no episodes logged yet")
+    missing = {"steps", "return", "event"} - set(rows[0])
+    if missing:
+        raise TrainingLogError(f"{path}: not a training log (no {', '.join(sorted(missing))})")
     return (np.array([int(r["steps"]) for r in rows]), np.array([float(r["return"]) for r in rows]),
             [r["event"] for r in rows])
 

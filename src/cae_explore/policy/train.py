@@ -22,6 +22,7 @@ import torch
 
 from ..errors import ParameterError
 from ..params import check_bool, check_choice, check_int, check_number
+from .actor import PolicyModelError
 from .env import NavigationEnv
 from .observation import ObservationParams
 from .rewards import TTC_ZONE_SPEEDS, RewardParams
@@ -71,6 +72,8 @@ class TrainConfig:
 
     def __post_init__(self):
         check_choice("train.reward", self.reward, {"static", "transfer"})
+        if self.init is not None and not Path(self.init).is_file():
+            raise ParameterError(f"train.init: {self.init}: no such checkpoint file")
         check_int("train.steps", self.steps, 1, 10 ** 9)
         check_int("train.seed", self.seed, 0, 2 ** 31)
         check_int("train.checkpoint_every", self.checkpoint_every, 1, 10 ** 9)
@@ -107,7 +110,7 @@ def train(config, progress=True):
     steps, episode, wall_before = 0, 0, 0.0
     checkpoint = out / "checkpoint.pt"
     if checkpoint.exists():
-        state = torch.load(checkpoint, weights_only=False)
+        state = load_checkpoint(checkpoint)
         check_observation(checkpoint, state, observation)
         agent.load_state_dict(state["agent"])
         steps, episode, wall_before = state["steps"], state["episode"], state["wall_s"]
@@ -115,7 +118,7 @@ def train(config, progress=True):
         print(f"resuming {out} at step {steps} (episode {episode}); the replay buffer refills")
         keep_log_rows(out / "episodes.csv", CSV_FIELDS, "steps", steps)
     elif config.init:
-        state = torch.load(config.init, weights_only=False)
+        state = load_checkpoint(config.init)
         check_observation(config.init, state, observation, new_lag_ok=True)
         agent.load_state_dict(state["agent"], networks_only=True)
         print(f"starting from {config.init} (networks only)")
@@ -214,6 +217,21 @@ def check_observation(path, state, observation, new_lag_ok=False):
     if saved != wanted:
         raise ParameterError(f"{path}: trained with observation {saved}, this run uses "
                              f"{wanted} (see --motion-cue, --motion-lag)")
+
+
+def load_checkpoint(path):
+    """A checkpoint written by :func:`save_checkpoint`; :class:`PolicyModelError` naming
+    the file when it is missing, unreadable (truncated, not a torch file) or holds no
+    agent."""
+    try:
+        state = torch.load(path, weights_only=False)
+    except FileNotFoundError:
+        raise PolicyModelError(f"{path}: checkpoint not found") from None
+    except Exception as exc:  # torch raises many kinds (zip, pickle, EOF) for a bad file
+        raise PolicyModelError(f"{path}: not a readable checkpoint ({exc})") from None
+    if not isinstance(state, dict) or "agent" not in state:
+        raise PolicyModelError(f"{path}: not a cae_explore training checkpoint (no agent)")
+    return state
 
 
 def save_checkpoint(path, agent, steps, episode, wall_s, observation, **extra):
