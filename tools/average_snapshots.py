@@ -22,12 +22,7 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.policy.actor import NumpyActor, PolicyModelError  # noqa: E402
-
-
-def snapshot_steps(path):
-    """The step count in ``actor_STEPS.npz``, or None for other names."""
-    stem = path.stem
-    return int(stem[6:]) if stem.startswith("actor_") and stem[6:].isdigit() else None
+from eval_snapshots import steps_of  # noqa: E402  (this folder: the snapshot names)
 
 
 def average(files):
@@ -55,8 +50,7 @@ def main():
     if not folder.is_dir():
         parser.error(f"{folder}: no snapshots folder (train with --snapshot-every)")
     files = sorted((p for p in folder.glob("actor_*.npz")
-                    if snapshot_steps(p) is not None
-                    and args.first <= snapshot_steps(p) <= args.last), key=snapshot_steps)
+                    if args.first <= steps_of(p) <= args.last), key=steps_of)
     if not files:
         parser.error(f"{folder}: no snapshot between {args.first} and {args.last} steps")
     try:
@@ -66,7 +60,7 @@ def main():
     model.save(args.out, {"averaged_snapshots": [f"{args.run}/snapshots/{f.name}"
                                                  for f in files]})
     print(f"{args.out}: the mean of {len(files)} snapshots, "
-          f"{snapshot_steps(files[0])} to {snapshot_steps(files[-1])} steps")
+          f"{steps_of(files[0])} to {steps_of(files[-1])} steps")
 
 
 if __name__ == "__main__":

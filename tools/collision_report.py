@@ -23,7 +23,7 @@ sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.policy.actor import NumpyActor  # noqa: E402
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
-from cae_explore.policy.evaluate import UNSEEN_SEED  # noqa: E402
+from cae_explore.policy.evaluate import UNSEEN_SEED, pedestrian_gaps  # noqa: E402
 
 
 def collisions(model, world, episodes):
@@ -45,7 +45,7 @@ def collisions(model, world, episodes):
         if info["event"] != "collision" or len(peds) == 0:
             continue
         gt = env.result.ground_truth
-        gap = np.hypot(peds[:, 0] - gt.x, peds[:, 1] - gt.y) - peds[:, 4] - env.sim.robot.radius
+        gap = pedestrian_gaps(env)
         nearest = int(np.argmin(gap))
         if gap[nearest] > 0.05:  # not a person: a wall
             continue

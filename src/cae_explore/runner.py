@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import check_int, check_number
+from .params import check_number
 from .perception import check_scan
 from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
 from .planning.controller import pursue
@@ -74,7 +74,6 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         ``(TrialResult, explorer, simulator)``.
     """
     check_number("time_limit", time_limit, 0, 1e7, "s", low_open=True)
-    check_int("seed", seed, 0, 2 ** 32 - 1)  # numpy's seeds are unsigned
     check_number("dt", dt, 0, 10, "s", low_open=True)
     if not hasattr(world, "segments"):
         world = load_world(world, start=start, goal=goal)

@@ -143,7 +143,7 @@ class Explorer:
         self._frontier_failing_since = None  # time of the first of the plans in a row that
         # found no frontier (None: the last plan found one)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
-        self._costs_memo = None  # (key, costs) of the last open_costs call
+        self._costs_memo = None  # (key, map data, costs) of the last open_costs call
 
     # ------------------------------------------------------------------ public
 

@@ -60,12 +60,8 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=3
                                     now, now)
                 action = unscale_action(v, w, limits)
             obs, _, terminated, truncated, info = env.step(action)
-            peds = env.result.pedestrians
-            if len(peds):
-                gt = env.result.ground_truth
-                gap = np.hypot(peds[:, 0] - gt.x, peds[:, 1] - gt.y) - peds[:, 4] \
-                    - env.sim.robot.radius
-                ep_closest = min(ep_closest, float(gap.min()))
+            if len(env.result.pedestrians):
+                ep_closest = min(ep_closest, float(pedestrian_gaps(env).min()))
             if terminated or truncated:
                 break
         event = info["event"]
@@ -88,6 +84,13 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=3
                        timeout=events.count("timeout") / n,
                        min_pedestrian_distance_m=closest if math.isfinite(closest) else float("nan"),
                        mean_time_s=float(np.mean(times)) if times else float("nan"))
+
+
+def pedestrian_gaps(env):
+    """``(N,)`` edge-to-edge distances (m, ground truth) from the robot to each person of
+    the ``env``'s last step; negative: overlapping."""
+    peds, gt = env.result.pedestrians, env.result.ground_truth
+    return np.hypot(peds[:, 0] - gt.x, peds[:, 1] - gt.y) - peds[:, 4] - env.sim.robot.radius
 
 
 def bar_chart(summaries, path, title):

@@ -11,7 +11,7 @@ from typing import Optional
 import numpy as np
 
 from ..errors import ParameterError, WorldError
-from ..params import check_number
+from ..params import check_int, check_number
 from .geometry import CastScene, cast, nearest_segment, points_in_polygons
 from .generator import generate_layout
 from .laser import LaserParams, finish_scan
@@ -104,7 +104,10 @@ class Simulator:
 
     def reset(self, seed=None, start=None, goal=None):
         """Start a new run. ``start`` ``(x, y, yaw)`` and ``goal`` ``(x, y)`` override the
-        world's. Training worlds (with a generator) get a new layout from the seed."""
+        world's. Training worlds (with a generator) get a new layout from the seed
+        (None or a whole number >= 0, as numpy takes it)."""
+        if seed is not None:
+            check_int("sim.seed", seed, 0)
         self._rng = np.random.default_rng(seed)
         world = self.base_world
         if world.generator is not None:
