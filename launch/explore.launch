@@ -18,7 +18,7 @@
   <arg name="run_name" default="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
 
   <arg name="laser" default=""/>  <!-- the simulator's laser: "" = the world's (sim.launch) -->
-  <!-- parameters (params/*.yaml laser_x, ...) or tf (the simulator publishes the mount) -->
+  <!-- parameters (params/robot.yaml laser_x, ...) or tf (the simulator publishes the mount) -->
   <arg name="laser_mount" default="parameters"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">
@@ -31,6 +31,7 @@
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen"
         required="true">
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <rosparam command="load" file="$(find cae_explore)/params/robot.yaml" ns="robot"/>
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="external"/>
     <param name="shutdown_on_done" value="$(arg shutdown_on_done)"/>

@@ -5,6 +5,7 @@
   <arg name="goal" default=""/>
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen">
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <rosparam command="load" file="$(find cae_explore)/params/robot.yaml" ns="robot"/>
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="$(arg controller)"/>
     <rosparam param="goal" if="$(eval arg('goal') != '')" subst_value="true">$(arg goal)</rosparam>

@@ -6,6 +6,7 @@
        instead of leaving the robot without commands. -->
   <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen" required="true">
     <rosparam command="load" file="$(find cae_explore)/params/policy.yaml"/>
+    <rosparam command="load" file="$(find cae_explore)/params/robot.yaml" ns="robot"/>
     <param name="model" value="$(arg model)"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>
     <remap from="waypoint" to="cae_explorer/waypoint"/>

@@ -5,9 +5,9 @@
   <arg name="method" default="cae"/>
   <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
   <arg name="cmd_vel" default="/mobile_base/commands/velocity"/>
-  <!-- params/profiles/NAME/{explorer,policy}.yaml: turtlebot2_urg04lx or turtlebot2_utm30lx -->
+  <!-- params/profiles/NAME/{robot,explorer,policy}.yaml: turtlebot2_urg04lx or turtlebot2_utm30lx -->
   <arg name="profile" default="turtlebot2_urg04lx"/>
-  <!-- parameters: the profile's laser_x/y/yaw/upside_down; tf: the robot's own TF tree -->
+  <!-- parameters: the profile's robot.yaml laser_x/y/yaw/upside_down; tf: the robot's own TF tree -->
   <arg name="laser_mount" default="parameters"/>
 
   <!-- Both required: either refusing to start (a bad parameter, a missing model) ends the
@@ -15,8 +15,11 @@
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen"
         required="true">
     <rosparam command="load" file="$(find cae_explore)/params/explorer.yaml"/>
+    <rosparam command="load" file="$(find cae_explore)/params/robot.yaml" ns="robot"/>
     <rosparam command="load"
               file="$(find cae_explore)/params/profiles/$(arg profile)/explorer.yaml"/>
+    <rosparam command="load" ns="robot"
+              file="$(find cae_explore)/params/profiles/$(arg profile)/robot.yaml"/>
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="external"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>
@@ -24,8 +27,11 @@
   </node>
   <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen" required="true">
     <rosparam command="load" file="$(find cae_explore)/params/policy.yaml"/>
+    <rosparam command="load" file="$(find cae_explore)/params/robot.yaml" ns="robot"/>
     <rosparam command="load"
               file="$(find cae_explore)/params/profiles/$(arg profile)/policy.yaml"/>
+    <rosparam command="load" ns="robot"
+              file="$(find cae_explore)/params/profiles/$(arg profile)/robot.yaml"/>
     <param name="model" value="$(arg model)"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>
     <remap from="waypoint" to="cae_explorer/waypoint"/>

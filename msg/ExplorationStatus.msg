@@ -11,3 +11,4 @@ float32 elapsed            # s since the goal was received
 uint32 candidates_generated
 uint32 candidates_open
 float32 map_area           # m^2 of known cells
+float32 turn               # rad/s to turn on the spot while there is no waypoint (look_around)

@@ -1,7 +1,9 @@
 # Parameters of the explorer node (cae_explorer), all private. Units: m, s, rad unless said.
-# Where the CAE paper gives no value the choice is ours (see the docstrings of
-# cae_explore.perception.clusters, cae_explore.planning.*); GDAE's values come from
-# reference/anchors.md.
+# Equal to the dataclass defaults (cae_explore.node_params.ExplorerNodeParams and
+# cae_explore.planning.ExplorerParams; a test keeps them so). The robot (its radius, limits
+# and laser mount) is ~robot: params/robot.yaml. Where the CAE paper gives no value the
+# choice is ours (see the docstrings of cae_explore.perception.clusters and
+# cae_explore.planning.*); GDAE's values are those of its published code.
 # --- the node
 controller: simple          # simple: publish cmd_vel (go-to-point) | external: only ~waypoint
 odom_frame: odom
@@ -14,12 +16,8 @@ scan_odom_tolerance: 0.1    # s, [0, 1]: each scan is mapped with the odometry p
                             # stamp (interpolated); a stamp this far past the newest odometry is
                             # extrapolated, farther is skipped with a warning
 shutdown_on_done: false     # end the node (and a required launch) with the outcome
-laser_mount: parameters     # laser_x/y/yaw/upside_down below | tf: from the odometry's
-                            # child frame to the scan's frame_id
-laser_x: 0.0                # laser mount on base_link, m
-laser_y: 0.0                # m
-laser_yaw: 0.0              # rad
-laser_upside_down: false    # rolled over (upside down): its beam angles are mirrored
+laser_mount: parameters     # parameters: ~robot/laser_* | tf: from the odometry's child
+                            # frame to the scan's frame_id
 world: ""                   # run name published on /cae_explore/run_info (latched, for bags)
 seed: 0                     # recorded in /cae_explore/run_info
 # goal: [x, y]              # in odom_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)
@@ -49,8 +47,7 @@ clusters:
   scale: 0.6                # candidate = scale x cluster centroid
   open_run_deg: 10.0        # narrowest run of no-return bins that makes a candidate, deg
   open_distance: 3.0        # m from the laser for such a candidate
-  robot_radius: 0.177       # m (TurtleBot2)
-  clearance_margin: 0.15    # m of free space round a candidate beyond the radius
+  clearance_margin: 0.15    # m of free space round a candidate beyond ~robot/radius
   sight_margin: 0.03        # m of free space along the way to it beyond the radius
 poi:                        # GDAE's POI thresholds (method gdae)
   fov_deg: 180.0
@@ -79,8 +76,7 @@ grid:
   grow_margin: 10.0         # m
 frontier:                   # last resort before "unreachable": a path over the built map
   resolution: 0.2           # m planning cell (the map is pooled to it)
-  robot_radius: 0.177       # m
-  inflation: 0.08           # m kept beyond the robot radius from occupied cells
+  inflation: 0.08           # m kept beyond ~robot/radius from occupied cells
   goal_weight: 1.0          # cost = path length + goal_weight x straight distance to goal
   min_distance: 1.0         # m: nearer frontiers are not chosen
   exclusion_radius: 1.5     # m round frontiers reached or given up on

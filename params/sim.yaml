@@ -1,5 +1,6 @@
-# Parameters of the simulator node (cae_sim). Units: SI (REP 103).
-# world: set by the launch file (world YAML or map_server YAML).
+# Parameters of the simulator node (cae_sim), all private. Units: SI (REP 103). Equal to
+# the dataclass defaults (cae_explore.node_params.SimNodeParams; a test keeps them so).
+world: ""                # required: a world YAML or map_server YAML (set by the launch file)
 seed: 0                  # random seed of the run (noise, pedestrians, training layouts)
 update_rate: 40.0        # Hz of simulated time, (0, 1000]: physics steps per simulated second
 odom_rate: 20.0          # Hz, (0, update_rate]: odom, TF and ground-truth publishing rate
@@ -13,3 +14,4 @@ world_frame: map
 # laser: utm30lx         # a profile name (urg04lx, utm30lx) or overrides; default: the world's
 # start: [0.0, 0.0, 0.0] # m, m, rad; default: the world's
 # goal: [5.0, 0.0]       # m; default: the world's
+# pedestrians_react: true  # override every pedestrian's; default: as the world says

@@ -7,7 +7,7 @@ episodes (c_katt10: env2 from 0.00 to 0.58 between snapshots 5k steps apart); th
 of their weights shows what the run has learned steadily rather than at one lucky
 moment. Every snapshot must have the same layout and sizes (one run's always do).
 
-  tools/env.sh python tools/average_snapshots.py RUN --first STEPS --last STEPS --out M.npz
+  tools/env.sh python experiments/averaged_snapshots/average_snapshots.py RUN --first STEPS --last STEPS --out M.npz
 
 Averages ``RUN/snapshots/actor_STEPS.npz`` for ``first <= STEPS <= last``; the output's
 card (its ``meta``) lists the snapshots averaged.
@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.policy.actor import NumpyActor, PolicyModelError  # noqa: E402

@@ -7,7 +7,7 @@ person's bearing from the robot's heading and the person's velocity at the momen
 contact; then how many of the collisions happened inside a lane (``--lanes``: x of the
 crossing walkers' straight paths) and from which side.
 
-  tools/env.sh python tools/collision_report.py MODEL.npz env2 [--episodes 100]
+  tools/env.sh python experiments/collisions/collision_report.py MODEL.npz env2 [--episodes 100]
       [--lanes 3.5 5.5 7.5]
 """
 import argparse
@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.policy.actor import NumpyActor  # noqa: E402

@@ -8,7 +8,7 @@ during exploration"). ``stored``: the distinct candidates the store kept, after 
 offers within ``store.merge_radius`` of one already stored. The paper does not say which it
 counted; this prints both.
 
-  OPENBLAS_CORETYPE=Haswell tools/env.sh python tools/candidate_counts.py [--trials 5]
+  OPENBLAS_CORETYPE=Haswell tools/env.sh python experiments/explorer_sweeps/candidate_counts.py [--trials 5]
 """
 import argparse
 import os
@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.runner import run_trial  # noqa: E402

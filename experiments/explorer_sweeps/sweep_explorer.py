@@ -2,7 +2,7 @@
 """CAE headless trials over values of one explorer parameter: how a setting moves the
 paper experiment's numbers before anyone changes a default.
 
-  tools/env.sh python tools/sweep_explorer.py WORLD... --param clusters.eps \
+  tools/env.sh python experiments/explorer_sweeps/sweep_explorer.py WORLD... --param clusters.eps \
       --values 0.5 1.0 2.0 [--trials 5] [--first-seed 0] [--workers 2] [--model M]
 
 ``--param`` is an ExplorerParams field (``look_around_time``) or one of a group
@@ -18,7 +18,7 @@ from dataclasses import replace
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.planning.explorer import ExplorerParams  # noqa: E402

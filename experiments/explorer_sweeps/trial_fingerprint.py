@@ -5,9 +5,9 @@ Runs CAE with the shipped pretrained policy on cafeteria seeds 0-2, corridor see
 car park seed 0 (about 30 s of wall time) and prints every field of each TrialResult but
 the wall time, one JSON line a trial. Run it before and after a change and compare:
 
-  tools/env.sh python tools/trial_fingerprint.py > /tmp/before.txt
+  tools/env.sh python experiments/explorer_sweeps/trial_fingerprint.py > /tmp/before.txt
   ... change the code ...
-  tools/env.sh python tools/trial_fingerprint.py | diff /tmp/before.txt - && echo same
+  tools/env.sh python experiments/explorer_sweeps/trial_fingerprint.py | diff /tmp/before.txt - && echo same
 
 ``--src DIR`` runs the package from another source tree (a copy of ``src/`` taken before
 the change, say), so both can be fingerprinted from one checkout.
@@ -20,7 +20,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 TRIALS = (("cafeteria", 0), ("cafeteria", 1), ("cafeteria", 2), ("corridor", 0), ("car_park", 0))
 
 

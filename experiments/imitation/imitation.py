@@ -30,13 +30,13 @@ import numpy as np
 import torch
 from torch.nn import functional as F
 
-from ..errors import ParameterError
-from ..params import check_bool, check_int, check_number
-from .env import NavigationEnv
-from .observation import ObservationParams
-from .td3 import TD3, TD3Config
-from .teacher import HorizonTeacher, TeacherParams
-from .train import check_observation, keep_log_rows, save_checkpoint
+from cae_explore.errors import ParameterError
+from cae_explore.params import check_bool, check_int, check_number
+from cae_explore.policy.env import NavigationEnv
+from cae_explore.policy.observation import ObservationParams
+from cae_explore.policy.td3 import TD3, TD3Config
+from teacher import HorizonTeacher, TeacherParams
+from cae_explore.policy.train import check_observation, keep_log_rows, save_checkpoint
 
 ITERATION_FIELDS = ["iteration", "beta", "episodes", "goal", "collision", "timeout",
                     "steps", "samples", "loss", "wall_s"]

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import check_int, check_number
-from .observation import ObservationParams, unscale_action
+from cae_explore.params import check_int, check_number
+from cae_explore.policy.observation import ObservationParams, unscale_action
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,7 @@ For each lag: the median and 90th percentile of that largest difference (bins ar
 / range_cap, so 0.05 is 0.25 m at the 5 m cap) and the share of steps where it passes
 0.05. With the robot still, only the people (and the laser's noise) change the bins.
 
-Run: tools/env.sh python tools/motion_cue_probe.py [--world worlds/env2.yaml]
+Run: tools/env.sh python experiments/motion_cue/motion_cue_probe.py [--world worlds/env2.yaml]
          [--lags 0.1 0.3 0.5] [--episodes 20] [--steps 60]
 """
 import argparse
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
 
 from cae_explore.policy.env import NavigationEnv  # noqa: E402

@@ -18,8 +18,8 @@ facing the goal), for the earliest arrival that keeps ``--margin`` m from everyo
 step; then drives it in the real episode. Turning is never used, so this is a lower
 bound of what the scene allows.
 
-  tools/env.sh python tools/avoid_oracle.py env2 --horizon 3 --margin 0.3 [--episodes 100]
-  tools/env.sh python tools/avoid_oracle.py env2 --method line --margin 0.1
+  tools/env.sh python experiments/oracle_planners/avoid_oracle.py env2 --horizon 3 --margin 0.3 [--episodes 100]
+  tools/env.sh python experiments/oracle_planners/avoid_oracle.py env2 --method line --margin 0.1
 """
 import argparse
 import copy
@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.evaluate import UNSEEN_SEED  # noqa: E402

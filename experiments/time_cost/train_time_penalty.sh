@@ -4,7 +4,7 @@
 # as models/c_transfer.md (init, world, seed 3, 60-min budget) with --time-penalty
 # PENALTY (default 0.1), then eval-avoid on env1 and env2 (100 episodes each) beside
 # c_transfer. Resumable (run again to continue), one thread.
-#   PENALTY=0.3 NAME=c_time3 tools/train_time_penalty.sh   -> OUT/NAME, OUT/avoid_NAME
+#   PENALTY=0.3 NAME=c_time3 experiments/time_cost/train_time_penalty.sh   -> OUT/NAME, OUT/avoid_NAME
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-runs/train}

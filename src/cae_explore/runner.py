@@ -10,6 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .command import decision_command
+from .frames import to_local
 from .params import check_number
 from .perception import check_scan
 from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
@@ -39,10 +41,7 @@ class TrialResult:
 
 def world_to_odom(start, point):
     """A world-frame point in the odom frame whose origin is the start pose."""
-    x0, y0, yaw0 = start
-    dx, dy = point[0] - x0, point[1] - y0
-    c, s = math.cos(yaw0), math.sin(yaw0)
-    return np.array([c * dx + s * dy, -s * dx + c * dy])
+    return to_local(start, point)
 
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
@@ -95,6 +94,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         driver = PolicyDriver(NumpyActor.load(policy),
                               DriverParams(v_max=robot.v_max, w_max=robot.w_max,
                                            a_max=robot.a_max, alpha_max=robot.alpha_max))
+    drive_to = _local_controller(method, driver, controller)
     robot = sim.robot
     safety = SafetyLayer(SafetyParams(robot_radius=robot.radius, v_max=robot.v_max,
                                       w_max=robot.w_max, a_max=robot.a_max,
@@ -131,19 +131,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
                 next_status += 0.5
         if decision.state == "done":
             break
-        if decision.waypoint is not None and driver is not None:
-            v, w = driver.command(result.time, beams, result.time, pose, result.time,
-                                  decision.waypoint)
-        elif decision.waypoint is not None and method == "dijkstra":
-            # Round people like the explorers; where the scan leaves no free heading (a
-            # doorway the planned path threads exactly), pure pursuit of the path.
-            v, w = go_to_point(controller, pose, decision.waypoint, beams)
-            if v == 0.0:  # half way to the carrot: cuts the doorway's corner less
-                v, w = pursue(controller, pose, 0.5 * (np.asarray(pose[:2]) + decision.waypoint))
-        elif decision.waypoint is not None:
-            v, w = go_to_point(controller, pose, decision.waypoint, beams)
-        else:
-            v, w = 0.0, decision.turn
+        v, w = decision_command(decision.waypoint, decision.turn,
+                                lambda waypoint: drive_to(waypoint, pose, beams, result.time))
         v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
         result = sim.step(v, w, dt)
         gt = result.ground_truth
@@ -163,3 +152,20 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         writer.write_candidates(result.time, explorer.store)
         writer.close()
     return summary, explorer, sim
+
+
+def _local_controller(method, driver, controller):
+    """``f(waypoint, pose, beams, now) -> (v, w)``: how this trial drives to a waypoint."""
+    if driver is not None:
+        return lambda waypoint, pose, beams, now: driver.command(now, beams, now, pose, now,
+                                                                 waypoint)
+    if method == "dijkstra":
+        def follow_path(waypoint, pose, beams, now):
+            # Round people like the explorers; where the scan leaves no free heading (a
+            # doorway the planned path threads exactly), pure pursuit of the path.
+            v, w = go_to_point(controller, pose, waypoint, beams)
+            if v == 0.0:  # half way to the carrot: cuts the doorway's corner less
+                v, w = pursue(controller, pose, 0.5 * (np.asarray(pose[:2]) + waypoint))
+            return v, w
+        return follow_path
+    return lambda waypoint, pose, beams, now: go_to_point(controller, pose, waypoint, beams)

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .params import check_number
+from .robot import TURTLEBOT2
 
 
 @dataclass(frozen=True)
@@ -35,15 +36,15 @@ class SafetyParams:
         v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): Kobuki's limits.
     """
 
-    robot_radius: float = 0.177
+    robot_radius: float = TURTLEBOT2.radius
     margin: float = 0.05
     reaction_time: float = 0.2
     stale_after: float = 0.15
     escape_turn: float = 0.8
-    v_max: float = 0.7
-    w_max: float = math.pi
-    a_max: float = 1.0
-    alpha_max: float = 2.0
+    v_max: float = TURTLEBOT2.v_max
+    w_max: float = TURTLEBOT2.w_max
+    a_max: float = TURTLEBOT2.a_max
+    alpha_max: float = TURTLEBOT2.alpha_max
 
     def __post_init__(self):
         check_number("safety.robot_radius", self.robot_radius, 0, 5, "m", low_open=True)

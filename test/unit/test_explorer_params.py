@@ -1,25 +1,8 @@
-"""params/explorer.yaml documents the real defaults; bad keys and values are named."""
-from pathlib import Path
-
+"""Exploration parameters from a nested mapping: bad keys and values are named."""
 import pytest
-import yaml
 
 from cae_explore.errors import ParameterError
-from cae_explore.planning import ExplorerParams
 from cae_explore.planning.config import explorer_params_from_dict
-
-REPO = Path(__file__).resolve().parents[2]
-NODE_KEYS = {"controller", "odom_frame", "status_rate", "candidates_rate", "map_rate",
-             "time_limit", "max_odom_jump", "scan_odom_tolerance", "shutdown_on_done",
-             "laser_mount", "laser_x", "laser_y", "laser_yaw", "laser_upside_down", "goal",
-             "world", "seed"}
-
-
-def test_yaml_holds_the_defaults():
-    values = yaml.safe_load((REPO / "params" / "explorer.yaml").read_text())
-    exploration = {k: v for k, v in values.items() if k not in NODE_KEYS}
-    assert explorer_params_from_dict(exploration) == ExplorerParams()
-
 
 def test_gdae_method_brings_its_heuristic():
     assert explorer_params_from_dict({"method": "gdae"}).selection.heuristic == "gdae"

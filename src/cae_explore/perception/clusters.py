@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import check_int, check_number
+from ..robot import TURTLEBOT2
 from .dbscan import dbscan_labels
 from .scan import bin_centres, bin_scan
 
@@ -52,7 +53,7 @@ class ClusterParams:
     scale: float = 0.6
     open_run_deg: float = 10.0
     open_distance: float = 3.0
-    robot_radius: float = 0.177
+    robot_radius: float = TURTLEBOT2.radius
     clearance_margin: float = 0.15
     sight_margin: float = 0.03
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..params import check_number
+from ..robot import TURTLEBOT2
 
 
 @dataclass(frozen=True)
@@ -28,7 +29,7 @@ class GoToPointParams:
     w_max: float = 1.5
     k_turn: float = 2.0
     lookahead: float = 0.8
-    robot_radius: float = 0.177
+    robot_radius: float = TURTLEBOT2.radius
     margin: float = 0.08
     heading_step_deg: float = 5.0
 

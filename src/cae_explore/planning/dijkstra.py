@@ -16,7 +16,9 @@ import numpy as np
 from scipy.sparse.csgraph import dijkstra
 
 from ..mapping import GridParams, OccupancyGrid
+from ..frames import to_local
 from ..params import check_number
+from ..robot import TURTLEBOT2
 from .explorer import DONE, DRIVE, Decision
 from .graph import grid_graph, trace_path
 from .store import CandidateStore
@@ -29,7 +31,7 @@ class DijkstraParams:
 
     resolution: float = 0.1
     inflation: float = 0.1
-    robot_radius: float = 0.177
+    robot_radius: float = TURTLEBOT2.radius
     lookahead: float = 0.8
     goal_tolerance: float = 1.0
 
@@ -77,12 +79,8 @@ class DijkstraFollower:
         self.params = params
         path, self.path_length = shortest_path(world, np.array(start_pose[:2]),
                                                np.array(goal_xy_world), params)
-        x0, y0, yaw0 = start_pose
-        c, s = math.cos(yaw0), math.sin(yaw0)
-        to_odom = lambda p: np.stack([c * (p[:, 0] - x0) + s * (p[:, 1] - y0),  # noqa: E731
-                                      -s * (p[:, 0] - x0) + c * (p[:, 1] - y0)], axis=1)
-        self.path = None if path is None else to_odom(path)
-        self.goal = to_odom(np.array([goal_xy_world]))[0]
+        self.path = None if path is None else to_local(start_pose, path)
+        self.goal = to_local(start_pose, np.asarray(goal_xy_world, np.float64))
         self.store = CandidateStore()  # plans, generates no candidates
         self.grid = OccupancyGrid(grid_params)
         self.state, self.outcome, self.waypoint = DRIVE, None, None

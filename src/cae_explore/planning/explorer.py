@@ -27,7 +27,7 @@ Everything is in the odom frame; thresholds are our choice unless said (GDAE's v
 in anchors.md are the starting points).
 """
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -100,6 +100,12 @@ class ExplorerParams:
         check_number("explorer.map_update_period", self.map_update_period, 0, 60, "s")
         if self.selection is None:  # each method uses its own heuristic unless told
             object.__setattr__(self, "selection", SelectionParams(heuristic=self.method))
+
+    def for_robot(self, radius):
+        """These parameters for a robot of footprint ``radius``, m (the candidates'
+        clearance and the frontier planner's inflation start from it)."""
+        return replace(self, clusters=replace(self.clusters, robot_radius=radius),
+                       frontier=replace(self.frontier, robot_radius=radius))
 
 
 @dataclass

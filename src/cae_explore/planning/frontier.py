@@ -29,6 +29,7 @@ from scipy.ndimage import distance_transform_edt
 from scipy.sparse.csgraph import dijkstra
 
 from ..params import check_bool, check_number
+from ..robot import TURTLEBOT2
 from .graph import cell_centres, grid_graph, pool_blocks, trace_path
 
 
@@ -54,7 +55,7 @@ class FrontierParams:
     """
 
     resolution: float = 0.2
-    robot_radius: float = 0.177
+    robot_radius: float = TURTLEBOT2.radius
     inflation: float = 0.08
     goal_weight: float = 1.0
     min_distance: float = 1.0

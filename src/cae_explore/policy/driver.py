@@ -10,7 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..frames import to_local
 from ..params import check_number
+from ..robot import TURTLEBOT2
 from .observation import MotionCue, observe, scale_action
 
 
@@ -21,10 +23,10 @@ class DriverParams:
 
     stale_after: float = 0.5
     goal_tolerance: float = 0.3
-    v_max: float = 0.7
-    w_max: float = math.pi
-    a_max: float = 1.0
-    alpha_max: float = 2.0
+    v_max: float = TURTLEBOT2.v_max
+    w_max: float = TURTLEBOT2.w_max
+    a_max: float = TURTLEBOT2.a_max
+    alpha_max: float = TURTLEBOT2.alpha_max
 
     def __post_init__(self):
         check_number("policy.stale_after", self.stale_after, 0, 10, "s", low_open=True)
@@ -51,12 +53,9 @@ class PolicyDriver:
                  and now - scan_time <= p.stale_after and now - odom_time <= p.stale_after)
         if goal_xy is None or not fresh or beams is None:
             return self._send(now, 0.0, 0.0, hard_stop=True)
-        x, y, yaw = pose
-        dx, dy = goal_xy[0] - x, goal_xy[1] - y
-        if math.hypot(dx, dy) <= p.goal_tolerance:
+        if math.hypot(goal_xy[0] - pose[0], goal_xy[1] - pose[1]) <= p.goal_tolerance:
             return self._send(now, 0.0, 0.0, hard_stop=False)
-        c, s = math.cos(yaw), math.sin(yaw)
-        obs = observe(beams, (c * dx + s * dy, -s * dx + c * dy), self.previous,
+        obs = observe(beams, to_local(pose, goal_xy), self.previous,
                       self.actor.observation, self.motion, scan_time)
         v, w = scale_action(self.actor(obs), self.actor.observation)
         return self._send(now, v, w, hard_stop=False)

@@ -12,6 +12,7 @@ import math
 import gymnasium as gym
 import numpy as np
 
+from ..frames import to_local, to_parent
 from ..params import check_choice, check_int, check_number
 from ..perception import check_scan
 from ..sim import Simulator, load_world
@@ -109,11 +110,8 @@ class NavigationEnv(gym.Env):
         scan, gt = result.scan, result.ground_truth
         beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
                            scan.ranges, scan.angle_max, self._mount)
-        gx, gy = self.sim.goal
-        dx, dy = gx - gt.x, gy - gt.y
-        c, s = math.cos(gt.yaw), math.sin(gt.yaw)
         self._beams = beams
-        return observe(beams, (c * dx + s * dy, -s * dx + c * dy), self.action_prev,
+        return observe(beams, to_local((gt.x, gt.y, gt.yaw), self.sim.goal), self.action_prev,
                        self.obs_params, self.motion, result.time)
 
     def _goal_distance(self, result):
@@ -146,8 +144,6 @@ class NavigationEnv(gym.Env):
         if len(pts):
             gt = result.ground_truth
             k = int(np.argmin(np.hypot(pts[:, 0], pts[:, 1])))
-            c, s = math.cos(gt.yaw), math.sin(gt.yaw)
-            x = gt.x + c * pts[k, 0] - s * pts[k, 1]
-            y = gt.y + s * pts[k, 0] + c * pts[k, 1]
+            x, y = to_parent((gt.x, gt.y, gt.yaw), pts[k])
             others.append(np.array([[x, y, 0.0, 0.0, 0.0]]))
         return np.vstack(others) if others else np.zeros((0, 5))

@@ -5,15 +5,17 @@ Subscribes ``scan`` (LaserScan) and ``odom`` (Odometry); the goal comes from ``~
 frames are transformed with TF). Publishes ``~waypoint`` (PoseStamped), ``~candidates``
 (cae_explore/CandidateArray), ``~candidate_markers`` (MarkerArray), ``map``
 (OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus) and,
-with ``~controller: simple``, ``cmd_vel``. All parameters are private and documented in
-params/explorer.yaml: the node's own (NODE_DEFAULTS below) and the exploration's
-(:class:`~cae_explore.planning.ExplorerParams`, ``~method`` choosing cae or gdae).
-Bad scans, NaN or jumping odometry and goals in unknown frames are refused with a
-throttled warning; nothing bad becomes a candidate or a command. The laser mount comes
-from ``~laser_*`` or tf (``~laser_mount``, :mod:`cae_explore.ros.laser_mount`).
+with ``~controller: simple``, ``cmd_vel``. Every decision becomes a command through
+:func:`cae_explore.command.decision_command`, here or in the policy node (which reads the
+look-around turn from ``~status``). All parameters are private: the node's own
+(:class:`~cae_explore.node_params.ExplorerNodeParams`), the robot's (``~robot``,
+:class:`~cae_explore.robot.RobotDescription`) and the exploration's
+(:class:`~cae_explore.planning.ExplorerParams`); defaults in params/explorer.yaml and
+params/robot.yaml. Bad scans, NaN or jumping odometry and goals in unknown frames are
+refused with a throttled warning (:mod:`cae_explore.ros.inputs`); nothing bad becomes a
+candidate or a command.
 """
 import json
-import math
 import threading
 
 import numpy as np
@@ -25,43 +27,37 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
+from cae_explore.command import decision_command
 from cae_explore.errors import CaeError
+from cae_explore.frames import to_parent, yaw_of_quaternion
 from cae_explore.msg import CandidateArray, ExplorationStatus
-from cae_explore.params import check_bool, check_choice, check_number
-from cae_explore.planning import Explorer, GoToPointParams, go_to_point
-from cae_explore.planning.config import explorer_params_from_dict
+from cae_explore.node_params import explorer_node_params
 from cae_explore.perception.pose_history import PoseHistory
-from cae_explore.perception.odometry import OdometryGate
-from cae_explore.perception.stamps import StampOrder
+from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.ros import convert
-from cae_explore.ros.laser_mount import LaserMount
+from cae_explore.ros.inputs import SensorInputs
 from cae_explore.safety import SafetyLayer, SafetyParams
 
 
 class ExplorerNode:
     def __init__(self):
-        private = rospy.get_param("~", {})
-        self.p = read_params(private)
-        self.explorer_params = explorer_params_from_dict(
-            {k: v for k, v in private.items() if k not in NODE_DEFAULTS})
-        self.controller = GoToPointParams(robot_radius=self.explorer_params.clusters.robot_radius)
+        self.p, self.robot, self.explorer_params = explorer_node_params(rospy.get_param("~", {}))
+        self.controller = GoToPointParams(robot_radius=self.robot.radius)
         # With ~controller simple this node commands the robot: through the safety layer.
         self.safety = SafetyLayer(SafetyParams(
-            robot_radius=self.explorer_params.clusters.robot_radius))
-        self.odom_time = None
+            robot_radius=self.robot.radius, v_max=self.robot.v_max, w_max=self.robot.w_max,
+            a_max=self.robot.a_max, alpha_max=self.robot.alpha_max))
         self.lock = threading.Lock()
-        self.scan_order = StampOrder()  # stamps going back
-        self.odom_gate = OdometryGate(self.p["max_odom_jump"])
         self.explorer = None
-        self.odom = None          # (x, y, yaw) last accepted
+        self.turn = 0.0           # rad/s the last decision turns on the spot (no waypoint)
         # Each scan is mapped with the pose at its own stamp (no smeared walls).
-        self.poses = PoseHistory(max_extrapolation=self.p["scan_odom_tolerance"])
+        self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
         self.goal_time = None
         self.last_state = None    # the last decision's state (transitions are logged)
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
-        self.mount = LaserMount("cae_explorer", self.tf_buffer)  # ~laser_mount, ~laser_*
-        self.base_frame = None  # the odometry's child frame (None: no odometry yet)
+        self.inputs = SensorInputs("cae_explorer", self.p.max_odom_jump, self.p.laser_mount,
+                                   self.robot, self.tf_buffer)
         self.pub_cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         self.pub_waypoint = rospy.Publisher("~waypoint", PoseStamped, queue_size=1)
         self.pub_candidates = rospy.Publisher("~candidates", CandidateArray, queue_size=1)
@@ -72,16 +68,16 @@ class ExplorerNode:
         # Names the run in recorded bags (cae-explore analyze reads it), latched.
         self.pub_info = rospy.Publisher("/cae_explore/run_info", String, queue_size=1, latch=True)
         self.pub_info.publish(String(data=json.dumps(
-            {"world": self.p["world"], "method": self.explorer_params.method,
-             "seed": self.p["seed"]})))
+            {"world": self.p.world, "method": self.explorer_params.method,
+             "seed": self.p.seed})))
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
         rospy.Subscriber("/move_base_simple/goal", PoseStamped, self.on_goal, queue_size=1)
-        if self.p["goal"] is not None:
-            self.start(self.p["goal"])
-        rospy.Timer(rospy.Duration(1.0 / self.p["status_rate"]), self.publish_status)
-        rospy.Timer(rospy.Duration(1.0 / self.p["candidates_rate"]), self.publish_candidates)
-        rospy.Timer(rospy.Duration(1.0 / self.p["map_rate"]), self.publish_map)
+        if self.p.goal is not None:
+            self.start(self.p.goal)
+        rospy.Timer(rospy.Duration(1.0 / self.p.status_rate), self.publish_status)
+        rospy.Timer(rospy.Duration(1.0 / self.p.candidates_rate), self.publish_candidates)
+        rospy.Timer(rospy.Duration(1.0 / self.p.map_rate), self.publish_map)
 
     # ------------------------------------------------------------------ inputs
 
@@ -90,59 +86,47 @@ class ExplorerNode:
             self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
             self.goal_time = rospy.get_time()
         rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
-                      self.p["odom_frame"], self.explorer_params.method)
+                      self.p.odom_frame, self.explorer_params.method)
 
     def on_goal(self, msg):
-        frame = msg.header.frame_id or self.p["odom_frame"]
+        frame = msg.header.frame_id or self.p.odom_frame
         x, y = msg.pose.position.x, msg.pose.position.y
-        if not (math.isfinite(x) and math.isfinite(y)):
+        if not (np.isfinite(x) and np.isfinite(y)):
             rospy.logwarn_throttle(5.0, "goal ignored: non-finite position")
             return
-        if frame != self.p["odom_frame"]:
+        if frame != self.p.odom_frame:
             try:
-                t = self.tf_buffer.lookup_transform(self.p["odom_frame"], frame, rospy.Time(0),
+                t = self.tf_buffer.lookup_transform(self.p.odom_frame, frame, rospy.Time(0),
                                                     rospy.Duration(0.5))
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                     tf2_ros.ExtrapolationException) as exc:
                 rospy.logwarn_throttle(5.0, "goal ignored: no transform from %s to %s (%s)"
-                                       % (frame, self.p["odom_frame"], exc))
+                                       % (frame, self.p.odom_frame, exc))
                 return
             tr, q = t.transform.translation, t.transform.rotation
-            yaw = 2 * math.atan2(q.z, q.w)
-            x, y = tr.x + math.cos(yaw) * x - math.sin(yaw) * y, tr.y + math.sin(yaw) * x + \
-                math.cos(yaw) * y
-        self.start((x, y))
+            x, y = to_parent((tr.x, tr.y, yaw_of_quaternion(q.z, q.w)), (x, y))
+        self.start((float(x), float(y)))
 
     def on_odom(self, msg):
-        pose = self.odom_gate.accept(msg.header.stamp.to_sec(), *convert.odometry_fields(msg))
-        if pose is None:
-            rospy.logwarn_throttle(5.0, "cae_explorer: odom ignored: %s (~max_odom_jump)"
-                                   % self.odom_gate.reason)
-            return
         with self.lock:
-            self.odom, self.odom_time = pose, rospy.get_time()
-            self.base_frame = msg.child_frame_id
-            self.poses.add(msg.header.stamp.to_sec(), pose)
+            pose = self.inputs.odometry(msg)
+            if pose is not None:
+                self.poses.add(self.inputs.odom_stamp, pose)
 
     def on_scan(self, msg):
-        if not self.scan_order.accept(msg.header.stamp.to_sec()):
-            rospy.logwarn_throttle(5.0, "cae_explorer: scan ignored: %s" % self.scan_order.reason)
-            return
-        mount = self.mount.for_scan(msg.header.frame_id, self.base_frame)
-        beams = None if mount is None else convert.beams_from_msg(msg, mount)
-        if beams is None:
-            return
         with self.lock:
-            if self.explorer is None or self.odom is None:
+            beams = self.inputs.scan(msg)
+            if beams is None or self.explorer is None or self.inputs.pose is None:
                 return
             stamp = msg.header.stamp.to_sec()
-            pose = self.odom if stamp == 0.0 else self.poses.at(stamp)  # 0: driver sets none
+            # stamp 0: the driver sets none; the newest odometry then
+            pose = self.inputs.pose if stamp == 0.0 else self.poses.at(stamp)
             if pose is None:
                 rospy.logwarn_throttle(5.0, "cae_explorer: scan ignored: no odometry at its "
                                        "stamp: %s" % self.poses.reason)
                 return
             now = rospy.get_time()
-            if self.p["time_limit"] > 0 and now - self.goal_time > self.p["time_limit"]:
+            if self.p.time_limit > 0 and now - self.goal_time > self.p.time_limit:
                 decision = self.explorer.finish("timeout")
             else:
                 decision = self.explorer.update(now, pose, beams)
@@ -151,34 +135,36 @@ class ExplorerNode:
     # ------------------------------------------------------------------ outputs
 
     def act(self, decision, pose, beams, stamp):
-        if decision.state != self.last_state:  # what the explorer decided, for the log
+        """Publish the decision: the waypoint (the policy node drives to it) or, with no
+        waypoint, the turn in ~status; with ~controller simple also the command."""
+        changed = decision.state != self.last_state
+        if changed:  # what the explorer decided, for the log
             where = "" if decision.waypoint is None else \
                 ", waypoint (%.2f, %.2f)" % tuple(decision.waypoint)
             rospy.loginfo("cae_explorer: %s -> %s at (%.2f, %.2f)%s" % (
                 self.last_state, decision.state, pose[0], pose[1], where))
             self.last_state = decision.state
-        cmd = Twist()
+        self.turn = decision.turn if decision.waypoint is None else 0.0
         if decision.waypoint is not None:
-            self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p["odom_frame"],
+            self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p.odom_frame,
                                                           stamp))
-            if self.p["controller"] == "simple":
-                v, w = go_to_point(self.controller, pose, decision.waypoint, beams)
-                now = rospy.get_time()
-                cmd.linear.x, cmd.angular.z = self.safety.filter(now, v, w, beams.points(), now,
-                                                                 self.odom_time)
-        elif decision.state == "look_around":
-            cmd.angular.z = decision.turn
-            if self.p["controller"] == "external":
-                # The policy turns only toward a goal: give it one beside the robot.
-                x, y, yaw = pose
-                side = (x + math.cos(yaw + math.pi / 2), y + math.sin(yaw + math.pi / 2))
-                self.pub_waypoint.publish(convert.pose_stamped(side, self.p["odom_frame"], stamp))
-        if self.p["controller"] == "simple" or decision.state == "done":
+        if changed:  # the policy node learns of a look-around at once, not at status_rate
+            self.publish_status()
+        if self.p.controller == "simple":
+            now = rospy.get_time()
+            v, w = decision_command(decision.waypoint, decision.turn,
+                                    lambda waypoint: go_to_point(self.controller, pose,
+                                                                 waypoint, beams))
+            cmd = Twist()
+            cmd.linear.x, cmd.angular.z = self.safety.filter(now, v, w, beams.points(), now,
+                                                             self.inputs.odom_time)
             self.pub_cmd.publish(cmd)
+        elif decision.state == "done":
+            self.pub_cmd.publish(Twist())
         if decision.state == "done":
             rospy.loginfo_once("cae_explorer: finished: %s" % decision.outcome)
             self.publish_status()
-            if self.p["shutdown_on_done"]:
+            if self.p.shutdown_on_done:
                 rospy.signal_shutdown("exploration finished: %s" % decision.outcome)
 
     def publish_status(self, _event=None):
@@ -186,7 +172,7 @@ class ExplorerNode:
             ex = self.explorer
             msg = ExplorationStatus(method=self.explorer_params.method)
             msg.header.stamp = rospy.Time.now()
-            msg.header.frame_id = self.p["odom_frame"]
+            msg.header.frame_id = self.p.odom_frame
             if ex is None:
                 msg.state = "waiting_for_goal"
             else:
@@ -200,19 +186,20 @@ class ExplorerNode:
                 msg.candidates_generated = ex.store.generated
                 msg.candidates_open = len(ex.store.open_indices())
                 msg.map_area = ex.grid.known_area()
+                msg.turn = self.turn
         self.pub_status.publish(msg)
 
     def publish_candidates(self, _event=None):
         with self.lock:
             ex = self.explorer
-            if ex is None or self.odom is None:
+            if ex is None or self.inputs.pose is None:
                 return
             store = ex.store
             costs = np.full(len(store), np.nan)
-            idx, open_costs = ex.open_costs(np.array(self.odom[:2]))
+            idx, open_costs = ex.open_costs(np.array(self.inputs.pose[:2]))
             costs[idx] = open_costs
             stamp = rospy.Time.now()
-            frame = self.p["odom_frame"]
+            frame = self.p.odom_frame
             self.pub_candidates.publish(convert.candidates_msg(store, costs, frame, stamp))
             self.pub_markers.publish(convert.candidate_markers(store, ex.waypoint, frame, stamp))
             self.pub_path.publish(convert.path_msg(ex.trajectory, frame, stamp))
@@ -221,55 +208,8 @@ class ExplorerNode:
         with self.lock:
             if self.explorer is None:
                 return
-            msg = convert.grid_msg(self.explorer.grid, self.p["odom_frame"], rospy.Time.now())
+            msg = convert.grid_msg(self.explorer.grid, self.p.odom_frame, rospy.Time.now())
         self.pub_map.publish(msg)
-
-
-NODE_DEFAULTS = {
-    "goal": None,             # [x, y] in odom_frame, m; else /move_base_simple/goal
-    "controller": "simple",   # simple: publish cmd_vel; external: only ~waypoint (policy node)
-    "odom_frame": "odom",
-    "status_rate": 2.0,       # Hz
-    "candidates_rate": 2.0,   # Hz
-    "map_rate": 1.0,          # Hz
-    "time_limit": 0.0,        # s after the goal, 0 = none
-    "max_odom_jump": 1.0,     # m in one odometry message
-    "scan_odom_tolerance": 0.1,  # s a scan's stamp may lie outside the odometry received
-    "shutdown_on_done": False,
-    "laser_mount": "parameters",  # the mount from the four below, or from tf (LaserMount)
-    "laser_x": 0.0, "laser_y": 0.0, "laser_yaw": 0.0,  # laser mount on base_link, m, rad
-    "laser_upside_down": False,  # rolled over: its beam angles are mirrored
-    "world": "",              # run name for /cae_explore/run_info (bags), e.g. the world
-    "seed": 0,                # recorded in /cae_explore/run_info
-}
-
-
-def read_params(private):
-    """The node's own parameters from the private namespace, checked (CaeError names the
-    bad one); the other private keys are the exploration's."""
-    g = dict(NODE_DEFAULTS)
-    g.update({k: v for k, v in private.items() if k in NODE_DEFAULTS})
-    goal = g["goal"]
-    if goal is not None and (not isinstance(goal, list) or len(goal) != 2):
-        raise CaeError("~goal: expected [x, y] in m, got %r" % (goal,))
-    return {
-        "goal": None if goal is None else [check_number("~goal", v) for v in goal],
-        "controller": check_choice("~controller", g["controller"], {"simple", "external"}),
-        "odom_frame": str(g["odom_frame"]),
-        "status_rate": check_number("~status_rate", g["status_rate"], 0, 100, "Hz",
-                                    low_open=True),
-        "candidates_rate": check_number("~candidates_rate", g["candidates_rate"], 0, 100, "Hz",
-                                        low_open=True),
-        "map_rate": check_number("~map_rate", g["map_rate"], 0, 100, "Hz", low_open=True),
-        "time_limit": check_number("~time_limit", g["time_limit"], 0, 1e7, "s"),
-        "max_odom_jump": check_number("~max_odom_jump", g["max_odom_jump"], 0, 1000, "m",
-                                      low_open=True),
-        "scan_odom_tolerance": check_number("~scan_odom_tolerance", g["scan_odom_tolerance"],
-                                            0, 1, "s"),
-        "shutdown_on_done": bool(g["shutdown_on_done"]),
-        "world": str(g["world"]),
-        "seed": int(check_number("~seed", g["seed"], 0, 2 ** 31)),
-    }
 
 
 def main():

@@ -1,27 +1,23 @@
 """Where the laser sits on the robot: from parameters, or from tf (``~laser_mount``).
 
-``parameters`` (default): ``~laser_x``, ``~laser_y``, ``~laser_yaw`` (m, rad, base frame)
-and ``~laser_upside_down``. ``tf``: the transform from the odometry's child frame (the
+``parameters`` (default): the robot description's ``~robot/laser_x``, ``laser_y``,
+``laser_yaw`` (m, rad, base frame) and ``laser_upside_down``. ``tf``: the transform from the odometry's child frame (the
 robot's base) to each scan's ``header.frame_id``, looked up once per laser frame and kept
 (a mount does not move); until tf has it, scans are skipped with a throttled warning.
 """
 import rospy
 import tf2_ros
 
-from cae_explore.params import check_bool, check_choice, check_number
 from cae_explore.perception.mount import MountError, mount_from_transform
 
 
 class LaserMount:
-    def __init__(self, node_name, tf_buffer=None):
+    def __init__(self, node_name, mode, fixed, tf_buffer=None):
+        """``mode``: ``parameters`` or ``tf``; ``fixed``: the robot description's mount
+        ``(x, y, yaw, upside_down)``, used in mode ``parameters``."""
         self.node_name = node_name
-        self.mode = check_choice("~laser_mount", rospy.get_param("~laser_mount", "parameters"),
-                                 {"parameters", "tf"})
-        self.fixed = tuple(check_number("~laser_" + k, rospy.get_param("~laser_" + k, 0.0),
-                                        -limit, limit, unit)
-                           for k, limit, unit in (("x", 5, "m"), ("y", 5, "m"), ("yaw", 7, "rad")))
-        self.fixed += (check_bool("~laser_upside_down",
-                                  rospy.get_param("~laser_upside_down", False)),)
+        self.mode = mode
+        self.fixed = tuple(fixed)
         self.buffer = tf_buffer
         if self.mode == "tf" and self.buffer is None:
             self.buffer = tf2_ros.Buffer()

@@ -7,19 +7,8 @@ base_laser_link, ``pedestrians`` (cae_explore/PedestrianArray) and ``pedestrian_
 is replaced by zero. Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart
 the run. ``/use_sim_time`` must be true (sim.launch sets it).
 
-Private parameters (defaults in params/sim.yaml):
-    ~world (str, required): world YAML or map_server YAML.
-    ~start ([x, y, yaw], m, m, rad), ~goal ([x, y], m): override the world's.
-    ~laser (str or dict): laser profile name or overrides; default: the world's.
-    ~seed (int, default 0): random seed of the run.
-    ~pedestrians_react (bool, default: per pedestrian as the world says).
-    ~update_rate (Hz, default 40, (0, 1000]): simulation steps per simulated second.
-    ~odom_rate (Hz, default 20, (0, update_rate]): odometry and TF publishing rate.
-    ~real_time_factor (default 1.0, [0, 1000]): simulated seconds per wall second;
-        0 runs as fast as the machine allows.
-    ~cmd_vel_timeout (s, default 0.2, (0, 10]): commands older than this are zeroed.
-    ~odom_frame, ~base_frame, ~robot_frame, ~laser_frame, ~world_frame: frame ids
-        (odom, base_footprint, base_link, base_laser_link, map).
+Private parameters: :class:`~cae_explore.node_params.SimNodeParams` (defaults in
+params/sim.yaml); ``~world`` is required.
 """
 import math
 import threading
@@ -36,7 +25,7 @@ from visualization_msgs.msg import MarkerArray
 
 from cae_explore.errors import CaeError
 from cae_explore.msg import PedestrianArray
-from cae_explore.params import check_int, check_number
+from cae_explore.node_params import SimNodeParams, from_mapping
 from cae_explore.sim import Simulator, laser_from_spec, load_world
 from cae_explore.ros import convert
 
@@ -46,12 +35,12 @@ class SimNode:
 
     def __init__(self):
         p = self.params = read_params()
-        world = load_world(p["world"], start=p["start"], goal=p["goal"])
-        laser = laser_from_spec(p["laser"]) if p["laser"] is not None else None
-        self.sim = Simulator(world, laser=laser, pedestrians_react=p["pedestrians_react"])
-        self.dt = 1.0 / p["update_rate"]
-        self.scan_every = max(1, int(round(p["update_rate"] / self.sim.laser.rate_hz)))
-        self.odom_every = max(1, int(round(p["update_rate"] / p["odom_rate"])))
+        world = load_world(p.world, start=p.start, goal=p.goal)
+        laser = laser_from_spec(p.laser) if p.laser else None  # "": the world's
+        self.sim = Simulator(world, laser=laser, pedestrians_react=p.pedestrians_react)
+        self.dt = 1.0 / p.update_rate
+        self.scan_every = max(1, int(round(p.update_rate / self.sim.laser.rate_hz)))
+        self.odom_every = max(1, int(round(p.update_rate / p.odom_rate)))
         self.lock = threading.Lock()
         self.command = (0.0, 0.0, -math.inf)  # v, w, sim time received
         self.clock_offset = 0.0  # s: ROS time at the start of the current run
@@ -72,20 +61,20 @@ class SimNode:
         with self.lock:
             # ROS time never runs backwards: a reset restarts the run, not the clock.
             self.clock_offset += self.sim.time
-            self.sim.reset(seed=self.params["seed"])
+            self.sim.reset(seed=self.params.seed)
             self.command = (0.0, 0.0, -math.inf)
             self.steps = 0  # (the clock keeps running across resets)
         lp = self.sim.laser
         stamp = rospy.Time(0)
         p = self.params
         self.static_tf.sendTransform([
-            convert.transform_msg(0, 0, 0, p["base_frame"], p["robot_frame"], stamp, z=0.01),
-            convert.transform_msg(lp.mount_x, lp.mount_y, lp.mount_yaw, p["robot_frame"],
-                                  p["laser_frame"], stamp, z=0.3)])
+            convert.transform_msg(0, 0, 0, p.base_frame, p.robot_frame, stamp, z=0.01),
+            convert.transform_msg(lp.mount_x, lp.mount_y, lp.mount_yaw, p.robot_frame,
+                                  p.laser_frame, stamp, z=0.3)])
 
     def on_reset(self, _request):
         self.reset()
-        rospy.loginfo("simulator reset (seed %d)", self.params["seed"])
+        rospy.loginfo("simulator reset (seed %d)", self.params.seed)
         return EmptyResponse()
 
     def on_cmd_vel(self, msg):
@@ -99,7 +88,7 @@ class SimNode:
     def step(self):
         with self.lock:
             v, w, received = self.command
-            if self.sim.time - received > self.params["cmd_vel_timeout"]:
+            if self.sim.time - received > self.params.cmd_vel_timeout:
                 v, w = 0.0, 0.0
             self.steps += 1
             with_scan = self.steps % self.scan_every == 0
@@ -111,18 +100,18 @@ class SimNode:
             rospy.logwarn_throttle(2.0, "robot touches %s %d" % (result.collision.kind,
                                                                   result.collision.index))
         if with_scan:
-            self.pub_scan.publish(convert.scan_to_msg(result.scan, p["laser_frame"], stamp))
+            self.pub_scan.publish(convert.scan_to_msg(result.scan, p.laser_frame, stamp))
         if self.steps % self.odom_every == 0:
             o = result.odom
-            self.pub_odom.publish(convert.odometry_msg(o, p["odom_frame"], p["base_frame"], stamp))
-            self.tf.sendTransform(convert.transform_msg(o.x, o.y, o.yaw, p["odom_frame"],
-                                                        p["base_frame"], stamp))
-            self.pub_truth.publish(convert.odometry_msg(result.ground_truth, p["world_frame"],
-                                                        p["base_frame"], stamp))
-            self.pub_peds.publish(convert.pedestrians_msg(result.pedestrians, p["world_frame"], stamp))
+            self.pub_odom.publish(convert.odometry_msg(o, p.odom_frame, p.base_frame, stamp))
+            self.tf.sendTransform(convert.transform_msg(o.x, o.y, o.yaw, p.odom_frame,
+                                                        p.base_frame, stamp))
+            self.pub_truth.publish(convert.odometry_msg(result.ground_truth, p.world_frame,
+                                                        p.base_frame, stamp))
+            self.pub_peds.publish(convert.pedestrians_msg(result.pedestrians, p.world_frame, stamp))
             if self.steps % (self.odom_every * 4) == 0:
                 self.pub_markers.publish(convert.pedestrian_markers(result.pedestrians,
-                                                                    p["world_frame"], stamp))
+                                                                    p.world_frame, stamp))
 
     def now(self):
         """ROS time, s: keeps running across resets."""
@@ -130,7 +119,7 @@ class SimNode:
 
     def spin(self):
         """Step in sim time, paced against the wall clock by the real-time factor."""
-        rtf = self.params["real_time_factor"]
+        rtf = self.params.real_time_factor
         wall0, sim0 = time.monotonic(), self.now()
         while not rospy.is_shutdown():
             self.step()
@@ -143,36 +132,12 @@ class SimNode:
 
 
 def read_params():
-    """The node's private parameters, checked; raises CaeError naming the bad one."""
-    world = rospy.get_param("~world", None)
-    if not world:
+    """The node's private parameters (:class:`~cae_explore.node_params.SimNodeParams`),
+    checked; raises CaeError naming the bad or unknown one."""
+    p = from_mapping(SimNodeParams, rospy.get_param("~", {}))
+    if not p.world:
         raise CaeError("~world: required: the path of a world YAML or map_server YAML")
-    update_rate = check_number("~update_rate", rospy.get_param("~update_rate", 40.0), 0, 1000,
-                               "Hz", low_open=True)
-    react = rospy.get_param("~pedestrians_react", None)
-    if react is not None and not isinstance(react, bool):
-        raise CaeError(f"~pedestrians_react: expected true or false, got {react!r}")
-    return {
-        "world": str(world),
-        "start": rospy.get_param("~start", None),
-        "goal": rospy.get_param("~goal", None),
-        "laser": rospy.get_param("~laser", None) or None,
-        "seed": check_int("~seed", rospy.get_param("~seed", 0), 0, 2 ** 32 - 1),
-        "pedestrians_react": react,
-        "update_rate": update_rate,
-        "odom_rate": check_number("~odom_rate", rospy.get_param("~odom_rate", 20.0), 0,
-                                  update_rate, "Hz", low_open=True),
-        "real_time_factor": check_number("~real_time_factor",
-                                         rospy.get_param("~real_time_factor", 1.0), 0, 1000),
-        "cmd_vel_timeout": check_number("~cmd_vel_timeout",
-                                        rospy.get_param("~cmd_vel_timeout", 0.2), 0, 10, "s",
-                                        low_open=True),
-        "odom_frame": rospy.get_param("~odom_frame", "odom"),
-        "base_frame": rospy.get_param("~base_frame", "base_footprint"),
-        "robot_frame": rospy.get_param("~robot_frame", "base_link"),
-        "laser_frame": rospy.get_param("~laser_frame", "base_laser_link"),
-        "world_frame": rospy.get_param("~world_frame", "map"),
-    }
+    return p
 
 
 def main():
@@ -184,5 +149,5 @@ def main():
         raise SystemExit(1)
     rospy.loginfo("cae_sim: world %s, laser %d beams at %g Hz, real-time factor %g",
                   node.sim.world.name, node.sim.laser.beams, node.sim.laser.rate_hz,
-                  node.params["real_time_factor"])
+                  node.params.real_time_factor)
     node.spin()

@@ -3,6 +3,7 @@ import math
 from dataclasses import dataclass
 
 from ..params import check_number
+from ..robot import TURTLEBOT2
 
 
 @dataclass(frozen=True)
@@ -20,11 +21,11 @@ class RobotParams:
         odom_drift_w: constant bias added to the odometry's turn rate, rad/s (gyro drift).
     """
 
-    radius: float = 0.177
-    v_max: float = 0.7
-    w_max: float = math.pi
-    a_max: float = 1.0
-    alpha_max: float = 2.0
+    radius: float = TURTLEBOT2.radius
+    v_max: float = TURTLEBOT2.v_max
+    w_max: float = TURTLEBOT2.w_max
+    a_max: float = TURTLEBOT2.a_max
+    alpha_max: float = TURTLEBOT2.alpha_max
     odom_noise_v: float = 0.0
     odom_noise_w: float = 0.0
     odom_drift_w: float = 0.0

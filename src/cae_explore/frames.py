@@ -1,0 +1,32 @@
+"""Planar rigid transforms (SE(2)), REP 103: x forward, y left, yaw counter-clockwise, rad.
+
+A pose ``(x, y, yaw)`` is a frame's origin and heading in its parent frame. Points are
+``(2,)`` or ``(N, 2)`` arrays, m. The arithmetic is written out (not a rotation-matrix
+product) so that every caller gets the same floating-point result bit for bit.
+"""
+import math
+
+import numpy as np
+
+
+def to_local(pose, points):
+    """Parent-frame points in the frame whose origin and heading are ``pose``."""
+    x0, y0, yaw0 = pose
+    p = np.asarray(points, np.float64)
+    dx, dy = p[..., 0] - x0, p[..., 1] - y0
+    c, s = math.cos(yaw0), math.sin(yaw0)
+    return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=-1)
+
+
+def to_parent(pose, points):
+    """Points given in the frame of ``pose`` expressed in its parent frame."""
+    x0, y0, yaw0 = pose
+    p = np.asarray(points, np.float64)
+    c, s = math.cos(yaw0), math.sin(yaw0)
+    return np.stack([x0 + c * p[..., 0] - s * p[..., 1], y0 + s * p[..., 0] + c * p[..., 1]],
+                    axis=-1)
+
+
+def yaw_of_quaternion(qz, qw):
+    """The yaw, rad, of a rotation about z given by its quaternion's z and w."""
+    return 2.0 * math.atan2(qz, qw)

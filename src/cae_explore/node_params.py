@@ -1,0 +1,224 @@
+"""The ROS nodes' own parameters, one dataclass per node: the one source of their defaults.
+
+``params/{explorer,policy,sim}.yaml`` hold these defaults (a test keeps them equal) and
+``params/robot.yaml`` the :class:`~cae_explore.robot.RobotDescription` both the explorer
+and the policy load. Each node reads its private namespace with :func:`split_params`:
+every key is the node's, the robot's, or (explorer only) the exploration's
+(:class:`~cae_explore.planning.ExplorerParams`); any other key is refused by name.
+ROS-free, so the defaults are testable without a master.
+"""
+from dataclasses import dataclass, fields, replace
+from typing import Optional
+
+from .errors import ParameterError
+from .params import check_bool, check_choice, check_int, check_number
+from .policy.driver import DriverParams
+from .robot import RobotDescription
+from .safety import SafetyParams
+
+LASER_MOUNTS = ("parameters", "tf")  # the mount from robot.laser_* or from TF
+
+
+def _check_text(name, value):
+    if not isinstance(value, str):
+        raise ParameterError(f"{name}: expected a string, got {value!r}")
+
+
+@dataclass(frozen=True)
+class ExplorerNodeParams:
+    """The explorer node (cae_explorer) itself.
+
+    Attributes:
+        goal: ``[x, y]`` in ``odom_frame``, m; None: wait for ``/move_base_simple/goal``.
+        controller: ``simple`` (this node drives with the go-to-point controller) or
+            ``external`` (the policy node drives; this node publishes only the decision).
+        odom_frame: the frame of odometry, goal, map and waypoints.
+        status_rate, candidates_rate, map_rate: Hz of ~status, ~candidates (with the
+            markers and ~trajectory) and the map.
+        time_limit: s of ROS time after the goal before outcome ``timeout``; 0: none.
+        max_odom_jump: m; odometry moving farther in one message is refused.
+        scan_odom_tolerance: s a scan's stamp may lie past the newest odometry (its pose
+            is extrapolated); farther scans are skipped with a warning.
+        shutdown_on_done: end the node (and a launch that requires it) with the outcome.
+        laser_mount: ``parameters`` (the robot description's laser_*) or ``tf``.
+        world, seed: recorded on /cae_explore/run_info for bags (a run name and its seed).
+    """
+
+    goal: Optional[list] = None
+    controller: str = "simple"
+    odom_frame: str = "odom"
+    status_rate: float = 2.0
+    candidates_rate: float = 2.0
+    map_rate: float = 1.0
+    time_limit: float = 0.0
+    max_odom_jump: float = 1.0
+    scan_odom_tolerance: float = 0.1
+    shutdown_on_done: bool = False
+    laser_mount: str = "parameters"
+    world: str = ""
+    seed: int = 0
+
+    def __post_init__(self):
+        if self.goal is not None:
+            if not isinstance(self.goal, (list, tuple)) or len(self.goal) != 2:
+                raise ParameterError(f"~goal: expected [x, y] in m, got {self.goal!r}")
+            object.__setattr__(self, "goal", [check_number("~goal", v, unit="m")
+                                              for v in self.goal])
+        check_choice("~controller", self.controller, {"simple", "external"})
+        _check_text("~odom_frame", self.odom_frame)
+        for name in ("status_rate", "candidates_rate", "map_rate"):
+            check_number(f"~{name}", getattr(self, name), 0, 100, "Hz", low_open=True)
+        check_number("~time_limit", self.time_limit, 0, 1e7, "s")
+        check_number("~max_odom_jump", self.max_odom_jump, 0, 1000, "m", low_open=True)
+        check_number("~scan_odom_tolerance", self.scan_odom_tolerance, 0, 1, "s")
+        check_bool("~shutdown_on_done", self.shutdown_on_done)
+        check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
+        _check_text("~world", self.world)
+        check_int("~seed", self.seed, 0, 2 ** 31)
+
+
+@dataclass(frozen=True)
+class PolicyNodeParams:
+    """The policy node (cae_policy). The robot's limits come from the robot description.
+
+    Attributes:
+        model: path of the actor ``.npz`` (required; the launch files set it).
+        stale_after: s; scan or odometry older than this: the driver sends zero.
+        goal_tolerance: m; the driver stops this near the local goal.
+        max_odom_jump: m; odometry moving farther in one message is refused.
+        laser_mount: ``parameters`` (the robot description's laser_*) or ``tf``.
+        safety_margin: m the safety layer's swept braking path keeps from any laser hit.
+        safety_reaction_time: s of motion before braking starts.
+        safety_stale_after: s; scan or odometry older than this zeroes cmd_vel within one
+            20 ms watchdog tick; must exceed the laser's scan period.
+        safety_escape_turn: rad/s turned toward the freer side when blocked.
+    """
+
+    model: str = ""
+    stale_after: float = DriverParams.stale_after
+    goal_tolerance: float = DriverParams.goal_tolerance
+    max_odom_jump: float = 1.0
+    laser_mount: str = "parameters"
+    safety_margin: float = SafetyParams.margin
+    safety_reaction_time: float = SafetyParams.reaction_time
+    safety_stale_after: float = SafetyParams.stale_after
+    safety_escape_turn: float = SafetyParams.escape_turn
+
+    def __post_init__(self):
+        _check_text("~model", self.model)
+        check_number("~max_odom_jump", self.max_odom_jump, 0, 1000, "m", low_open=True)
+        check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
+        self.driver(RobotDescription())  # the ranges are the driver's and the layer's
+        self.safety(RobotDescription())
+
+    def driver(self, robot):
+        """The :class:`DriverParams` for ``robot``."""
+        return DriverParams(stale_after=self.stale_after, goal_tolerance=self.goal_tolerance,
+                            v_max=robot.v_max, w_max=robot.w_max, a_max=robot.a_max,
+                            alpha_max=robot.alpha_max)
+
+    def safety(self, robot):
+        """The :class:`SafetyParams` for ``robot``."""
+        return SafetyParams(robot_radius=robot.radius, margin=self.safety_margin,
+                            reaction_time=self.safety_reaction_time,
+                            stale_after=self.safety_stale_after,
+                            escape_turn=self.safety_escape_turn, v_max=robot.v_max,
+                            w_max=robot.w_max, a_max=robot.a_max, alpha_max=robot.alpha_max)
+
+
+@dataclass(frozen=True)
+class SimNodeParams:
+    """The simulator node (cae_sim).
+
+    Attributes:
+        world: world YAML or map_server YAML (required; the launch files set it).
+        start: ``[x, y, yaw]`` (m, m, rad) and goal ``[x, y]`` (m): override the world's.
+        laser: a laser profile name or a mapping of overrides; None: the world's.
+        seed: random seed of the run (noise, pedestrians, training layouts).
+        pedestrians_react: override every pedestrian's reaction to the robot; None: as
+            the world says.
+        update_rate: Hz of simulated time: physics steps per simulated second.
+        odom_rate: Hz of odometry, TF and ground truth, at most update_rate.
+        real_time_factor: simulated s per wall s; 0 runs as fast as possible.
+        cmd_vel_timeout: s of sim time after which a command is replaced by zero.
+        odom_frame, base_frame, robot_frame, laser_frame, world_frame: frame ids.
+    """
+
+    world: str = ""
+    start: Optional[list] = None
+    goal: Optional[list] = None
+    laser: object = None
+    seed: int = 0
+    pedestrians_react: Optional[bool] = None
+    update_rate: float = 40.0
+    odom_rate: float = 20.0
+    real_time_factor: float = 1.0
+    cmd_vel_timeout: float = 0.2
+    odom_frame: str = "odom"
+    base_frame: str = "base_footprint"
+    robot_frame: str = "base_link"
+    laser_frame: str = "base_laser_link"
+    world_frame: str = "map"
+
+    def __post_init__(self):
+        _check_text("~world", self.world)
+        check_int("~seed", self.seed, 0, 2 ** 32 - 1)
+        if self.pedestrians_react is not None:
+            check_bool("~pedestrians_react", self.pedestrians_react)
+        check_number("~update_rate", self.update_rate, 0, 1000, "Hz", low_open=True)
+        check_number("~odom_rate", self.odom_rate, 0, self.update_rate, "Hz", low_open=True)
+        check_number("~real_time_factor", self.real_time_factor, 0, 1000)
+        check_number("~cmd_vel_timeout", self.cmd_vel_timeout, 0, 10, "s", low_open=True)
+        for name in ("odom_frame", "base_frame", "robot_frame", "laser_frame", "world_frame"):
+            _check_text(f"~{name}", getattr(self, name))
+
+
+def field_names(cls):
+    """The parameter names of a dataclass."""
+    return {f.name for f in fields(cls)}
+
+
+def from_mapping(cls, values, prefix="~"):
+    """``cls`` with the defaults replaced by ``values``, whose keys must all be ``cls``'s
+    fields (``prefix`` names where they were read, for the error message)."""
+    if not isinstance(values, dict):
+        raise ParameterError(f"{prefix.rstrip('/')}: expected a mapping, got {values!r}")
+    unknown = set(values) - field_names(cls)
+    if unknown:
+        raise ParameterError(f"{prefix}{sorted(unknown)[0]}: unknown parameter; known: "
+                             f"{sorted(field_names(cls))}")
+    try:
+        return replace(cls(), **values)
+    except TypeError as exc:
+        raise ParameterError(f"{prefix}: {exc}") from None
+
+
+def split_params(private, node_cls, rest_allowed=False):
+    """A node's private parameters as ``(node params, robot, rest)``.
+
+    ``private["robot"]`` is the :class:`RobotDescription` (``~robot/radius`` ...); the
+    node's own keys make ``node_cls``; ``rest`` holds the others, which must be none
+    unless ``rest_allowed`` (the explorer's exploration parameters): otherwise the first
+    is refused by name.
+    """
+    private = dict(private or {})
+    robot = from_mapping(RobotDescription, private.pop("robot", {}), "~robot/")
+    node_keys = field_names(node_cls)
+    node = from_mapping(node_cls, {k: v for k, v in private.items() if k in node_keys})
+    rest = {k: v for k, v in private.items() if k not in node_keys}
+    if rest and not rest_allowed:
+        raise ParameterError(f"~{sorted(rest)[0]}: unknown parameter; known: "
+                             f"{sorted(node_keys | {'robot'})}")
+    return node, robot, rest
+
+
+def explorer_node_params(private):
+    """The explorer node's private parameters as ``(ExplorerNodeParams, RobotDescription,
+    ExplorerParams)``, checked; the exploration's robot radius is the robot's."""
+    from .planning.config import explorer_params_from_dict  # planning imports perception
+    node, robot, rest = split_params(private, ExplorerNodeParams, rest_allowed=True)
+    for group in ("clusters", "frontier"):
+        if isinstance(rest.get(group), dict) and "robot_radius" in rest[group]:
+            raise ParameterError(f"~{group}/robot_radius: set by the robot description: "
+                                 "use ~robot/radius")
+    return node, robot, explorer_params_from_dict(rest).for_robot(robot.radius)
