@@ -52,7 +52,8 @@ def main():
     ms = np.array(times) * 1e3
     import torch
     torch.set_num_threads(1)
-    from cae_explore.policy.td3 import Actor, TD3Config
+    from cae_explore.policy.config import TD3Config
+    from cae_explore.policy.td3 import Actor
     net = Actor(25, TD3Config())
     obs = torch.zeros(1, 25)
     with torch.no_grad():

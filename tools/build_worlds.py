@@ -215,8 +215,9 @@ def office_map():
     def wall(x0, y0, x1, y1, t=0.15):
         free[(x >= x0 - t / 2) & (x <= x1 + t / 2) & (y >= y0 - t / 2) & (y <= y1 + t / 2)] = 0
 
-    wall(0.2, 0.2, 39.8, 0.2); wall(0.2, 19.8, 39.8, 19.8)
-    wall(0.2, 0.2, 0.2, 19.8); wall(39.8, 0.2, 39.8, 19.8)
+    for x0, y0, x1, y1 in ((0.2, 0.2, 39.8, 0.2), (0.2, 19.8, 39.8, 19.8),
+                           (0.2, 0.2, 0.2, 19.8), (39.8, 0.2, 39.8, 19.8)):
+        wall(x0, y0, x1, y1)
     for y_c in (8.5, 11.5):  # central corridor walls with doors every room
         for k in range(8):
             x0 = 0.2 + 5.0 * k

@@ -7,7 +7,8 @@ episodes (c_katt10: env2 from 0.00 to 0.58 between snapshots 5k steps apart); th
 of their weights shows what the run has learned steadily rather than at one lucky
 moment. Every snapshot must have the same layout and sizes (one run's always do).
 
-  tools/env.sh python experiments/averaged_snapshots/average_snapshots.py RUN --first STEPS --last STEPS --out M.npz
+  tools/env.sh python experiments/averaged_snapshots/average_snapshots.py RUN \
+      --first STEPS --last STEPS --out M.npz
 
 Averages ``RUN/snapshots/actor_STEPS.npz`` for ``first <= STEPS <= last``; the output's
 card (its ``meta``) lists the snapshots averaged.

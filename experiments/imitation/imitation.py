@@ -34,7 +34,8 @@ from cae_explore.errors import ParameterError
 from cae_explore.params import check_bool, check_int, check_number
 from cae_explore.policy.env import NavigationEnv
 from cae_explore.policy.observation import ObservationParams
-from cae_explore.policy.td3 import TD3, TD3Config
+from cae_explore.policy.config import TD3Config
+from cae_explore.policy.td3 import TD3
 from teacher import HorizonTeacher, TeacherParams
 from cae_explore.policy.train import check_observation, keep_log_rows, save_checkpoint
 

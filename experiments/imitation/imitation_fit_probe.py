@@ -7,7 +7,8 @@ those and on the held-out 10 % every 5 epochs. A held-out error that stays high 
 long the fit runs is the part of the teacher's choice the observation does not show (the
 people's velocities, the sides the 180 deg scan misses).
 
-  tools/env.sh python experiments/imitation/imitation_fit_probe.py runs/imitate/d_kr1 [--lr 1e-3] [--epochs 30]
+  tools/env.sh python experiments/imitation/imitation_fit_probe.py runs/imitate/d_kr1 \
+      [--lr 1e-3] [--epochs 30]
 """
 import argparse
 import json
@@ -20,7 +21,8 @@ from torch.nn import functional as F
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
-from cae_explore.policy.td3 import TD3, TD3Config  # noqa: E402
+from cae_explore.policy.config import TD3Config
+from cae_explore.policy.td3 import TD3  # noqa: E402
 
 
 def main():

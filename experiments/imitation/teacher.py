@@ -9,7 +9,8 @@ labels follow from what the student sees, its previous action, and do not flip f
 side to the other), and plus ``keep_right`` m for a full right turn (scaled by the turn
 rate; so that, like people passing each other, it dodges to its right when both sides
 would do, and its student is not taught left and right in the same state, which a mean
-squared error averages into straight on); with none, the one with the most clearance. It drives in :class:`~cae_explore.policy.env.NavigationEnv` and
+squared error averages into straight on); with none, the one with the most clearance. It drives in
+:class:`~cae_explore.policy.env.NavigationEnv` and
 labels the states a student visits (:mod:`~cae_explore.policy.imitation`); it is not a
 method for the robot, which has no ground truth. Our design: the paper has no teacher.
 """

@@ -12,8 +12,10 @@ from cae_explore.policy.actor import NumpyActor
 from cae_explore.policy.env import NavigationEnv
 from cae_explore.policy.imitation import ImitationConfig, imitate
 from cae_explore.policy.teacher import HorizonTeacher, TeacherParams
-from cae_explore.policy.td3 import TD3, TD3Config
-from cae_explore.policy.train import TrainConfig, train
+from cae_explore.policy.config import TD3Config
+from cae_explore.policy.td3 import TD3
+from cae_explore.policy.config import TrainConfig
+from cae_explore.policy.train import train
 from cae_explore.sim.robot import integrate_arc
 
 REPO = Path(__file__).resolve().parents[2]

@@ -18,7 +18,8 @@ facing the goal), for the earliest arrival that keeps ``--margin`` m from everyo
 step; then drives it in the real episode. Turning is never used, so this is a lower
 bound of what the scene allows.
 
-  tools/env.sh python experiments/oracle_planners/avoid_oracle.py env2 --horizon 3 --margin 0.3 [--episodes 100]
+  tools/env.sh python experiments/oracle_planners/avoid_oracle.py env2 --horizon 3 --margin 0.3 \
+      [--episodes 100]
   tools/env.sh python experiments/oracle_planners/avoid_oracle.py env2 --method line --margin 0.1
 """
 import argparse

@@ -127,7 +127,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         if writer is not None:
             writer.write_odom(result.time, pose)
             if result.time >= next_status or decision.state == "done":
-                writer.write_status(result.time, explorer, method)
+                writer.write_status(result.time, explorer, method, decision.turn)
                 next_status += 0.5
         if decision.state == "done":
             break

@@ -6,8 +6,9 @@ import pytest
 
 from cae_explore.errors import ParameterError
 from cae_explore.policy.curves import moving_average, plot_curves, read_episodes
-from cae_explore.policy.train import TrainConfig, train
-from cae_explore.policy.td3 import TD3Config
+from cae_explore.policy.config import TrainConfig
+from cae_explore.policy.train import train
+from cae_explore.policy.config import TD3Config
 from cae_explore.sim.image_io import read_image
 
 REPO = Path(__file__).resolve().parents[2]

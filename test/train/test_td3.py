@@ -8,7 +8,8 @@ from gymnasium.utils.env_checker import check_env
 
 from cae_explore.policy import NumpyActor, ObservationParams
 from cae_explore.policy.env import NavigationEnv
-from cae_explore.policy.td3 import TD3, ReplayBuffer, TD3Config
+from cae_explore.policy.config import TD3Config
+from cae_explore.policy.td3 import TD3, ReplayBuffer
 
 REPO = Path(__file__).resolve().parents[2]
 SMALL = TD3Config(hidden1=64, hidden2=48, batch_size=64, critic_lr=1e-3, actor_lr=1e-3)
@@ -106,7 +107,6 @@ def test_environment_passes_gymnasium_checker(world, reward, motion):
     obs, info = env.reset(seed=5)
     obs2, _ = env.reset(seed=5)
     np.testing.assert_array_equal(obs, obs2)  # same seed, same episode start
-    total, done = 0.0, False
     for _ in range(50):
         obs, r, terminated, truncated, info = env.step(env.action_space.sample())
         assert np.all(np.isfinite(obs)) and np.isfinite(r)

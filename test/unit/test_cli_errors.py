@@ -1,5 +1,6 @@
-"""The command line names a bad file or value in one line (exit status 2), never with a
-traceback, and a benchmark with a bad world fails before any trial starts."""
+"""The command line names a bad file or value in one line (exit status 1; 2 is kept for
+usage errors), never with a traceback, and a benchmark with a bad world fails before any
+trial starts."""
 import csv
 import pickle
 
@@ -10,12 +11,44 @@ from cae_explore.errors import WorldError
 
 
 def error_of(capsys, *argv):
-    with pytest.raises(SystemExit) as stop:
-        cli.main(list(argv))
-    assert stop.value.code == 2
+    assert cli.main(list(argv)) == 1
     err = capsys.readouterr().err
-    assert "Traceback" not in err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     return err
+
+
+def test_usage_errors_exit_2(capsys):
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["run"])
+    assert stop.value.code == 2
+    assert "the following arguments are required: world" in capsys.readouterr().err
+
+
+def test_a_label_without_its_run_is_named(capsys, tmp_path):
+    err = error_of(capsys, "plot-training", "pretrained", "--out", str(tmp_path / "c.png"))
+    assert "cae-explore plot-training: error: 'pretrained': expected LABEL=RUN_DIR" in err
+
+
+def test_a_missing_model_is_named(capsys, repo, tmp_path):
+    err = error_of(capsys, "run", str(repo / "test" / "data" / "u_trap.yaml"), "--model",
+                   str(tmp_path / "none.npz"))
+    assert "cae-explore run: error: --model" in err and "none.npz: no such file" in err
+
+
+def test_a_bad_bag_is_named_with_status_1(capsys, tmp_path):
+    bag = tmp_path / "broken.bag"
+    bag.write_bytes(b"not a bag")
+    err = error_of(capsys, "report", str(bag), "--out", str(tmp_path / "out"))
+    assert err.startswith("cae-explore report: error:") and "broken.bag" in err
+
+
+def test_train_options_take_their_dataclass_defaults():
+    from cae_explore.policy.config import TD3Config, TrainConfig
+    args = cli.build_parser().parse_args(["train", "pretrain", "--world", "w", "--out", "o"])
+    assert (args.steps, args.seed, args.motion_lag, args.k_att) == (
+        TrainConfig.steps, TrainConfig.seed, TrainConfig.motion_lag, TrainConfig.k_att)
+    assert (args.batch_size, args.exploration_noise) == (TD3Config.batch_size,
+                                                         TD3Config.exploration_noise)
 
 
 def test_a_missing_world_file_is_named(capsys, tmp_path):

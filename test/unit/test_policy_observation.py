@@ -71,7 +71,8 @@ def test_reward_region_boundaries():
     def at(x):
         return ttc_penalty(robot, vel, radius, np.array([[x, 0.0, -1.0, 0.0, 0.25]]), p)
     # Danger zone radius 0.2 + 0.5 * 1.0 = 0.7 m of gap; warning 0.2 + 0.5 * 2.5 = 1.45 m.
-    gap_to_x = lambda gap: gap + 0.25
+    def gap_to_x(gap):
+        return gap + 0.25
     assert at(gap_to_x(1.46)) == 0.0
     ttc = (gap_to_x(1.40) - 0.45) / 1.5
     assert at(gap_to_x(1.40)) == pytest.approx(1.0 * (1 - ttc / 2.5))

@@ -34,7 +34,8 @@ def test_paper_sites_have_their_real_scale():
     corridor = load_world(REPO / "worlds" / "corridor.yaml")
     cafeteria = load_world(REPO / "worlds" / "cafeteria.yaml")
     car_park = load_world(REPO / "worlds" / "car_park.yaml")
-    dist = lambda w: np.hypot(w.goal[0] - w.start[0], w.goal[1] - w.start[1])
+    def dist(w):
+        return np.hypot(w.goal[0] - w.start[0], w.goal[1] - w.start[1])
     assert 43 <= dist(corridor) <= 48
     assert 25 <= dist(cafeteria) <= 30
     assert len(cafeteria.pedestrians) >= 8 and len(car_park.pedestrians) >= 10

@@ -87,7 +87,8 @@ class RunBagWriter:
                                          twist=twist)
         self._write(self.odom, time_s, msg)
 
-    def write_status(self, time_s, explorer, method):
+    def write_status(self, time_s, explorer, method, turn=0.0):
+        """One ExplorationStatus; ``turn``: rad/s turned on the spot (no waypoint)."""
         t = self._t
         point = lambda xy: t["geometry_msgs/msg/Point"](  # noqa: E731
             x=float(xy[0]), y=float(xy[1]), z=0.0)
@@ -99,7 +100,8 @@ class RunBagWriter:
             distance_travelled=float(explorer.distance), elapsed=float(time_s),
             candidates_generated=int(explorer.store.generated),
             candidates_open=int(len(explorer.store.open_indices())),
-            map_area=float(explorer.grid.known_area()))
+            map_area=float(explorer.grid.known_area()),
+            turn=float(turn) if wp is None else 0.0)
         self._write(self.status, time_s, msg)
 
     def write_map(self, time_s, grid):

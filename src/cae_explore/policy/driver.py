@@ -8,7 +8,6 @@ to its accelerations since the last command, and never NaN or infinite.
 import math
 from dataclasses import dataclass
 
-import numpy as np
 
 from ..frames import to_local
 from ..params import check_number

@@ -18,6 +18,7 @@ import numpy as np
 from ..params import check_int
 from ..safety import SafetyLayer, SafetyParams
 from .actor import NumpyActor
+from .config import EVAL_MAX_STEPS
 from .env import NavigationEnv
 from .observation import scale_action, unscale_action
 
@@ -36,7 +37,7 @@ class EvalSummary:
     mean_time_s: float                 # of the successful episodes
 
 
-def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=300,
+def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=EVAL_MAX_STEPS,
              goal_range=None, per_episode_csv=None, safety=False):
     check_int("eval.episodes", episodes, 1, 10 ** 6)
     actor = NumpyActor.load(model_path)

@@ -8,46 +8,15 @@ layers, so that every weight trains: its published critic feeds ``layer.weight.d
 Target policy smoothing, clipped double Q, delayed actor updates, soft target updates.
 Training only: the robot runs :class:`~cae_explore.policy.actor.NumpyActor`.
 """
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 
 import numpy as np
 import torch
 from torch import nn
 from torch.nn import functional as F
 
-from ..params import check_int, check_number
 from .actor import NumpyActor
-
-
-@dataclass(frozen=True)
-class TD3Config:
-    """Hyperparameters (DRL-robot-navigation's values unless said; sizes from its IR-SIM
-    variant, which trains better)."""
-
-    hidden1: int = 400
-    hidden2: int = 300
-    actor_lr: float = 1e-4
-    critic_lr: float = 1e-4
-    gamma: float = 0.99
-    tau: float = 0.005
-    policy_noise: float = 0.2
-    noise_clip: float = 0.5
-    policy_delay: int = 2
-    batch_size: int = 40
-    buffer_size: int = 1_000_000
-    exploration_noise: float = 0.2   # constant, as the IR-SIM variant (tanh units)
-    learning_starts: int = 2000      # random actions before the first update (our choice)
-
-    def __post_init__(self):
-        for name in ("hidden1", "hidden2", "policy_delay", "batch_size", "buffer_size"):
-            check_int(f"td3.{name}", getattr(self, name), 1, 10 ** 9)
-        check_int("td3.learning_starts", self.learning_starts, 0, 10 ** 9)
-        for name in ("actor_lr", "critic_lr"):
-            check_number(f"td3.{name}", getattr(self, name), 0, 1, low_open=True)
-        check_number("td3.gamma", self.gamma, 0, 1, high_open=True)
-        check_number("td3.tau", self.tau, 0, 1, low_open=True)
-        for name in ("policy_noise", "noise_clip", "exploration_noise"):
-            check_number(f"td3.{name}", getattr(self, name), 0, 2)
+from .config import TD3Config
 
 
 class Actor(nn.Module):

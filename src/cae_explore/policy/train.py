@@ -14,82 +14,20 @@ DRL-robot-navigation's growing goal range).
 import csv
 import json
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
 import torch
 
 from ..errors import ParameterError
-from ..params import check_bool, check_choice, check_int, check_number
 from .actor import PolicyModelError
 from .env import NavigationEnv
 from .observation import ObservationParams
-from .rewards import TTC_ZONE_SPEEDS, RewardParams
-from .td3 import TD3, ReplayBuffer, TD3Config
+from .rewards import RewardParams
+from .td3 import TD3, ReplayBuffer
 
 CSV_FIELDS = ["episode", "steps", "return", "length", "event", "wall_s"]
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    world: str
-    out: str
-    reward: str = "static"
-    steps: int = 300_000
-    seed: int = 0
-    init: str = None                 # checkpoint to start from (transfer learning)
-    checkpoint_every: int = 10_000
-    curriculum_start: float = 2.0
-    curriculum_end: float = 8.0
-    curriculum_steps: int = 100_000
-    # After a transfer (init set) the critics first re-learn values under the new reward
-    # for this many steps while the actor stays as it was (our choice: stale values would
-    # otherwise pull the pretrained actor off course in the first updates).
-    critic_warmup: int = 10_000
-    # The policy also sees the bins of the scan motion_lag s before (observation.motion_cue,
-    # observation.motion_lag); a transfer must keep its initial model's layout, and may
-    # change the lag (the cue then means another interval; said in the log).
-    motion_cue: bool = False
-    motion_lag: float = 0.1
-    # Stop (with a checkpoint and the actor saved) once the job's wall time, resumed parts
-    # included, reaches this many minutes; 0: no limit. For the training budgets.
-    max_minutes: float = 0.0
-    # Per-step cost added to the transfer reward (rewards.RewardParams.time_penalty).
-    time_penalty: float = 0.0
-    # Per-step costs of a person or obstacle in the TTC danger / warning zone
-    # (rewards.RewardParams.c_danger, c_warning), at their reward defaults.
-    c_danger: float = RewardParams.c_danger
-    c_warning: float = RewardParams.c_warning
-    # Reward per metre of progress toward the goal, the potential field's attraction
-    # (rewards.RewardParams.k_att), at its reward default.
-    k_att: float = RewardParams.k_att
-    # How the TTC zones are sized (rewards.RewardParams.ttc_zone_speed).
-    ttc_zone_speed: str = "robot"
-    # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
-    snapshot_every: int = 0
-    td3: TD3Config = field(default_factory=TD3Config)
-
-    def __post_init__(self):
-        check_choice("train.reward", self.reward, {"static", "transfer"})
-        if self.init is not None and not Path(self.init).is_file():
-            raise ParameterError(f"train.init: {self.init}: no such checkpoint file")
-        check_int("train.steps", self.steps, 1, 10 ** 9)
-        check_int("train.seed", self.seed, 0, 2 ** 31)
-        check_int("train.checkpoint_every", self.checkpoint_every, 1, 10 ** 9)
-        check_number("train.curriculum_start", self.curriculum_start, 0, 1000, "m")
-        check_number("train.curriculum_end", self.curriculum_end, self.curriculum_start, 1000, "m")
-        check_int("train.curriculum_steps", self.curriculum_steps, 1, 10 ** 9)
-        check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
-        check_bool("train.motion_cue", self.motion_cue)
-        check_number("train.motion_lag", self.motion_lag, 0, 1, "s", low_open=True)
-        check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
-        check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
-        check_number("train.c_danger", self.c_danger, 0, 1e4, "per step")
-        check_number("train.c_warning", self.c_warning, 0, 1e4, "per step")
-        check_number("train.k_att", self.k_att, 0, 1e4, "per m")
-        check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
-        check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))
 
 
 def train(config, progress=True):

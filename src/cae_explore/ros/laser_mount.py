@@ -1,9 +1,10 @@
 """Where the laser sits on the robot: from parameters, or from tf (``~laser_mount``).
 
 ``parameters`` (default): the robot description's ``~robot/laser_x``, ``laser_y``,
-``laser_yaw`` (m, rad, base frame) and ``laser_upside_down``. ``tf``: the transform from the odometry's child frame (the
-robot's base) to each scan's ``header.frame_id``, looked up once per laser frame and kept
-(a mount does not move); until tf has it, scans are skipped with a throttled warning.
+``laser_yaw`` (m, rad, base frame) and ``laser_upside_down``. ``tf``: the transform from
+the odometry's child frame (the robot's base) to each scan's ``header.frame_id``, looked
+up once per laser frame and kept (a mount does not move); until tf has it, scans are
+skipped with a throttled warning.
 """
 import rospy
 import tf2_ros

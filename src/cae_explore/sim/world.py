@@ -191,6 +191,13 @@ class World:
 # ---------------------------------------------------------------------------- loading
 
 
+def yaml_problem(exc):
+    """A YAML error in one line: what is wrong and where (line and column, 1-based)."""
+    mark = getattr(exc, "problem_mark", None)
+    problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+    return problem if mark is None else f"{problem} (line {mark.line + 1}, column {mark.column + 1})"
+
+
 def load_world(path, start=None, goal=None):
     """Load and check a world YAML (or a bare map_server YAML).
 
@@ -209,7 +216,7 @@ def load_world(path, start=None, goal=None):
     try:
         doc = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise WorldError(path, None, f"not valid YAML: {exc}") from None
+        raise WorldError(path, None, f"not valid YAML: {yaml_problem(exc)}") from None
     if not isinstance(doc, dict):
         raise WorldError(path, None, "expected a mapping of world keys at the top level")
     if "image" in doc and "resolution" in doc:  # a bare map_server map
@@ -358,7 +365,7 @@ class _Checker:
             except OSError as exc:
                 self.fail("map", f"cannot read map file {map_yaml} ({exc.strerror})")
             except yaml.YAMLError as exc:
-                self.fail("map", f"{map_yaml} is not valid YAML: {exc}")
+                self.fail("map", f"{map_yaml} is not valid YAML: {yaml_problem(exc)}")
             base_dir = map_yaml.parent
         self.keys(value, MAP_KEYS, "map")
         if "image" not in value:
