@@ -33,8 +33,14 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
-install(DIRECTORY launch params models worlds rviz
+install(DIRECTORY launch params worlds rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+# The actors and their cards; training logs and checkpoints stay in the source tree.
+install(DIRECTORY models
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+  PATTERN "runs" EXCLUDE
+  PATTERN "*.pt" EXCLUDE
 )
 
 if(CATKIN_ENABLE_TESTING)

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <package format="3">
   <name>cae_explore</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>
     Cluster Autonomous Exploration (CAE): mapless goal-directed exploration for a
     differential-drive robot with a 2D laser and odometry, with its own fast 2D simulator.
@@ -24,10 +24,12 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>rospkg</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-sklearn</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>python3-sklearn</test_depend>  <!-- the tests compare our DBSCAN with it -->
   <test_depend>rostopic</test_depend>
 </package>

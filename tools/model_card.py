@@ -45,7 +45,8 @@ def main():
     print(f"- World: `{Path(config['world']).name}`, reward `{config['reward']}`, seed "
           f"{config['seed']}, init `{config['init']}`.")
     print(f"- Steps: {last['steps']} environment steps of 0.1 s in {last['episode']} episodes; "
-          f"wall time {float(last['wall_s']) / 60:.1f} min on one core of this 2-core machine.")
+          f"wall time {float(last['wall_s']) / 60:.1f} min on one core (the machine: "
+          "machine.md beside the card).")
     print(f"- Curriculum: goals within {config['curriculum_start']} -> {config['curriculum_end']} m "
           f"over {config['curriculum_steps']} steps. TD3: {json.dumps(config['td3'])}.")
     reward_keys = ("time_penalty", "ttc_zone_speed", "c_danger", "c_warning", "k_att")

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs cae_explore's checks. With no argument: all of them, in this order:
-#   unit   pytest suite on the main venv (Python 3.11, Debian's ROS visible)
+#   lint   ruff check over the whole tree (settings in pyproject.toml)
+#   unit   pytest suite on the main venv (Python 3.11, Debian's ROS visible), the
+#          catkin install-space test (test/install) included
 #   py38   the core's unit tests on Python 3.8 with only numpy, scikit-learn, pyyaml
 #   ros    every rostest file, through catkin_make run_tests in the build/ws workspace
 # Exits non-zero if any check fails. Expects `tools/setup.sh` to have run (make test does).
@@ -10,6 +12,11 @@ cd "$repo"
 what=${1:-all}
 status=0
 say() { printf '\n[test] %s\n' "$*"; }
+
+if [ "$what" = all ] || [ "$what" = lint ]; then
+  say "ruff check"
+  .venv/bin/ruff check . || status=1
+fi
 
 if [ "$what" = all ] || [ "$what" = unit ]; then
   say "pytest (Python 3.11, .venv)"

@@ -5,8 +5,8 @@
 #               the shipped run was stopped at 60 min, 140k steps, sharing the cores)
 #   a_scratch   from scratch, transfer reward, worlds with people  240k steps (the same; 140k)
 #   b_static    pretrained, fine-tuned with the original reward    150k steps (43 min)
-# c and a run side by side on this 2-core machine, b after them. The pretraining was
-# resumed for its last 50k steps after the laser fix of 2026-12-12 (boxes had been seen
+# c and a run side by side on a 2-core machine, b after them. The pretraining was
+# resumed for its last 50k steps after a fix of the simulated laser (boxes had been seen
 # through their near faces); its wall time counts both parts.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -21,7 +21,7 @@ from torch.nn import functional as F
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "src"))
-from cae_explore.policy.config import TD3Config
+from cae_explore.policy.config import TD3Config  # noqa: E402
 from cae_explore.policy.td3 import TD3  # noqa: E402
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Does a motion cue help avoidance? (The TD3 issue allows one if an ablation shows it.)
+# Does a motion cue help avoidance? (An ablation: the same transfer with and without it.)
 # Resumable (run again to continue), one thread:
 #   pretrained_motion  static pretraining with --motion-cue, 500k steps (budget 90 min)
 #   c_motion           it, fine-tuned with the APF + TTC reward, --motion-cue (budget 60 min)
@@ -19,5 +19,5 @@ fi
 bin/cae-explore train transfer --init "$init" \
   --world worlds/train_dynamic.yaml --reward transfer --out "$out/c_motion" --steps 240000 \
   --seed 3 --motion-cue --max-minutes 60 --no-progress >> "$out/c_motion.log" 2>&1
-bin/cae-explore eval-avoid models/c_transfer.npz "$out/c_motion/actor.npz" --episodes 100 \
+bin/cae-explore eval-avoid experiments/transfer_recipes/models/c_transfer.npz "$out/c_motion/actor.npz" --episodes 100 \
   --out "$out/avoid"

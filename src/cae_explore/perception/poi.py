@@ -1,7 +1,7 @@
 """GDAE's points of interest (Cimurs et al., RA-L 2022), the baseline CAE is compared with.
 
-Three extractors on the frontal 180 deg of the scan, with GDAE's thresholds
-(``reference/anchors.md``), stated in metres and degrees so that they apply to any scan
+Three extractors on the frontal 180 deg of the scan, with the thresholds of GDAE's
+published code, stated in metres and degrees so that they apply to any scan
 geometry instead of GDAE's hard-wired 1440-beam indexing:
 
 1. gap: consecutive hits differ by more than ``gap_jump`` (both nearer than ``gap_max``)
@@ -25,7 +25,7 @@ from .clusters import Candidates, _runs
 
 @dataclass(frozen=True)
 class PoiParams:
-    """GDAE's POI thresholds (values from GDAE's code, via anchors.md)."""
+    """GDAE's POI thresholds (values from GDAE's published code)."""
 
     fov_deg: float = 180.0
     gap_jump: float = 1.5

@@ -23,8 +23,8 @@ store (merge, prune, visit), then act on the state:
 The run ends with an outcome: ``reached`` (within ``goal_tolerance``), ``unreachable``
 (nothing left to try), ``timeout`` or ``collision`` (the last two decided by the caller,
 which owns time limits and contact, through :meth:`Explorer.finish`).
-Everything is in the odom frame; thresholds are our choice unless said (GDAE's values
-in anchors.md are the starting points).
+Everything is in the odom frame; thresholds are our choice unless said (GDAE's published
+values are the starting points).
 """
 import math
 from dataclasses import dataclass, field, replace

@@ -11,7 +11,7 @@ Two heuristics:
   candidate behind a wall seen so far, or at the mouth of a dead end, costs what the way
   round costs; ``"straight"``: a straight line. d(robot, c) is always straight: a
   candidate is made in the robot's line of sight (measuring it over the map too cost a
-  second Dijkstra, and over 30 trials of session 9 it was not clearly better: car park
+  second Dijkstra, and over 30 trials it was not clearly better: car park
   93.8 m against 102.6 m, cafeteria 9/10 against 8/10 reached, the corridor the same).
 * ``gdae``: GDAE / IDLE's published form,
   ``tanh(exp((d_rc/l1)^2) / exp((l2/l1)^2)) l2 + d_cg + min(50, exp(mean map value))``

@@ -3,7 +3,7 @@
 Candidates are ``open`` (may still be chosen), ``visited`` (the robot went there),
 ``failed`` (chosen but given up on, or inside a blacklisted area) or ``deleted`` (an
 obstacle appeared next to it). New candidates close to a stored one are merged into it.
-The rules and radii follow GDAE's bookkeeping (anchors.md); the merge radius default is
+The rules and radii follow GDAE's published bookkeeping; the merge radius default is
 our choice (GDAE: 2.5 m, which hides the side openings of a narrow corridor).
 """
 import math

@@ -66,7 +66,7 @@ class TrainConfig:
     motion_cue: bool = False
     motion_lag: float = 0.1
     # Stop (with a checkpoint and the actor saved) once the job's wall time, resumed parts
-    # included, reaches this many minutes; 0: no limit. For the training budgets.
+    # included, reaches this many minutes; 0: no limit (training runs with a wall-time budget).
     max_minutes: float = 0.0
     # Per-step cost added to the transfer reward (rewards.RewardParams.time_penalty).
     time_penalty: float = 0.0
