@@ -5,6 +5,7 @@ import os
 import shutil
 import socket
 import subprocess
+import time
 from pathlib import Path
 
 import pytest
@@ -82,6 +83,11 @@ def test_explore_launch_starts_every_node_from_the_install_space(install):
         env=env, cwd="/", stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
         start_new_session=True)
     try:
+        deadline = time.monotonic() + 60.0  # roslaunch starts its own master first
+        while in_install(prefix, "rostopic list", env, check=False).returncode != 0:
+            assert launch.poll() is None, "roslaunch ended before its master came up"
+            assert time.monotonic() < deadline, "no ROS master after 60 s"
+            time.sleep(0.5)
         for topic in ("/scan", "/cae_explorer/status", "/cmd_vel"):  # sim, explorer, policy
             echo = in_install(prefix, f"rostopic echo -n 1 {topic}", env, timeout=90,
                               check=False)
