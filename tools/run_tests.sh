@@ -3,7 +3,9 @@
 #   lint   ruff check over the whole tree (settings in pyproject.toml)
 #   unit   pytest suite on the main venv (Python 3.11, Debian's ROS visible), the
 #          catkin install-space test (test/install) included
-#   py38   the core's unit tests on Python 3.8 with only numpy, scikit-learn, pyyaml
+#   py38   the tests of what a robot runs, on Python 3.8 with only the runtime packages
+#          (requirements-runtime.txt): every subject but learning/ (torch, gymnasium),
+#          analysis/test_bags.py (rosbags), property/ (hypothesis) and install/
 #   ros    every rostest file, through catkin_make run_tests in the build/ws workspace
 # Exits non-zero if any check fails. Expects `tools/setup.sh` to have run (make test does).
 set -uo pipefail
@@ -25,8 +27,10 @@ fi
 
 if [ "$what" = all ] || [ "$what" = py38 ]; then
   if [ -x .venv38/bin/python ]; then
-    say "pytest test/unit (Python 3.8, runtime packages only)"
-    .venv38/bin/python -m pytest -q -p no:cacheprovider test/unit || status=1
+    say "pytest, the runtime's tests (Python 3.8, runtime packages only)"
+    .venv38/bin/python -m pytest -q -p no:cacheprovider test/sim test/perception \
+      test/planning test/mapping test/policy test/package test/analysis/test_tables.py \
+      || status=1
   else
     say "no .venv38: the Python 3.8 checks did not run"; status=1
   fi

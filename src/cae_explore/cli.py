@@ -199,6 +199,8 @@ def cmd_train(args):
 
 def cmd_run(args):
     from .runner import run_trial
+    if args.out:
+        _needs_rosbags("run --out")
     out = Path(args.out) if args.out else None
     if out:
         out.mkdir(parents=True, exist_ok=True)
@@ -220,7 +222,17 @@ def cmd_bench(args):
     return 0
 
 
+def _needs_rosbags(command):
+    """Bags are read and written with rosbags (Python >= 3.10, the development venv)."""
+    try:
+        import rosbags  # noqa: F401
+    except ImportError:
+        raise CaeError(f"{command} reads bags with rosbags, which is not installed here "
+                       "(Python >= 3.10: the development environment, .venv)") from None
+
+
 def cmd_analyze(args):
+    _needs_rosbags("analyze")
     from .analysis.bags import analyze_bags
     from .analysis.report import world_figures
     from .analysis.tables import paper_targets, world_tables, write_results
@@ -242,6 +254,7 @@ def cmd_analyze(args):
 
 
 def cmd_report(args):
+    _needs_rosbags("report")
     from .analysis.report import result_line, write_run_report
     row = write_run_report(args.bag, args.out)  # BagError is a CaeError
     print(result_line(row, args.out))

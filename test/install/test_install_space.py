@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 SUBPACKAGES = sorted(p.parent.name for p in (REPO / "src" / "cae_explore").glob("*/__init__.py"))
 SKIP = {"build", "runs", ".venv", ".venv38", ".git", "experiments"}
 

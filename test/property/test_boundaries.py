@@ -7,12 +7,12 @@ escape, and no command or candidate may be NaN or infinite. Each boundary runs
 runs the same examples every time.
 """
 import math
-from pathlib import Path
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from repo_paths import REPO
 from cae_explore.errors import CaeError
 from cae_explore.perception import (OdometryError, ScanError, check_scan, cluster_candidates,
                                     gdae_points, pose_from_fields)
@@ -138,7 +138,7 @@ def test_pose_history_gives_a_finite_pose_or_none(odometry, query):
         assert all(math.isfinite(v) for v in pose) and -math.pi <= pose[2] <= math.pi
 
 
-ACTOR = NumpyActor.load(Path(__file__).resolve().parents[2] / "models" / "pretrained.npz")
+ACTOR = NumpyActor.load(REPO / "models" / "pretrained.npz")
 
 
 @SETTINGS

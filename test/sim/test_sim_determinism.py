@@ -1,11 +1,10 @@
 """The same seed gives the same run; another seed gives another."""
-from pathlib import Path
 
 import numpy as np
 
 from cae_explore.sim import LaserParams, RobotParams, Simulator, load_world
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 def run(seed, world="train_dynamic.yaml"):

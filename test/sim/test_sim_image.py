@@ -1,6 +1,5 @@
 """Map images: decoding, map_server thresholds, exact ray casting to cell boundaries."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,7 +9,7 @@ from cae_explore.sim import LaserParams, Simulator, build_world
 from cae_explore.sim.image_io import read_image, write_pgm, write_png
 from cae_explore.sim.occupancy_image import OccupancyImage
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 def test_png_and_pgm_round_trip(tmp_path):

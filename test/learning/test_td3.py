@@ -1,5 +1,4 @@
 """TD3 invariants, the torch/numpy actors agreeing, and the environment's contract."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,7 +10,7 @@ from cae_explore.policy.env import NavigationEnv
 from cae_explore.policy.config import TD3Config
 from cae_explore.policy.td3 import TD3, ReplayBuffer
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 SMALL = TD3Config(hidden1=64, hidden2=48, batch_size=64, critic_lr=1e-3, actor_lr=1e-3)
 
 

@@ -1,5 +1,4 @@
 """Training-log curves: moving average and the plot from a real (short) training run."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,7 +10,7 @@ from cae_explore.policy.train import train
 from cae_explore.policy.config import TD3Config
 from cae_explore.sim.image_io import read_image
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 def test_moving_average():

@@ -1,5 +1,4 @@
 """The Dijkstra baseline: shortest paths on the inflated full map, and following them."""
-from pathlib import Path
 
 import numpy as np
 
@@ -7,7 +6,7 @@ from cae_explore.planning.dijkstra import DijkstraParams, shortest_path
 from cae_explore.runner import run_trial
 from cae_explore.sim import build_world, load_world
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 def test_open_room_path_is_the_straight_line():

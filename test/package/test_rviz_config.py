@@ -1,9 +1,8 @@
 """The shipped RViz config shows topics our nodes really publish, in the odom frame."""
-from pathlib import Path
 
 import yaml
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 NODES = REPO / "src" / "cae_explore" / "ros"
 
 

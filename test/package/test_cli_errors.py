@@ -36,6 +36,7 @@ def test_a_missing_model_is_named(capsys, repo, tmp_path):
 
 
 def test_a_bad_bag_is_named_with_status_1(capsys, tmp_path):
+    pytest.importorskip("rosbags")  # the development environment's (Python >= 3.10)
     bag = tmp_path / "broken.bag"
     bag.write_bytes(b"not a bag")
     err = error_of(capsys, "report", str(bag), "--out", str(tmp_path / "out"))
@@ -98,3 +99,13 @@ def test_bench_writes_a_row_per_trial(repo, tmp_path):
     assert [(r["world"], r["method"], r["seed"], r["outcome"]) for r in rows] == [
         ("u_trap", "cae", "0", "reached")]
     assert "u_trap" in (tmp_path / "table.md").read_text()
+
+
+def test_without_rosbags_the_bag_commands_say_so(capsys, tmp_path):
+    try:
+        import rosbags  # noqa: F401
+        pytest.skip("rosbags is installed here (the check is for the Python 3.8 runtime)")
+    except ImportError:
+        pass
+    err = error_of(capsys, "report", str(tmp_path / "a.bag"), "--out", str(tmp_path))
+    assert "report reads bags with rosbags, which is not installed here" in err

@@ -1,13 +1,12 @@
 """Pedestrians stay out of walls and apart, walk at people's speeds, react or ignore."""
 from itertools import combinations
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from cae_explore.sim import Simulator, build_world, load_world
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 @pytest.mark.parametrize("name", ["cafeteria", "car_park", "env2"])

@@ -1,11 +1,11 @@
 """The shipped params YAML files equal the dataclass defaults, the profiles override only
 known keys with valid values, and the nodes' readers name any bad or unknown key."""
 from dataclasses import asdict
-from pathlib import Path
 
 import pytest
 import yaml
 
+from repo_paths import REPO
 from cae_explore.errors import ParameterError
 from cae_explore.node_params import (ExplorerNodeParams, PolicyNodeParams, SimNodeParams,
                                      explorer_node_params, field_names, from_mapping,
@@ -13,7 +13,7 @@ from cae_explore.node_params import (ExplorerNodeParams, PolicyNodeParams, SimNo
 from cae_explore.planning import ExplorerParams
 from cae_explore.robot import TURTLEBOT2
 
-PARAMS = Path(__file__).resolve().parents[2] / "params"
+PARAMS = REPO / "params"
 PROFILES = sorted((PARAMS / "profiles").iterdir())
 
 

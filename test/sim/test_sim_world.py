@@ -1,5 +1,4 @@
 """World files: every shipped world and the real maps load; bad files are refused clearly."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -7,7 +6,7 @@ import pytest
 from cae_explore.errors import WorldError
 from cae_explore.sim import Simulator, load_world
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 SHIPPED = sorted((REPO / "worlds").glob("*.yaml"))
 MAPS = [REPO / "test" / "data" / "stage_cave.yaml", REPO / "test" / "data" / "turtlebot3_world.yaml"]
 

@@ -1,5 +1,4 @@
 """The world picture: a PNG of the right size showing the world, robot and scan."""
-from pathlib import Path
 
 import numpy as np
 
@@ -7,7 +6,7 @@ from cae_explore.sim import Simulator, load_world
 from cae_explore.sim.image_io import read_image
 from cae_explore.sim.picture import COLOURS, save_picture
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 def test_picture_of_the_cafeteria(tmp_path):

@@ -1,11 +1,10 @@
 """Headless exploration with the simple controller: traps, the corridor, a sealed goal."""
-from pathlib import Path
 
 import pytest
 
 from cae_explore.runner import run_trial
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 @pytest.mark.parametrize("method", ["cae", "gdae"])

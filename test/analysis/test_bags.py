@@ -7,7 +7,7 @@ import pytest
 from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags
 from cae_explore.runner import run_trial
 
-REPO = Path(__file__).resolve().parents[2]
+from repo_paths import REPO
 
 
 @pytest.fixture(scope="module")
