@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from ..frames import to_parent
 from ..errors import CaeError
 from ..params import check_number
 from ..sim.image_io import read_image, write_pgm
@@ -96,12 +97,9 @@ class OccupancyGrid:
             laser_xy: laser position in the robot frame, m (default: the robot centre).
         """
         x, y, yaw = pose
-        c, s = math.cos(yaw), math.sin(yaw)
-        lx, ly = (0.0, 0.0) if laser_xy is None else laser_xy
-        ox, oy = x + c * lx - s * ly, y + s * lx + c * ly
-        hits = np.asarray(points, np.float64).reshape(-1, 2)
-        hx = x + c * hits[:, 0] - s * hits[:, 1]  # hits in the map frame, m
-        hy = y + s * hits[:, 0] + c * hits[:, 1]
+        ox, oy = to_parent(pose, (0.0, 0.0) if laser_xy is None else laser_xy)
+        hits = to_parent(pose, np.asarray(points, np.float64).reshape(-1, 2))
+        hx, hy = hits[:, 0], hits[:, 1]  # hits in the map frame, m
         reach = self.params.max_clear_range
         # Far hits only clear (to reach) on their way, as open beams do; see the module doc.
         bearing = np.arctan2(hy - oy, hx - ox)

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..frames import to_local, to_parent
 from ..mapping import GridParams, OccupancyGrid
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
@@ -168,7 +169,8 @@ class Explorer:
         x, y, yaw = pose
         robot = np.array([x, y])
         self._track(time, robot)
-        to_odom = _frame(x, y, yaw)
+        def to_odom(points):  # robot-frame points (K, 2) -> odom frame
+            return to_parent(pose, np.asarray(points, np.float64).reshape(-1, 2))
         hits = beams.points()
         if self._map_due(time, pose):
             self._mapped_at = (time, x, y, yaw)
@@ -398,10 +400,7 @@ class Explorer:
         d = float(np.hypot(*(self.goal - robot)))
         if d > self.params.goal_sight_range:
             return False
-        x, y, yaw = pose
-        c, s = math.cos(yaw), math.sin(yaw)
-        rel = self.goal - robot
-        local = np.array([c * rel[0] + s * rel[1], -s * rel[0] + c * rel[1]]) - beams.origin
+        local = to_local(pose, self.goal) - beams.origin
         bearing = math.atan2(local[1], local[0])
         dist = math.hypot(*local)
         width = math.asin(min(1.0, self.params.clusters.robot_radius / max(dist, 1e-6)))
@@ -412,13 +411,3 @@ class Explorer:
         reach = np.where(beams.open[near], np.inf, beams.range[near])
         return bool(seen.all() and np.all(reach > dist))
 
-
-def _frame(x, y, yaw):
-    """A function mapping robot-frame points ``(K, 2)`` to the odom frame."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    rot = np.array([[c, -s], [s, c]])
-
-    def to_odom(points):
-        points = np.asarray(points, np.float64).reshape(-1, 2)
-        return points @ rot.T + [x, y]
-    return to_odom

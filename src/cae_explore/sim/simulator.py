@@ -10,6 +10,7 @@ from typing import Optional
 
 import numpy as np
 
+from ..frames import to_parent
 from ..errors import ParameterError, WorldError
 from ..params import check_int, check_number
 from .geometry import CastScene, cast, nearest_segment, points_in_polygons
@@ -220,9 +221,8 @@ class Simulator:
     def scan(self):
         """The laser scan from the current pose (exact geometry, then noise and limits)."""
         lp = self.laser
-        x, y, yaw = self.pose
-        c, s = math.cos(yaw), math.sin(yaw)
-        ox, oy = x + c * lp.mount_x - s * lp.mount_y, y + s * lp.mount_x + c * lp.mount_y
+        yaw = self.pose[2]
+        ox, oy = to_parent(self.pose, (lp.mount_x, lp.mount_y))
         ranges = self.true_ranges(ox, oy, yaw + lp.mount_yaw)
         ranges = finish_scan(ranges, lp, self._rng)
         return Scan(stamp=self.time, angle_min=lp.angle_min, angle_max=lp.angle_max,
