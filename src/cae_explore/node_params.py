@@ -73,6 +73,8 @@ class ExplorerNodeParams:
         check_number("~scan_odom_tolerance", self.scan_odom_tolerance, 0, 1, "s")
         check_bool("~shutdown_on_done", self.shutdown_on_done)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
+        if isinstance(self.world, (int, float)) and not isinstance(self.world, bool):
+            object.__setattr__(self, "world", str(self.world))  # roslaunch typed a name as a number
         _check_text("~world", self.world)
         check_int("~seed", self.seed, 0, 2 ** 31)
 

@@ -108,3 +108,8 @@ def test_the_robot_radius_reaches_every_part():
     assert params.clusters.robot_radius == params.frontier.robot_radius == 0.25
     node, robot, _ = split_params({"robot": {"radius": 0.25, "v_max": 0.4}}, PolicyNodeParams)
     assert node.safety(robot).robot_radius == 0.25 and node.safety(robot).v_max == 0.4
+
+
+def test_a_run_name_roslaunch_typed_as_a_number_stays_a_name():
+    node, _, _ = explorer_node_params({"world": 2024})
+    assert node.world == "2024"
