@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """rostest node: the policy commands at the scan rate while a goal is set, every command is
-finite and inside the limits, and cmd_vel is zero within 0.5 s after the scans stop."""
+finite and inside the limits, and cmd_vel is zero within 0.5 s after the scans stop; while
+the explorer looks around (no waypoint, a turn in its status) the robot turns on the spot
+at that rate, as the headless runner turns it."""
 import math
 import threading
 import unittest
@@ -10,26 +12,52 @@ import rostest
 from geometry_msgs.msg import PoseStamped, Twist
 from sensor_msgs.msg import LaserScan
 
+from cae_explore.msg import ExplorationStatus
+
 SCAN_HZ = 10.0  # urg04lx profile of test/data/open_room.yaml
 
 
 class PolicyTest(unittest.TestCase):
-    def setUp(self):
-        self.lock = threading.Lock()
-        self.relay = True
-        self.commands = []  # (ros time, v, w)
-        self.pub_scan = rospy.Publisher("policy_scan", LaserScan, queue_size=1)
-        self.pub_goal = rospy.Publisher("test_waypoint", PoseStamped, queue_size=1, latch=True)
-        rospy.Subscriber("scan", LaserScan, self.on_scan)
-        rospy.Subscriber("cmd_vel", Twist, self.on_cmd)
+    @classmethod
+    def setUpClass(cls):
+        # One relay for both tests (unittest makes an instance per test; a subscriber made
+        # per instance would keep relaying after the other test stopped the scans).
+        cls.lock = threading.Lock()
+        cls.relay = True
+        cls.commands = []  # (ros time, v, w)
+        cls.pub_scan = rospy.Publisher("policy_scan", LaserScan, queue_size=1)
+        cls.pub_goal = rospy.Publisher("test_waypoint", PoseStamped, queue_size=1, latch=True)
+        cls.pub_status = rospy.Publisher("status", ExplorationStatus, queue_size=1, latch=True)
+        rospy.Subscriber("scan", LaserScan, cls.on_scan)
+        rospy.Subscriber("cmd_vel", Twist, cls.on_cmd)
 
-    def on_scan(self, msg):
-        if self.relay:
-            self.pub_scan.publish(msg)
+    @classmethod
+    def on_scan(cls, msg):
+        if cls.relay:
+            cls.pub_scan.publish(msg)
 
-    def on_cmd(self, msg):
+    @classmethod
+    def on_cmd(cls, msg):
+        with cls.lock:
+            cls.commands.append((rospy.get_time(), msg.linear.x, msg.angular.z))
+
+    def test_look_around_turns_on_the_spot(self):
+        while rospy.get_time() < 2.0:
+            rospy.sleep(0.1)
+        self.pub_status.publish(ExplorationStatus(state="look_around", has_waypoint=False,
+                                                  turn=0.8))
+        rospy.sleep(1.5)  # alpha_max 2 rad/s^2: 0.4 s to reach the turn
         with self.lock:
-            self.commands.append((rospy.get_time(), msg.linear.x, msg.angular.z))
+            self.commands.clear()
+        rospy.sleep(2.0)
+        with self.lock:
+            window = list(self.commands)
+        self.assertGreater(len(window), 10)
+        for _, v, w in window:
+            self.assertEqual(v, 0.0, "the robot drove while looking around")
+            self.assertAlmostEqual(w, 0.8, places=6)
+        self.pub_status.publish(ExplorationStatus(state="drive", has_waypoint=True))
+        rospy.sleep(0.5)
 
     def test_rate_limits_and_stop(self):
         goal = PoseStamped()
@@ -56,7 +84,7 @@ class PolicyTest(unittest.TestCase):
             self.assertLessEqual(abs(v), 0.7 + 1e-6)
             self.assertLessEqual(abs(w), math.pi + 1e-6)
 
-        self.relay = False
+        PolicyTest.relay = False
         t_stop = rospy.get_time()
         rospy.sleep(1.5)
         with self.lock:
