@@ -40,8 +40,9 @@ class RobotDescription:
         check_number("robot.radius", self.radius, 0.0, 5.0, "m", low_open=True)
         check_number("robot.v_max", self.v_max, 0.0, 10.0, "m/s", low_open=True)
         check_number("robot.w_max", self.w_max, 0.0, 20.0, "rad/s", low_open=True)
-        check_number("robot.a_max", self.a_max, 0.0, 100.0, "m/s^2", low_open=True)
-        check_number("robot.alpha_max", self.alpha_max, 0.0, 100.0, "rad/s^2", low_open=True)
+        check_number("robot.a_max", self.a_max, 0.0, math.inf, "m/s^2", low_open=True)
+        check_number("robot.alpha_max", self.alpha_max, 0.0, math.inf, "rad/s^2",
+                     low_open=True)
         check_number("robot.laser_x", self.laser_x, -5.0, 5.0, "m")
         check_number("robot.laser_y", self.laser_y, -5.0, 5.0, "m")
         check_number("robot.laser_yaw", self.laser_yaw, -7.0, 7.0, "rad")

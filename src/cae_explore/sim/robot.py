@@ -3,19 +3,17 @@ import math
 from dataclasses import dataclass
 
 from ..params import check_number
-from ..robot import TURTLEBOT2
+from ..robot import TURTLEBOT2, RobotDescription
 
 
 @dataclass(frozen=True)
 class RobotParams:
-    """A differential-drive base. Defaults are a TurtleBot2 (Kobuki) base.
+    """The simulated differential-drive base.
 
     Attributes:
-        radius: footprint radius, m (Kobuki: 0.354 m across).
-        v_max: largest forward or backward speed, m/s (Kobuki: 0.7).
-        w_max: largest turn rate, rad/s (Kobuki: 180 deg/s).
-        a_max: linear acceleration limit, m/s^2 (Kobuki velocity smoother: 1.0).
-        alpha_max: angular acceleration limit, rad/s^2 (Kobuki velocity smoother: 2.0).
+        radius (m), v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): the
+            footprint and limits, as in :class:`cae_explore.robot.RobotDescription`
+            (defaults: :data:`~cae_explore.robot.TURTLEBOT2`; the same checks).
         odom_noise_v: relative standard deviation of the odometry's linear speed (0 = exact).
         odom_noise_w: relative standard deviation of the odometry's turn rate (0 = exact).
         odom_drift_w: constant bias added to the odometry's turn rate, rad/s (gyro drift).
@@ -31,11 +29,8 @@ class RobotParams:
     odom_drift_w: float = 0.0
 
     def __post_init__(self):
-        check_number("robot.radius", self.radius, 0.0, 5.0, "m", low_open=True)
-        check_number("robot.v_max", self.v_max, 0.0, 10.0, "m/s", low_open=True)
-        check_number("robot.w_max", self.w_max, 0.0, 20.0, "rad/s", low_open=True)
-        check_number("robot.a_max", self.a_max, 0.0, math.inf, "m/s^2", low_open=True)
-        check_number("robot.alpha_max", self.alpha_max, 0.0, math.inf, "rad/s^2", low_open=True)
+        RobotDescription(radius=self.radius, v_max=self.v_max, w_max=self.w_max,
+                         a_max=self.a_max, alpha_max=self.alpha_max)
         check_number("robot.odom_noise_v", self.odom_noise_v, 0.0, 1.0)
         check_number("robot.odom_noise_w", self.odom_noise_w, 0.0, 1.0)
         check_number("robot.odom_drift_w", self.odom_drift_w, -1.0, 1.0, "rad/s")
