@@ -24,6 +24,13 @@ def _check_text(name, value):
         raise ParameterError(f"{name}: expected a string, got {value!r}")
 
 
+def _check_frame(name, value):
+    """A TF frame id: a string that is not empty."""
+    _check_text(name, value)
+    if not value.strip():
+        raise ParameterError(f"{name}: a frame id cannot be empty")
+
+
 @dataclass(frozen=True)
 class ExplorerNodeParams:
     """The explorer node (cae_explorer) itself.
@@ -65,7 +72,7 @@ class ExplorerNodeParams:
             object.__setattr__(self, "goal", [check_number("~goal", v, unit="m")
                                               for v in self.goal])
         check_choice("~controller", self.controller, {"simple", "external"})
-        _check_text("~odom_frame", self.odom_frame)
+        _check_frame("~odom_frame", self.odom_frame)
         for name in ("status_rate", "candidates_rate", "map_rate"):
             check_number(f"~{name}", getattr(self, name), 0, 100, "Hz", low_open=True)
         check_number("~time_limit", self.time_limit, 0, 1e7, "s")
@@ -172,7 +179,7 @@ class SimNodeParams:
         check_number("~real_time_factor", self.real_time_factor, 0, 1000)
         check_number("~cmd_vel_timeout", self.cmd_vel_timeout, 0, 10, "s", low_open=True)
         for name in ("odom_frame", "base_frame", "robot_frame", "laser_frame", "world_frame"):
-            _check_text(f"~{name}", getattr(self, name))
+            _check_frame(f"~{name}", getattr(self, name))
 
 
 def field_names(cls):

@@ -90,6 +90,8 @@ def test_policy_node_names_bad_parameters(private, match):
     ({"clusters": {"robot_radius": 0.3}}, r"~clusters/robot_radius: set by the robot"),
     ({"metod": "cae"}, r"explorer\.metod: unknown"),
     ({"status_rate": 0}, r"~status_rate"),
+    ({"odom_frame": ""}, r"~odom_frame: a frame id cannot be empty"),
+    ({"seed": 1.5}, r"~seed: expected a whole number"),
 ])
 def test_explorer_node_names_bad_parameters(private, match):
     with pytest.raises(ParameterError, match=match):

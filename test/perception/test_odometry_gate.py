@@ -18,7 +18,7 @@ def test_a_jump_is_refused_and_the_last_pose_kept():
     gate = OdometryGate(max_jump=0.5)
     gate.accept(1.0, 0.0, 0.0, *UNIT)
     assert gate.accept(1.1, 3.0, 4.0, *UNIT) is None
-    assert gate.reason == "jumped 5.00 m in one message (more than 0.5 m)"
+    assert gate.reason == "jumped 5.00 m in one message (more than 0.5 m)" and gate.jumped
     assert gate.pose == (0.0, 0.0, 0.0)
     assert gate.accept(1.2, 0.4, 0.0, *UNIT) == (0.4, 0.0, 0.0)  # measured from the last good
 
@@ -28,6 +28,7 @@ def test_old_stamps_and_bad_fields_are_refused_with_the_reason():
     gate.accept(2.0, 0.0, 0.0, *UNIT)
     assert gate.accept(1.5, 0.1, 0.0, *UNIT) is None and "older than the last" in gate.reason
     assert gate.accept(2.1, math.nan, 0.0, *UNIT) is None and "non-finite" in gate.reason
+    assert not gate.jumped  # a bad pose is not blamed on the jump limit
     assert gate.accept(2.2, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0) is None
     assert "unit quaternion" in gate.reason
     assert gate.accept(math.inf, 0.1, 0.0, *UNIT) is None and "not finite" in gate.reason

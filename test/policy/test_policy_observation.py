@@ -158,3 +158,36 @@ def test_motion_cue_model_round_trip_and_layout_check(tmp_path):
         NumpyActor.load(tmp_path / "bad.npz")
     with pytest.raises(Exception, match="motion_cue"):
         ObservationParams(motion_cue=1)
+
+
+def _layers(rng, inputs=25):
+    return [(rng.normal(size=(8, inputs)), rng.normal(size=8)),
+            (rng.normal(size=(2, 8)), rng.normal(size=2))]
+
+
+def test_a_diverged_or_garbage_model_is_refused_naming_the_file(tmp_path):
+    import pickle
+    rng = np.random.default_rng(1)
+    for bad, match in ((np.nan, "layer 0 has NaN or infinite weights"),
+                       (np.inf, "layer 0 has NaN or infinite weights"),
+                       (1e30, r"layer 0 has a weight of 1e\+30, more than 10000")):
+        layers = _layers(rng)
+        layers[0][0][3, 4] = bad
+        NumpyActor(layers, ObservationParams()).save(tmp_path / "diverged.npz")
+        with pytest.raises(PolicyModelError, match=r"diverged\.npz: " + match):
+            NumpyActor.load(tmp_path / "diverged.npz")
+    (tmp_path / "garbage.npz").write_bytes(pickle.dumps({"w0": [1, 2, 3]}))
+    with pytest.raises(PolicyModelError, match=r"garbage\.npz: not a cae_explore model"):
+        NumpyActor.load(tmp_path / "garbage.npz")
+
+
+def test_a_model_of_the_wrong_shape_is_refused_naming_the_file(tmp_path):
+    import json
+    rng = np.random.default_rng(2)
+    NumpyActor(_layers(rng), ObservationParams()).save(tmp_path / "a.npz")
+    with np.load(tmp_path / "a.npz") as data:
+        arrays = {k: data[k] for k in data.files}
+    arrays["w0"], meta = arrays["w0"][:, :24], json.loads(str(arrays.pop("meta")))
+    np.savez(tmp_path / "narrow.npz", meta=json.dumps(meta), **arrays)
+    with pytest.raises(PolicyModelError, match=r"narrow\.npz: first layer takes 24 inputs"):
+        NumpyActor.load(tmp_path / "narrow.npz")

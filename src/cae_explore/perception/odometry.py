@@ -46,10 +46,11 @@ class OdometryGate:
         self.stamps = StampOrder()
         self.pose = None  # the last accepted
         self.reason = None
+        self.jumped = False  # the last refusal was a jump (not a stamp or a bad pose)
 
     def accept(self, stamp, x, y, qx, qy, qz, qw):
         """The pose of a message stamped ``stamp`` (s) with these fields, or None."""
-        self.reason = None
+        self.reason, self.jumped = None, False
         if not self.stamps.accept(stamp):
             self.reason = self.stamps.reason
             return None
@@ -62,6 +63,7 @@ class OdometryGate:
             jump = math.hypot(pose[0] - self.pose[0], pose[1] - self.pose[1])
             if jump > self.max_jump:
                 self.reason = f"jumped {jump:.2f} m in one message (more than {self.max_jump:g} m)"
+                self.jumped = True
                 return None
         self.pose = pose
         return pose

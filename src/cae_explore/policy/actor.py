@@ -14,6 +14,11 @@ from ..errors import CaeError
 from .observation import ObservationParams, observation_layout
 
 
+# Trained actors' weights are of order 1 (those shipped: below 10); one far larger means a
+# diverged training run, whose outputs saturate or overflow. The bound is our choice.
+MAX_WEIGHT = 1e4
+
+
 class PolicyModelError(CaeError, ValueError):
     """A model file is missing, truncated or does not match what the code expects."""
 
@@ -61,7 +66,12 @@ class NumpyActor:
                     i += 1
         except FileNotFoundError:
             raise PolicyModelError(f"{path}: model file not found") from None
-        except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
+        except ValueError as exc:
+            if "pickled" in str(exc):  # not an .npz of arrays: refuse, and never unpickle it
+                raise PolicyModelError(f"{path}: not a cae_explore model (an .npz of layer "
+                                       "arrays and meta)") from None
+            raise PolicyModelError(f"{path}: not a readable model file ({exc})") from None
+        except (OSError, KeyError, EOFError, zipfile.BadZipFile) as exc:
             raise PolicyModelError(f"{path}: not a readable model file ({exc})") from None
         if not layers:
             raise PolicyModelError(f"{path}: no layers")
@@ -70,6 +80,12 @@ class NumpyActor:
                 raise PolicyModelError(f"{path}: layer {k} has weights {w.shape}, bias {b.shape}")
             if k and w.shape[1] != layers[k - 1][0].shape[0]:
                 raise PolicyModelError(f"{path}: layer {k} does not fit layer {k - 1}")
+            if not (np.all(np.isfinite(w)) and np.all(np.isfinite(b))):
+                raise PolicyModelError(f"{path}: layer {k} has NaN or infinite weights")
+            largest = max(float(np.abs(w).max(initial=0.0)), float(np.abs(b).max(initial=0.0)))
+            if largest > MAX_WEIGHT:
+                raise PolicyModelError(f"{path}: layer {k} has a weight of {largest:.3g}, more "
+                                       f"than {MAX_WEIGHT:g} (a diverged model)")
         try:
             params = ObservationParams(**meta["observation"])
         except (TypeError, KeyError, CaeError) as exc:
@@ -77,4 +93,7 @@ class NumpyActor:
         if meta.get("layout") != observation_layout(params):
             raise PolicyModelError(f"{path}: observation layout {meta.get('layout')!r} is not "
                                    f"this code's {observation_layout(params)!r}")
-        return cls(layers, params, meta)
+        try:
+            return cls(layers, params, meta)
+        except PolicyModelError as exc:  # the layers do not fit the observation: name the file
+            raise PolicyModelError(f"{path}: {exc}") from None

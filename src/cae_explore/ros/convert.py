@@ -10,7 +10,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from cae_explore.msg import Candidate, CandidateArray, Pedestrian, PedestrianArray
-from cae_explore.perception import ScanError, check_scan
+from cae_explore.perception import check_scan
 
 # RViz colours of candidate states: open green, visited blue, failed red, deleted grey.
 STATE_COLOURS = {0: (0.1, 0.8, 0.2), 1: (0.2, 0.4, 1.0), 2: (1.0, 0.1, 0.1), 3: (0.6, 0.6, 0.6)}
@@ -18,13 +18,9 @@ STATE_NAMESPACES = {0: "open", 1: "visited", 2: "failed", 3: "deleted"}
 
 
 def beams_from_msg(msg, mount):
-    """sensor_msgs/LaserScan -> checked Beams, or None with a throttled warning naming why."""
-    try:
-        return check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
-                          msg.ranges, msg.angle_max, mount)
-    except ScanError as exc:
-        rospy.logwarn_throttle(5.0, "scan ignored: %s" % exc)
-        return None
+    """sensor_msgs/LaserScan -> checked Beams; raises ScanError naming what is wrong."""
+    return check_scan(msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max,
+                      msg.ranges, msg.angle_max, mount)
 
 
 def odometry_fields(msg):

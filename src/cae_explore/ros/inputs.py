@@ -9,6 +9,7 @@ the node's name and the reason, and never reaches the core.
 """
 import rospy
 
+from cae_explore.perception import ScanError
 from cae_explore.perception.odometry import OdometryGate
 from cae_explore.perception.stamps import StampOrder
 from cae_explore.ros import convert
@@ -35,8 +36,9 @@ class SensorInputs:
         stamp = msg.header.stamp.to_sec()
         pose = self.odom_gate.accept(stamp, *convert.odometry_fields(msg))
         if pose is None:
-            rospy.logwarn_throttle(5.0, "%s: odom ignored: %s (~max_odom_jump)"
-                                   % (self.node_name, self.odom_gate.reason))
+            hint = " (~max_odom_jump)" if self.odom_gate.jumped else ""
+            rospy.logwarn_throttle(5.0, "%s: odom ignored: %s%s"
+                                   % (self.node_name, self.odom_gate.reason, hint))
             return None
         self.pose, self.odom_time, self.odom_stamp = pose, rospy.get_time(), stamp
         self.base_frame = msg.child_frame_id
@@ -49,4 +51,10 @@ class SensorInputs:
                                    % (self.node_name, self.scan_order.reason))
             return None
         mount = self.mount.for_scan(msg.header.frame_id, self.base_frame)
-        return None if mount is None else convert.beams_from_msg(msg, mount)
+        if mount is None:
+            return None
+        try:
+            return convert.beams_from_msg(msg, mount)
+        except ScanError as exc:
+            rospy.logwarn_throttle(5.0, "%s: scan ignored: %s" % (self.node_name, exc))
+            return None
