@@ -199,11 +199,13 @@ def cmd_train(args):
 
 def cmd_run(args):
     from .runner import run_trial
+    out = None
     if args.out:
         _needs_rosbags("run --out")
-    out = Path(args.out) if args.out else None
-    if out:
-        out.mkdir(parents=True, exist_ok=True)
+        out = _output_dir(args.out)
+        if (out / "run.bag").exists():  # never overwrite a recorded run
+            raise CaeError(f"--out {out}: holds a run already (run.bag): give another --out "
+                           "or remove it")
     result, explorer, sim = run_trial(args.world, method=args.method, seed=args.seed,
                                       time_limit=args.time_limit,
                                       bag=out / "run.bag" if out else None,
@@ -216,19 +218,27 @@ def cmd_run(args):
 
 def cmd_bench(args):
     from .analysis.benchmark import run_benchmark
+    _output_dir(args.out)
     run_benchmark(args.worlds, args.methods, args.trials, args.workers, args.out,
                   time_limit=args.time_limit, policy=_policy(args), bags=args.bags)
     print((Path(args.out) / "table.md").read_text())
     return 0
 
 
+def _needs_module(module, command, why):
+    """A CaeError naming ``module`` when this Python lacks it (the robot runtime has only
+    numpy, scipy and pyyaml; the development environment, .venv, has the rest)."""
+    import importlib
+    try:
+        importlib.import_module(module)
+    except ImportError:
+        raise CaeError(f"{command}: {why}, and {module} is not installed here (the "
+                       "development environment, .venv, has it)") from None
+
+
 def _needs_rosbags(command):
     """Bags are read and written with rosbags (Python >= 3.10, the development venv)."""
-    try:
-        import rosbags  # noqa: F401
-    except ImportError:
-        raise CaeError(f"{command} reads bags with rosbags, which is not installed here "
-                       "(Python >= 3.10: the development environment, .venv)") from None
+    _needs_module("rosbags", command, f"{command.split()[0]} reads bags with rosbags")
 
 
 def cmd_analyze(args):
@@ -241,8 +251,7 @@ def cmd_analyze(args):
         print(f"cae-explore analyze: skipped: {message}", file=sys.stderr)
     if not rows:
         raise CaeError("no bag could be analysed")
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = _output_dir(args.out)
     write_results(rows, out / "results.csv")
     (out / "table.md").write_text(world_tables(rows))
     (out / "targets.md").write_text(paper_targets(rows))
@@ -255,6 +264,7 @@ def cmd_analyze(args):
 
 def cmd_report(args):
     _needs_rosbags("report")
+    _output_dir(args.out)
     from .analysis.report import result_line, write_run_report
     row = write_run_report(args.bag, args.out)  # BagError is a CaeError
     print(result_line(row, args.out))
@@ -262,12 +272,11 @@ def cmd_report(args):
 
 
 def cmd_eval(args):
+    out = _output_dir(args.out) if args.out else None
+    _needs_module("gymnasium", args.command, "its episodes run in the gymnasium environment")
     from .policy.evaluate import bar_chart, evaluate, summaries_table
     worlds = ([args.world] if args.command == "eval" else
               [data_file("worlds", "env1.yaml"), data_file("worlds", "env2.yaml")])
-    out = Path(args.out) if args.out else None
-    if out:
-        out.mkdir(parents=True, exist_ok=True)
     summaries = []
     for world in worlds:
         for model in args.models:
@@ -310,6 +319,19 @@ def cmd_plot_training(args):
 
 
 # ---------------------------------------------------------------- helpers
+
+def _output_dir(path):
+    """``--out``: the directory, made if missing; a CaeError if it cannot be made or written."""
+    import os
+    out = Path(path)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:  # a file in the way, no permission, a read-only file system
+        raise CaeError(f"--out {out}: cannot make the directory ({exc.strerror or exc})") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise CaeError(f"--out {out}: the directory is not writable")
+    return out
+
 
 def _policy(args):
     """The model path for the runner, or None for the simple controller."""

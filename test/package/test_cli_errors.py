@@ -108,4 +108,34 @@ def test_without_rosbags_the_bag_commands_say_so(capsys, tmp_path):
     except ImportError:
         pass
     err = error_of(capsys, "report", str(tmp_path / "a.bag"), "--out", str(tmp_path))
-    assert "report reads bags with rosbags, which is not installed here" in err
+    assert "report reads bags with rosbags, and rosbags is not installed here" in err
+
+
+def test_an_out_that_is_a_file_is_named(capsys, repo, tmp_path):
+    (tmp_path / "taken").write_text("a file, not a directory")
+    world = str(repo / "test" / "data" / "u_trap.yaml")
+    for argv in (["bench", world, "--trials", "1", "--out"], ["eval-avoid", "m.npz", "--out"]):
+        err = error_of(capsys, *argv, str(tmp_path / "taken" / "sub"))
+        assert "taken/sub: cannot make the directory" in err
+
+
+def test_a_second_run_into_the_same_out_keeps_the_first(capsys, repo, tmp_path):
+    pytest.importorskip("rosbags")  # run --out writes a bag
+    world = str(repo / "test" / "data" / "u_trap.yaml")
+    argv = ["run", world, "--controller", "simple", "--out", str(tmp_path / "run")]
+    assert cli.main(argv) == 0
+    first = (tmp_path / "run" / "run.bag").read_bytes()
+    capsys.readouterr()
+    err = error_of(capsys, *argv)
+    assert "holds a run already (run.bag)" in err
+    assert (tmp_path / "run" / "run.bag").read_bytes() == first
+
+
+def test_without_gymnasium_eval_says_so(capsys, tmp_path):
+    try:
+        import gymnasium  # noqa: F401
+        pytest.skip("gymnasium is installed here (the check is for the Python 3.8 runtime)")
+    except ImportError:
+        pass
+    err = error_of(capsys, "eval", "m.npz", "--world", "w.yaml")
+    assert "eval: its episodes run in the gymnasium environment, and gymnasium is not" in err
