@@ -23,7 +23,8 @@ import numpy as np  # noqa: E402
 
 from cae_explore.perception import check_scan, cluster_candidates, gdae_points  # noqa: E402
 from cae_explore.planning import Explorer, ExplorerParams  # noqa: E402
-from cae_explore.runner import run_trial, world_to_odom  # noqa: E402
+from cae_explore.frames import to_local  # noqa: E402
+from cae_explore.runner import run_trial  # noqa: E402
 from cae_explore.sim import PROFILES, Simulator, load_world  # noqa: E402
 
 
@@ -48,7 +49,7 @@ def update_times(steps):
     world = load_world(REPO / "worlds" / "cafeteria.yaml")
     sim = Simulator(world, laser=PROFILES["utm30lx"])
     result = sim.reset(seed=0)
-    explorer = Explorer(world_to_odom(world.start, world.goal), ExplorerParams())
+    explorer = Explorer(to_local(world.start, world.goal), ExplorerParams())
     rng = np.random.default_rng(0)
     times = []
     for _ in range(steps):

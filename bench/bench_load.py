@@ -31,7 +31,7 @@ from cae_explore.perception import check_scan  # noqa: E402
 from cae_explore.planning import Explorer  # noqa: E402
 from cae_explore.policy import NumpyActor  # noqa: E402
 from cae_explore.policy.driver import DriverParams, PolicyDriver  # noqa: E402
-from cae_explore.runner import world_to_odom  # noqa: E402
+from cae_explore.frames import to_local  # noqa: E402
 from cae_explore.safety import SafetyLayer  # noqa: E402
 from cae_explore.sim import PROFILES, Simulator, load_world  # noqa: E402
 
@@ -61,7 +61,7 @@ class System:
     def new_run(self):
         result = self.sim.reset(seed=self.seed + self.runs)
         gt = result.ground_truth
-        self.explorer = Explorer(world_to_odom((gt.x, gt.y, gt.yaw), self.sim.goal))
+        self.explorer = Explorer(to_local((gt.x, gt.y, gt.yaw), self.sim.goal))
         self.driver = PolicyDriver(self.actor, DriverParams())
         self.safety = SafetyLayer()
         self.result = result

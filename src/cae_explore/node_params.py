@@ -13,7 +13,7 @@ from typing import Optional
 from .errors import ParameterError
 from .params import check_bool, check_choice, check_int, check_number
 from .policy.driver import DriverParams
-from .robot import RobotDescription
+from .robot import TURTLEBOT2, RobotDescription
 from .safety import SafetyParams
 
 LASER_MOUNTS = ("parameters", "tf")  # the mount from robot.laser_* or from TF
@@ -117,22 +117,20 @@ class PolicyNodeParams:
         _check_text("~model", self.model)
         check_number("~max_odom_jump", self.max_odom_jump, 0, 1000, "m", low_open=True)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
-        self.driver(RobotDescription())  # the ranges are the driver's and the layer's
-        self.safety(RobotDescription())
+        self.driver(TURTLEBOT2)  # the ranges are the driver's and the layer's
+        self.safety(TURTLEBOT2)
 
     def driver(self, robot):
         """The :class:`DriverParams` for ``robot``."""
-        return DriverParams(stale_after=self.stale_after, goal_tolerance=self.goal_tolerance,
-                            v_max=robot.v_max, w_max=robot.w_max, a_max=robot.a_max,
-                            alpha_max=robot.alpha_max)
+        return DriverParams.for_robot(robot, stale_after=self.stale_after,
+                                      goal_tolerance=self.goal_tolerance)
 
     def safety(self, robot):
         """The :class:`SafetyParams` for ``robot``."""
-        return SafetyParams(robot_radius=robot.radius, margin=self.safety_margin,
-                            reaction_time=self.safety_reaction_time,
-                            stale_after=self.safety_stale_after,
-                            escape_turn=self.safety_escape_turn, v_max=robot.v_max,
-                            w_max=robot.w_max, a_max=robot.a_max, alpha_max=robot.alpha_max)
+        return SafetyParams.for_robot(robot, margin=self.safety_margin,
+                                      reaction_time=self.safety_reaction_time,
+                                      stale_after=self.safety_stale_after,
+                                      escape_turn=self.safety_escape_turn)
 
 
 @dataclass(frozen=True)

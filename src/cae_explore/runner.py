@@ -39,11 +39,6 @@ class TrialResult:
     wall_s: float
 
 
-def world_to_odom(start, point):
-    """A world-frame point in the odom frame whose origin is the start pose."""
-    return to_local(start, point)
-
-
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
               explorer_params=None, controller=GoToPointParams(), on_step=None, bag=None,
               policy=None):
@@ -85,20 +80,14 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         explorer = DijkstraFollower(world, start_pose, sim.goal)
     else:
         params = explorer_params or ExplorerParams(method=method)
-        explorer = Explorer(world_to_odom(start_pose, sim.goal), params)
+        explorer = Explorer(to_local(start_pose, sim.goal), params)  # the odom frame
     driver = None
     if policy is not None:
         from .policy.actor import NumpyActor
         from .policy.driver import DriverParams, PolicyDriver
-        robot = sim.robot
-        driver = PolicyDriver(NumpyActor.load(policy),
-                              DriverParams(v_max=robot.v_max, w_max=robot.w_max,
-                                           a_max=robot.a_max, alpha_max=robot.alpha_max))
+        driver = PolicyDriver(NumpyActor.load(policy), DriverParams.for_robot(sim.robot))
     drive_to = _local_controller(method, driver, controller)
-    robot = sim.robot
-    safety = SafetyLayer(SafetyParams(robot_radius=robot.radius, v_max=robot.v_max,
-                                      w_max=robot.w_max, a_max=robot.a_max,
-                                      alpha_max=robot.alpha_max))
+    safety = SafetyLayer(SafetyParams.for_robot(sim.robot))
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf

@@ -46,6 +46,13 @@ class SafetyParams:
     a_max: float = TURTLEBOT2.a_max
     alpha_max: float = TURTLEBOT2.alpha_max
 
+    @classmethod
+    def for_robot(cls, robot, **settings):
+        """The layer's parameters for ``robot`` (a RobotDescription or the simulator's
+        RobotParams: its radius and limits), the other fields from ``settings``."""
+        return cls(robot_radius=robot.radius, v_max=robot.v_max, w_max=robot.w_max,
+                   a_max=robot.a_max, alpha_max=robot.alpha_max, **settings)
+
     def __post_init__(self):
         check_number("safety.robot_radius", self.robot_radius, 0, 5, "m", low_open=True)
         check_number("safety.margin", self.margin, 0, 2, "m")

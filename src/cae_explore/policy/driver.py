@@ -27,6 +27,12 @@ class DriverParams:
     a_max: float = TURTLEBOT2.a_max
     alpha_max: float = TURTLEBOT2.alpha_max
 
+    @classmethod
+    def for_robot(cls, robot, **settings):
+        """The driver's parameters for ``robot``'s limits, the other fields from ``settings``."""
+        return cls(v_max=robot.v_max, w_max=robot.w_max, a_max=robot.a_max,
+                   alpha_max=robot.alpha_max, **settings)
+
     def __post_init__(self):
         check_number("policy.stale_after", self.stale_after, 0, 10, "s", low_open=True)
         check_number("policy.goal_tolerance", self.goal_tolerance, 0, 10, "m")

@@ -44,9 +44,7 @@ class ExplorerNode:
         self.p, self.robot, self.explorer_params = explorer_node_params(rospy.get_param("~", {}))
         self.controller = GoToPointParams(robot_radius=self.robot.radius)
         # With ~controller simple this node commands the robot: through the safety layer.
-        self.safety = SafetyLayer(SafetyParams(
-            robot_radius=self.robot.radius, v_max=self.robot.v_max, w_max=self.robot.w_max,
-            a_max=self.robot.a_max, alpha_max=self.robot.alpha_max))
+        self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
         self.lock = threading.Lock()
         self.explorer = None
         self.turn = 0.0           # rad/s the last decision turns on the spot (no waypoint)
@@ -148,8 +146,8 @@ class ExplorerNode:
         if decision.waypoint is not None:
             self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p.odom_frame,
                                                           stamp))
-        if changed:  # the policy node learns of a look-around at once, not at status_rate
-            self.publish_status()
+        if changed or decision.state == "done":  # at once, not at status_rate: the policy
+            self.publish_status()                # node learns of a look-around or the end
         if self.p.controller == "simple":
             now = rospy.get_time()
             v, w = decision_command(decision.waypoint, decision.turn,
@@ -163,7 +161,6 @@ class ExplorerNode:
             self.pub_cmd.publish(Twist())
         if decision.state == "done":
             rospy.loginfo_once("cae_explorer: finished: %s" % decision.outcome)
-            self.publish_status()
             if self.p.shutdown_on_done:
                 rospy.signal_shutdown("exploration finished: %s" % decision.outcome)
 
