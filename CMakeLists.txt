@@ -15,6 +15,7 @@ catkin_python_setup()
 add_message_files(
   FILES
   Candidate.msg
+  Contact.msg
   CandidateArray.msg
   ExplorationStatus.msg
   Pedestrian.msg

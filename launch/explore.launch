@@ -14,6 +14,7 @@
   <arg name="time_limit" default="0.0"/>
   <!-- false keeps the nodes up after the outcome (rostest reads the bag then). -->
   <arg name="shutdown_on_done" default="true"/>
+  <arg name="end_on_contact" default="true"/>  <!-- a contact ends the run: collision -->
   <arg name="rviz" default="false"/>
   <arg name="run_name" default="$(eval arg('world').split('/')[-1].rsplit('.', 1)[0])"/>
 
@@ -38,6 +39,7 @@
     <param name="world" value="$(arg run_name)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
+    <param name="end_on_contact" value="$(arg end_on_contact)"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
@@ -50,7 +52,7 @@
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="-O $(arg bag) /odom /scan /base_pose_ground_truth /pedestrians /map
               /cae_explorer/status /cae_explorer/candidates /cae_explorer/waypoint /cmd_vel
-              /cae_explore/run_info"/>
+              /cae_explore/run_info /contacts"/>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find cae_explore)/rviz/explore.rviz"/>

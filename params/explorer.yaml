@@ -12,6 +12,12 @@ candidates_rate: 2.0        # Hz, ~candidates, ~candidate_markers, ~trajectory
 map_rate: 1.0               # Hz, map (nav_msgs/OccupancyGrid)
 time_limit: 0.0             # s of ROS time after the goal, 0 = none (then outcome timeout)
 max_odom_jump: 1.0          # m: odometry moving farther in one message is refused
+odom_settle_time: 1.0       # s (wall clock) the odometry after a refused jump must agree
+                            # with itself before it is taken as the new stream, [0, 60]
+max_no_return_time: 0.5     # s (wall clock) of scans with no hit at all (+inf / beyond
+                            # range_max) before the laser counts as blind, [0, 60]
+max_goal_distance: 200.0    # m from the robot: farther goals are refused, (0, 5000]
+end_on_contact: true        # a contact on `contacts` (the simulator's) ends the run: collision
 scan_odom_tolerance: 0.1    # s, [0, 1]: each scan is mapped with the odometry pose at its own
                             # stamp (interpolated); a stamp this far past the newest odometry is
                             # extrapolated, farther is skipped with a warning
@@ -74,6 +80,7 @@ grid:
   free_threshold_logodds: -0.6
   max_clear_range: 8.0      # m
   grow_margin: 10.0         # m
+  max_size: 400.0           # m, the largest side; beyond it the run ends: map_limit
 frontier:                   # last resort before "unreachable": a path over the built map
   resolution: 0.2           # m planning cell (the map is pooled to it)
   inflation: 0.08           # m kept beyond ~robot/radius from occupied cells

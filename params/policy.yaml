@@ -2,14 +2,18 @@
 # dataclass defaults (cae_explore.node_params.PolicyNodeParams; a test keeps them so). The
 # robot's radius, speed and acceleration limits and laser mount are ~robot: params/robot.yaml.
 model: ""                 # required: an actor .npz from models/ (set by the launch file)
-stale_after: 0.5          # s: scan or odometry older than this stops the robot, (0, 10]
+stale_after: 0.5          # s (wall clock): scan or odometry older than this stops the robot, (0, 10]
 goal_tolerance: 0.3       # m: stop this near the local goal, [0, 10]
 max_odom_jump: 1.0        # m: odometry moving farther in one message is refused, (0, 1000]
+odom_settle_time: 1.0     # s (wall clock) the odometry after a refused jump must agree with
+                          #   itself before it is taken as the new stream, [0, 60]
+max_no_return_time: 0.5   # s (wall clock) of scans with no hit at all before the laser
+                          #   counts as blind, [0, 60]
 laser_mount: parameters   # parameters: ~robot/laser_* | tf: from the odometry's child
                           # frame to the scan's frame_id
 # The safety layer between the policy and cmd_vel (cae_explore.safety):
 safety_margin: 0.05       # m the swept braking path keeps from any laser hit, [0, 2]
 safety_reaction_time: 0.2 # s of motion before braking starts, [0, 5]
-safety_stale_after: 0.15  # s: scan or odometry older than this zeroes cmd_vel within one
+safety_stale_after: 0.15  # s (wall clock): scan or odometry older than this zeroes cmd_vel within one
                           #   20 ms watchdog tick; must exceed the laser's scan period, (0, 10]
 safety_escape_turn: 0.8   # rad/s turned toward the freer side when blocked, [0, 20]

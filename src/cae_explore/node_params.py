@@ -14,9 +14,16 @@ from .errors import ParameterError
 from .params import check_bool, check_choice, check_int, check_number
 from .policy.driver import DriverParams
 from .robot import TURTLEBOT2, RobotDescription
+from .perception.scan_health import ScanHealthParams
 from .safety import SafetyParams
 
 LASER_MOUNTS = ("parameters", "tf")  # the mount from robot.laser_* or from TF
+
+
+def _check_input_times(p):
+    """The input checks' times both nodes share (s, wall clock)."""
+    check_number("~odom_settle_time", p.odom_settle_time, 0, 60, "s")
+    ScanHealthParams(p.max_no_return_time)  # its own range check, named
 
 
 def _check_text(name, value):
@@ -44,6 +51,15 @@ class ExplorerNodeParams:
             markers and ~trajectory) and the map.
         time_limit: s of ROS time after the goal before outcome ``timeout``; 0: none.
         max_odom_jump: m; odometry moving farther in one message is refused.
+        odom_settle_time: s (wall clock) the odometry after a refused jump must agree with
+            itself before it is accepted as the new stream.
+        max_no_return_time: s (wall clock) scans with no hit at all may last before the
+            laser counts as blind (:class:`~cae_explore.perception.scan_health.ScanHealthParams`).
+        max_goal_distance: m; a goal farther than this from the robot (or from the odom
+            origin before the first odometry) is refused with a warning. Our choice: 200 m,
+            half the map's ``max_size``.
+        end_on_contact: a contact event on ``contacts`` (the simulator's) ends the run
+            with outcome ``collision``, as headless trials end; false: log it and go on.
         scan_odom_tolerance: s a scan's stamp may lie past the newest odometry (its pose
             is extrapolated); farther scans are skipped with a warning.
         shutdown_on_done: end the node (and a launch that requires it) with the outcome.
@@ -59,6 +75,10 @@ class ExplorerNodeParams:
     map_rate: float = 1.0
     time_limit: float = 0.0
     max_odom_jump: float = 1.0
+    odom_settle_time: float = 1.0
+    max_no_return_time: float = ScanHealthParams.max_no_return_time
+    max_goal_distance: float = 200.0
+    end_on_contact: bool = True
     scan_odom_tolerance: float = 0.1
     shutdown_on_done: bool = False
     laser_mount: str = "parameters"
@@ -77,6 +97,9 @@ class ExplorerNodeParams:
             check_number(f"~{name}", getattr(self, name), 0, 100, "Hz", low_open=True)
         check_number("~time_limit", self.time_limit, 0, 1e7, "s")
         check_number("~max_odom_jump", self.max_odom_jump, 0, 1000, "m", low_open=True)
+        _check_input_times(self)
+        check_number("~max_goal_distance", self.max_goal_distance, 0, 5000, "m", low_open=True)
+        check_bool("~end_on_contact", self.end_on_contact)
         check_number("~scan_odom_tolerance", self.scan_odom_tolerance, 0, 1, "s")
         check_bool("~shutdown_on_done", self.shutdown_on_done)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
@@ -92,13 +115,14 @@ class PolicyNodeParams:
 
     Attributes:
         model: path of the actor ``.npz`` (required; the launch files set it).
-        stale_after: s; scan or odometry older than this: the driver sends zero.
+        stale_after: s (wall clock); scan or odometry older than this: the driver sends zero.
         goal_tolerance: m; the driver stops this near the local goal.
         max_odom_jump: m; odometry moving farther in one message is refused.
+        odom_settle_time, max_no_return_time: s (wall clock), as the explorer's.
         laser_mount: ``parameters`` (the robot description's laser_*) or ``tf``.
         safety_margin: m the safety layer's swept braking path keeps from any laser hit.
         safety_reaction_time: s of motion before braking starts.
-        safety_stale_after: s; scan or odometry older than this zeroes cmd_vel within one
+        safety_stale_after: s (wall clock); scan or odometry older than this zeroes cmd_vel within one
             20 ms watchdog tick; must exceed the laser's scan period.
         safety_escape_turn: rad/s turned toward the freer side when blocked.
     """
@@ -107,6 +131,8 @@ class PolicyNodeParams:
     stale_after: float = DriverParams.stale_after
     goal_tolerance: float = DriverParams.goal_tolerance
     max_odom_jump: float = 1.0
+    odom_settle_time: float = 1.0
+    max_no_return_time: float = ScanHealthParams.max_no_return_time
     laser_mount: str = "parameters"
     safety_margin: float = SafetyParams.margin
     safety_reaction_time: float = SafetyParams.reaction_time
@@ -116,6 +142,7 @@ class PolicyNodeParams:
     def __post_init__(self):
         _check_text("~model", self.model)
         check_number("~max_odom_jump", self.max_odom_jump, 0, 1000, "m", low_open=True)
+        _check_input_times(self)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
         self.driver(TURTLEBOT2)  # the ranges are the driver's and the layer's
         self.safety(TURTLEBOT2)

@@ -96,7 +96,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     writer = None
     if bag is not None:
         from .analysis.bags import RunBagWriter
-        writer = RunBagWriter(bag, {"world": world.name, "method": method, "seed": seed})
+        writer = RunBagWriter(bag, {"world": world.name, "method": method, "seed": seed,
+                                    "robot_radius": sim.robot.radius})
     next_status = 0.0
     while True:
         scan = result.scan
@@ -106,6 +107,9 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         pose = (odom.x, odom.y, odom.yaw)
         if result.collision is not None:
             collisions += 1
+            if writer is not None:
+                gt = result.ground_truth
+                writer.write_contact(result.time, result.collision, (gt.x, gt.y))
             decision = explorer.finish("collision")
         elif result.time >= time_limit:
             decision = explorer.finish("timeout")

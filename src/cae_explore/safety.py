@@ -3,7 +3,8 @@
 :meth:`SafetyLayer.filter` takes the controller's ``(v, w)`` and returns what the robot may
 do now:
 
-1. **Stale sensors**: zero when the newest scan or odometry is older than ``stale_after``.
+1. **Stale sensors**: zero when the newest scan or odometry is older than ``stale_after``
+   (or newer than now: a clock that moved back).
 2. **Bad numbers**: a NaN or infinite command becomes zero; the result is always finite.
 3. **Obstacle in the driving direction**: the robot (a disc of ``robot_radius``) is swept
    along its arc for ``reaction_time`` at ``v`` and then while braking at ``a_max``; if
@@ -92,7 +93,8 @@ class SafetyLayer:
         p = self.params
         self.last_reason = None
         fresh = (points is not None and scan_time is not None and odom_time is not None
-                 and now - scan_time <= p.stale_after and now - odom_time <= p.stale_after)
+                 and 0.0 <= now - scan_time <= p.stale_after
+                 and 0.0 <= now - odom_time <= p.stale_after)  # from the future: stale
         if not fresh:
             return self._stop(now, "stale")
         v, w = float(v), float(w)

@@ -4,7 +4,10 @@ import math
 import numpy as np
 import pytest
 
-from cae_explore.mapping import GridParams, MapFileError, OccupancyGrid
+from cae_explore.errors import CaeError
+from cae_explore.mapping import GridParams, MapBoundsError, MapFileError, OccupancyGrid
+from cae_explore.perception import check_scan
+from cae_explore.planning import Explorer, ExplorerParams
 
 
 def test_one_ray_marks_free_cells_and_the_hit():
@@ -70,6 +73,22 @@ def test_grid_grows_and_keeps_what_it_knew():
     grid.update((1.0, 1.0, 0.0), [[-5.0, 0.0]], [])
     assert grid.origin[0] < -3.9 and grid.value_at([[1.55, 1.05]])[0] != -1
     assert grid.known_area() > before
+
+
+def test_grid_growth_is_bounded_and_a_runaway_run_ends_map_limit():
+    grid = OccupancyGrid(GridParams(grow_margin=1.0, max_size=30.0), origin=(0, 0), size=(2, 2))
+    grid.update((1.0, 1.0, 0.0), [[0.5, 0.0]], [])
+    grid.update((20.0, 1.0, 0.0), [[0.5, 0.0]], [])  # 29.6 m: still fits
+    with pytest.raises(MapBoundsError, match=r"map.max_size 30 m"):
+        grid.update((40.0, 1.0, 0.0), [[0.5, 0.0]], [])
+    params = ExplorerParams(grid=GridParams(max_size=30.0))
+    explorer = Explorer(np.array([1000.0, 0.0]), params)
+    scan = check_scan(-math.pi / 2, math.pi / 180, 0.05, 5.6, np.full(181, 3.0))
+    explorer.update(0.0, (0.0, 0.0, 0.0), scan)
+    decision = explorer.update(0.1, (60.0, 0.0, 0.0), scan)
+    assert (decision.state, decision.outcome) == ("done", "map_limit")
+    with pytest.raises(CaeError, match="max_size"):
+        GridParams(max_size=0.0)
 
 
 def test_known_area_counts_free_and_occupied_cells():

@@ -39,10 +39,28 @@ def test_acceleration_and_speed_limits():
     assert v <= ObservationParams().v_max + 1e-9 and w <= ObservationParams().w_max + 1e-9
 
 
-def test_never_a_non_finite_command():
-    d = PolicyDriver(ConstantActor([np.nan, np.inf]))
-    v, w = d.command(0.0, BEAMS, 0.0, (0, 0, 0), 0.0, (5, 0))
-    assert math.isfinite(v) and math.isfinite(w)
+def test_a_non_finite_action_is_a_stop_not_full_speed():
+    for action in ([np.nan, 0.0], [0.0, np.inf], [np.nan, np.inf]):
+        d = PolicyDriver(ConstantActor(action))
+        assert d.command(0.0, BEAMS, 0.0, (0, 0, 0), 0.0, (5, 0)) == (0.0, 0.0)
+
+
+def test_a_slower_robot_than_the_models_is_held_to_its_own_limits():
+    d = PolicyDriver(ConstantActor([1.0, 1.0]), DriverParams(v_max=0.2, w_max=0.5))
+    for k in range(40):  # the model asks for its full 0.5 m/s and 1 rad/s
+        v, w = d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (5, 0))
+    assert (v, w) == (0.2, 0.5)
+    d = PolicyDriver(ConstantActor([-1.0, -1.0]), DriverParams(v_max=0.2, w_max=0.5))
+    for k in range(40):
+        v, w = d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (5, 0))
+    assert w == -0.5 and 0.0 <= v <= 0.2
+
+
+def test_inputs_from_the_future_are_stale():
+    """After a clock moved back, the last stamps lie ahead of now: stop, never drive."""
+    d = PolicyDriver(ConstantActor([1.0, 0.0]))
+    assert d.command(10.0, BEAMS, 19.0, (0, 0, 0), 10.0, (5, 0)) == (0.0, 0.0)
+    assert d.command(10.0, BEAMS, 10.0, (0, 0, 0), 19.0, (5, 0)) == (0.0, 0.0)
 
 
 class RecordingActor(NumpyActor):

@@ -14,6 +14,14 @@ def fresh(layer, v, w, points, now=10.0):
     return layer.filter(now, v, w, points, now - 0.05, now - 0.05)
 
 
+def test_inputs_from_the_future_are_stale():
+    """After a clock moved back, the last stamps lie ahead of now: stop, never drive."""
+    layer = SafetyLayer()
+    assert layer.filter(10.0, 0.3, 0.2, np.zeros((0, 2)), 19.0, 10.0) == (0.0, 0.0)
+    assert layer.last_reason == "stale"
+    assert layer.filter(10.0, 0.3, 0.2, np.zeros((0, 2)), 10.0, 10.01) == (0.0, 0.0)
+
+
 def test_stale_scan_or_odometry_stops_the_robot():
     layer = SafetyLayer()
     assert layer.filter(10.0, 0.3, 0.2, np.zeros((0, 2)), 9.75, 9.95) == (0.0, 0.0)

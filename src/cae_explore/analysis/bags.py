@@ -6,7 +6,11 @@ Topics used: ``/odom`` (nav_msgs/Odometry: the distance travelled), and
 map area). ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed"}``)
 names the run when present; ``/map`` (nav_msgs/OccupancyGrid) and
 ``/cae_explorer/candidates`` (cae_explore/CandidateArray), when present, give the pictures
-(their last message counts). Offline analysis needs rosbags (Python >= 3.10); the robot side
+(their last message counts). Contacts are counted up to the end of the run from
+``/contacts`` (cae_explore/Contact, the simulator's events, which the headless runner
+writes too); a bag without them but with ``/base_pose_ground_truth`` and ``/pedestrians``
+has its pedestrian contacts counted from those (walls are then not seen); a bag with
+neither counts the outcome ``collision`` as one. Offline analysis needs rosbags (Python >= 3.10); the robot side
 never imports this module.
 """
 import json
@@ -20,10 +24,13 @@ from rosbags.rosbag1 import Writer
 from rosbags.typesys import Stores, get_typestore, get_types_from_msg
 
 from ..errors import CaeError
+from ..robot import TURTLEBOT2
 
 MSG_DIR = Path(__file__).resolve().parents[3] / "msg"
 STATUS_TOPIC, ODOM_TOPIC, INFO_TOPIC = "/cae_explorer/status", "/odom", "/cae_explore/run_info"
 MAP_TOPIC, CANDIDATES_TOPIC = "/map", "/cae_explorer/candidates"
+CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC = ("/contacts", "/base_pose_ground_truth",
+                                                  "/pedestrians")
 
 
 class BagError(CaeError, ValueError):
@@ -59,6 +66,8 @@ class RunBagWriter:
                                               typestore=self.store)
         self.candidates = self.writer.add_connection(
             CANDIDATES_TOPIC, "cae_explore/msg/CandidateArray", typestore=self.store)
+        self.contacts = self.writer.add_connection(CONTACTS_TOPIC, "cae_explore/msg/Contact",
+                                                   typestore=self.store)
 
     def _write(self, conn, time_s, msg):
         ns = int(round(time_s * 1e9))
@@ -103,6 +112,16 @@ class RunBagWriter:
             map_area=float(explorer.grid.known_area()),
             turn=float(turn) if wp is None else 0.0)
         self._write(self.status, time_s, msg)
+
+    def write_contact(self, time_s, collision, position):
+        """A contact's start (cae_explore/Contact), as the simulator node publishes it;
+        ``collision``: the simulator's Collision; ``position``: the robot's, world frame, m."""
+        t = self._t
+        msg = t["cae_explore/msg/Contact"](
+            header=self._header(time_s, "map"), kind=collision.kind, index=int(collision.index),
+            position=t["geometry_msgs/msg/Point"](x=float(position[0]), y=float(position[1]),
+                                                  z=0.0))
+        self._write(self.contacts, time_s, msg)
 
     def write_map(self, time_s, grid):
         """The explorer's map as nav_msgs/OccupancyGrid (the node publishes it on /map)."""
@@ -172,14 +191,26 @@ def read_bag(path):
             if missing:
                 raise BagError(f"{path}: lacks the topics {sorted(missing)}")
             info, odom, status, grid, candidates = {}, [], None, None, None
+            contacts, truth, peds, end = [], {}, {}, None
             wanted = [c for c in reader.connections if c.topic in
-                      (ODOM_TOPIC, STATUS_TOPIC, INFO_TOPIC, MAP_TOPIC, CANDIDATES_TOPIC)]
+                      (ODOM_TOPIC, STATUS_TOPIC, INFO_TOPIC, MAP_TOPIC, CANDIDATES_TOPIC,
+                       CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC)]
             for conn, _, raw in reader.messages(connections=wanted):
                 msg = reader.deserialize(raw, conn.msgtype)
                 if conn.topic == ODOM_TOPIC:
                     odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
                 elif conn.topic == STATUS_TOPIC:
                     status = msg
+                    if end is None and msg.outcome:
+                        end = _seconds(msg.header.stamp)
+                elif conn.topic == CONTACTS_TOPIC:
+                    contacts.append(_seconds(msg.header.stamp))
+                elif conn.topic == TRUTH_TOPIC:
+                    p = msg.pose.pose.position
+                    truth[_seconds(msg.header.stamp)] = (p.x, p.y)
+                elif conn.topic == PEDESTRIANS_TOPIC:
+                    peds[_seconds(msg.header.stamp)] = [
+                        (q.position.x, q.position.y, q.radius) for q in msg.pedestrians]
                 elif conn.topic == INFO_TOPIC:
                     info = json.loads(msg.data)
                 elif conn.topic == MAP_TOPIC:
@@ -215,6 +246,27 @@ def read_bag(path):
     return BagRun(path=path, row=row, trajectory=xy,
                   goal=np.array([status.goal.x, status.goal.y]), map=built,
                   candidates=cand_xy, candidate_states=cand_state)
+
+
+def _seconds(stamp):
+    return stamp.sec + 1e-9 * stamp.nanosec
+
+
+def _contacts(topics, events, truth, peds, end, outcome, robot_radius):
+    """Contacts up to the run's end (``end``: s, the first status with an outcome)."""
+    if CONTACTS_TOPIC in topics:
+        return sum(1 for t in events if end is None or t <= end + 1e-6)
+    if not (truth and peds):
+        return int(outcome == "collision")
+    count, touching = 0, False
+    for t in sorted(set(truth) & set(peds)):
+        if end is not None and t > end + 1e-6:
+            break
+        x, y = truth[t]
+        now = any(math.hypot(px - x, py - y) <= r + robot_radius for px, py, r in peds[t])
+        count += now and not touching
+        touching = now
+    return count
 
 
 def analyze_bags(paths):

@@ -27,6 +27,10 @@ class MapFileError(CaeError, ValueError):
     """A map file pair (YAML + image) cannot be read."""
 
 
+class MapBoundsError(CaeError):
+    """The map would grow beyond ``GridParams.max_size``."""
+
+
 @dataclass(frozen=True)
 class GridParams:
     """Occupancy-grid constants.
@@ -39,6 +43,9 @@ class GridParams:
         max_clear_range: beams clear cells at most this far, and hits farther away are
             not marked, m (bounds the cost of long lasers).
         grow_margin: extra room added when the grid grows, m.
+        max_size: the grid's largest side, m; growing beyond raises MapBoundsError. Our
+            choice: 400 m (16 M cells, about 100 MB at 0.1 m), a large building's floor;
+            it bounds the memory a drifting or runaway odometry can take.
     """
 
     resolution: float = 0.1
@@ -49,6 +56,7 @@ class GridParams:
     free_threshold_logodds: float = -0.6
     max_clear_range: float = 8.0
     grow_margin: float = 10.0
+    max_size: float = 400.0
 
     def __post_init__(self):
         check_number("map.resolution", self.resolution, 0.005, 5.0, "m")
@@ -60,6 +68,7 @@ class GridParams:
                      high_open=True)
         check_number("map.max_clear_range", self.max_clear_range, 0, 1000, "m", low_open=True)
         check_number("map.grow_margin", self.grow_margin, 0, 1000, "m")
+        check_number("map.max_size", self.max_size, 1, 10000, "m")
 
 
 class OccupancyGrid:
@@ -222,6 +231,11 @@ class OccupancyGrid:
         add_hi = np.where(hi >= top, np.ceil((hi - top + margin) / res), 0)
         add_lo, add_hi = add_lo.astype(np.int64), add_hi.astype(np.int64)
         new_shape = (h + add_lo[1] + add_hi[1], w + add_lo[0] + add_hi[0])
+        if max(new_shape) * res > self.params.max_size:
+            raise MapBoundsError(
+                f"the map would grow to {new_shape[1] * res:.0f} x {new_shape[0] * res:.0f} m "
+                f"(map.max_size {self.params.max_size:g} m) to take a scan at "
+                f"({x[-1]:.1f}, {y[-1]:.1f}) m")
         for name in ("logodds", "observed", "was_free"):
             old = getattr(self, name)
             new = np.zeros(new_shape, old.dtype)

@@ -31,3 +31,25 @@ class StampOrder:
                 return False
         self.last = stamp
         return True
+
+
+class ClockWatch:
+    """Notice the ROS clock moving backwards (a simulator, Gazebo world or looping bag
+    restarting) so a node can clear its histories, as amcl and move_base do.
+
+    ``moved_back(now)`` is True once for each jump back of more than ``tolerance`` s;
+    ``jump`` then holds its size (s). Our choice: 0.0 s tolerance, since ROS time from
+    ``/clock`` or the wall clock never runs backwards in normal operation.
+    """
+
+    def __init__(self, tolerance=0.0):
+        self.tolerance = float(tolerance)
+        self.last = None
+        self.jump = 0.0
+
+    def moved_back(self, now):
+        """Whether ROS time ``now`` (s) lies before the last time seen."""
+        back = self.last is not None and now < self.last - self.tolerance
+        self.jump = self.last - now if back else 0.0
+        self.last = now
+        return back

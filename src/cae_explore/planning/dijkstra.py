@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
 
-from ..mapping import GridParams, OccupancyGrid
+from ..mapping import GridParams, MapBoundsError, OccupancyGrid
 from ..frames import to_local
 from ..params import check_number
 from ..robot import TURTLEBOT2
@@ -94,7 +94,10 @@ class DijkstraFollower:
         if self.trajectory:
             self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
         self.trajectory.append((time, robot[0], robot[1]))
-        self.grid.update(pose, beams.points(), beams.angle[beams.open], laser_xy=beams.origin)
+        try:
+            self.grid.update(pose, beams.points(), beams.angle[beams.open], laser_xy=beams.origin)
+        except MapBoundsError:
+            return self.finish("map_limit")
         if self.path is None:
             return self.finish("unreachable")
         if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:

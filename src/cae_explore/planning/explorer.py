@@ -21,8 +21,9 @@ store (merge, prune, visit), then act on the state:
   candidate.
 
 The run ends with an outcome: ``reached`` (within ``goal_tolerance``), ``unreachable``
-(nothing left to try), ``timeout`` or ``collision`` (the last two decided by the caller,
-which owns time limits and contact, through :meth:`Explorer.finish`).
+(nothing left to try), ``map_limit`` (the map would outgrow ``GridParams.max_size``),
+``timeout`` or ``collision`` (the last two decided by the caller, which owns time limits
+and contact, through :meth:`Explorer.finish`).
 Everything is in the odom frame; thresholds are our choice unless said (GDAE's published
 values are the starting points).
 """
@@ -32,7 +33,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..frames import to_local, to_parent
-from ..mapping import GridParams, OccupancyGrid
+from ..mapping import GridParams, MapBoundsError, OccupancyGrid
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
 from .frontier import FrontierParams, carrot, plan_to_frontier
@@ -174,7 +175,10 @@ class Explorer:
         hits = beams.points()
         if self._map_due(time, pose):
             self._mapped_at = (time, x, y, yaw)
-            self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin)
+            try:
+                self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin)
+            except MapBoundsError:
+                return self.finish("map_limit")
         found = (cluster_candidates(beams, self.params.clusters) if self.params.method == "cae"
                  else gdae_points(beams, self.params.poi))
         self.store.add(to_odom(found.xy), found.kind, time)
@@ -236,7 +240,7 @@ class Explorer:
         return idx, memo[2]
 
     def finish(self, outcome):
-        """End the run with ``outcome`` (reached, unreachable, timeout, collision)."""
+        """End the run with ``outcome`` (reached, unreachable, timeout, collision, map_limit)."""
         self.state, self.outcome = DONE, outcome
         return Decision(DONE, outcome=outcome)
 

@@ -3,11 +3,13 @@
 The policy node calls :meth:`PolicyDriver.command` once per scan. It returns zero when
 there is no goal, when the scan or odometry is older than ``stale_after``, or when the
 goal is reached; otherwise the actor's action, scaled, limited to the robot's speeds and
-to its accelerations since the last command, and never NaN or infinite.
+to its accelerations since the last command, and never NaN or infinite (an actor's
+non-finite action is a stop, not a clipped speed).
 """
 import math
 from dataclasses import dataclass
 
+import numpy as np
 
 from ..frames import to_local
 from ..params import check_number
@@ -55,14 +57,18 @@ class PolicyDriver:
         """``(v, w)`` for now (s); pose and goal in the odom frame, beams from the scan."""
         p = self.params
         fresh = (scan_time is not None and odom_time is not None
-                 and now - scan_time <= p.stale_after and now - odom_time <= p.stale_after)
+                 and 0.0 <= now - scan_time <= p.stale_after
+                 and 0.0 <= now - odom_time <= p.stale_after)  # from the future: stale
         if goal_xy is None or not fresh or beams is None:
             return self._send(now, 0.0, 0.0, hard_stop=True)
         if math.hypot(goal_xy[0] - pose[0], goal_xy[1] - pose[1]) <= p.goal_tolerance:
             return self._send(now, 0.0, 0.0, hard_stop=False)
         obs = observe(beams, to_local(pose, goal_xy), self.previous,
                       self.actor.observation, self.motion, scan_time)
-        v, w = scale_action(self.actor(obs), self.actor.observation)
+        action = np.asarray(self.actor(obs), np.float64)
+        if not np.all(np.isfinite(action)):  # scaling would clip NaN into a speed: stop
+            return self._send(now, 0.0, 0.0, hard_stop=True)
+        v, w = scale_action(action, self.actor.observation)
         return self._send(now, v, w, hard_stop=False)
 
     def _send(self, now, v, w, hard_stop):

@@ -12,8 +12,11 @@ look-around turn from ``~status``). All parameters are private: the node's own
 :class:`~cae_explore.robot.RobotDescription`) and the exploration's
 (:class:`~cae_explore.planning.ExplorerParams`); defaults in params/explorer.yaml and
 params/robot.yaml. Bad scans, NaN or jumping odometry and goals in unknown frames are
-refused with a throttled warning (:mod:`cae_explore.ros.inputs`); nothing bad becomes a
-candidate or a command.
+refused with one warning per fault (:mod:`cae_explore.ros.inputs`); nothing bad becomes a
+candidate or a command. A contact event on ``contacts`` (the simulator's
+cae_explore/Contact) ends the run with outcome ``collision`` (``~end_on_contact``); a jump
+back of ROS time restarts the exploration toward the same goal; a goal farther than
+``~max_goal_distance`` is refused.
 """
 import json
 import threading
@@ -30,12 +33,13 @@ from visualization_msgs.msg import MarkerArray
 from cae_explore.command import decision_command
 from cae_explore.errors import CaeError
 from cae_explore.frames import to_parent, yaw_of_quaternion
-from cae_explore.msg import CandidateArray, ExplorationStatus
+from cae_explore.msg import CandidateArray, Contact, ExplorationStatus
 from cae_explore.node_params import explorer_node_params
 from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.ros import convert
 from cae_explore.ros.inputs import SensorInputs
+from cae_explore.ros.wall_timer import WallTimer
 from cae_explore.safety import SafetyLayer, SafetyParams
 
 
@@ -54,8 +58,7 @@ class ExplorerNode:
         self.last_state = None    # the last decision's state (transitions are logged)
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
-        self.inputs = SensorInputs("cae_explorer", self.p.max_odom_jump, self.p.laser_mount,
-                                   self.robot, self.tf_buffer)
+        self.inputs = SensorInputs("cae_explorer", self.p, self.robot, self.tf_buffer)
         self.pub_cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         self.pub_waypoint = rospy.Publisher("~waypoint", PoseStamped, queue_size=1)
         self.pub_candidates = rospy.Publisher("~candidates", CandidateArray, queue_size=1)
@@ -67,30 +70,63 @@ class ExplorerNode:
         self.pub_info = rospy.Publisher("/cae_explore/run_info", String, queue_size=1, latch=True)
         self.pub_info.publish(String(data=json.dumps(
             {"world": self.p.world, "method": self.explorer_params.method,
-             "seed": self.p.seed})))
+             "seed": self.p.seed, "robot_radius": self.robot.radius})))
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
         rospy.Subscriber("/move_base_simple/goal", PoseStamped, self.on_goal, queue_size=1)
+        rospy.Subscriber("contacts", Contact, self.on_contact, queue_size=10)
         if self.p.goal is not None:
             self.start(self.p.goal)
-        rospy.Timer(rospy.Duration(1.0 / self.p.status_rate), self.publish_status)
-        rospy.Timer(rospy.Duration(1.0 / self.p.candidates_rate), self.publish_candidates)
-        rospy.Timer(rospy.Duration(1.0 / self.p.map_rate), self.publish_map)
+        # On the wall clock: they outlive a stopped or restarted /clock (see wall_timer).
+        self.timers = [
+            WallTimer(1.0 / self.p.status_rate, self.publish_status, "cae_explorer status"),
+            WallTimer(1.0 / self.p.candidates_rate, self.publish_candidates,
+                      "cae_explorer candidates"),
+            WallTimer(1.0 / self.p.map_rate, self.publish_map, "cae_explorer map")]
+        if self.p.controller == "simple":
+            self.timers.append(WallTimer(0.02, self.watchdog, "cae_explorer watchdog"))
 
     # ------------------------------------------------------------------ inputs
 
     def start(self, goal_xy):
+        """Explore toward ``goal_xy`` (m, odom frame) from now, if it lies within
+        ~max_goal_distance of the robot (of the odom origin before the first odometry)."""
         with self.lock:
-            self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
-            self.goal_time = rospy.get_time()
+            here = (0.0, 0.0) if self.inputs.pose is None else self.inputs.pose[:2]
+            distance = float(np.hypot(goal_xy[0] - here[0], goal_xy[1] - here[1]))
+            if distance > self.p.max_goal_distance:
+                rospy.logwarn("cae_explorer: goal (%.4g, %.4g) ignored: %.4g m away, more than "
+                              "~max_goal_distance %g m" % (goal_xy[0], goal_xy[1], distance,
+                                                           self.p.max_goal_distance))
+                return
+            self._restart(goal_xy)
         rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
                       self.p.odom_frame, self.explorer_params.method)
+
+    def _restart(self, goal_xy):
+        """A new exploration toward ``goal_xy`` (under the lock)."""
+        self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
+        self.goal_time = rospy.get_time()
+        self.last_state = None
+        self.turn = 0.0
+
+    def _check_clock(self):
+        """A jump back of ROS time: a new run (the simulator, world or bag restarted), so
+        the pose history and the exploration start again toward the same goal."""
+        if not self.inputs.clock_moved_back():
+            return
+        self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
+        self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
+        if self.explorer is not None:
+            self._restart(self.explorer.goal)
+            rospy.logwarn("cae_explorer: exploration restarted toward (%.2f, %.2f)"
+                          % tuple(self.explorer.goal))
 
     def on_goal(self, msg):
         frame = msg.header.frame_id or self.p.odom_frame
         x, y = msg.pose.position.x, msg.pose.position.y
         if not (np.isfinite(x) and np.isfinite(y)):
-            rospy.logwarn_throttle(5.0, "goal ignored: non-finite position")
+            rospy.logwarn("cae_explorer: goal ignored: non-finite position")
             return
         if frame != self.p.odom_frame:
             try:
@@ -98,8 +134,8 @@ class ExplorerNode:
                                                     rospy.Duration(0.5))
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                     tf2_ros.ExtrapolationException) as exc:
-                rospy.logwarn_throttle(5.0, "goal ignored: no transform from %s to %s (%s)"
-                                       % (frame, self.p.odom_frame, exc))
+                rospy.logwarn("cae_explorer: goal ignored: no transform from %s to %s (%s)"
+                              % (frame, self.p.odom_frame, exc))
                 return
             tr, q = t.transform.translation, t.transform.rotation
             x, y = to_parent((tr.x, tr.y, yaw_of_quaternion(q.z, q.w)), (x, y))
@@ -107,23 +143,49 @@ class ExplorerNode:
 
     def on_odom(self, msg):
         with self.lock:
+            self._check_clock()
             pose = self.inputs.odometry(msg)
             if pose is not None:
+                if self.inputs.odom_gate.resettled is not None:  # a new stream: the old
+                    self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
                 self.poses.add(self.inputs.odom_stamp, pose)
+
+    def on_contact(self, msg):
+        """A contact from the simulator: the run ends ``collision`` (~end_on_contact), as
+        a headless trial does, or it is logged and the run goes on."""
+        with self.lock:
+            running = self.explorer is not None and self.explorer.state != "done"
+            end = running and self.p.end_on_contact
+            decision = self.explorer.finish("collision") if end else None
+        rospy.logwarn("cae_explorer: robot touches %s %d at (%.2f, %.2f)%s" % (
+            msg.kind, msg.index, msg.position.x, msg.position.y,
+            ": the run ends" if end else ""))
+        if decision is not None:
+            self.end(decision)
 
     def on_scan(self, msg):
         with self.lock:
+            self._check_clock()
             beams = self.inputs.scan(msg)
+            if beams is None and self.p.controller == "simple":  # refused (logged): stop now
+                self.safety.filter(rospy.get_time(), 0.0, 0.0, None, None, None)
+                self.pub_cmd.publish(Twist())
             if beams is None or self.explorer is None or self.inputs.pose is None:
                 return
+            finished = self.explorer.state == "done"
             stamp = msg.header.stamp.to_sec()
             # stamp 0: the driver sets none; the newest odometry then
             pose = self.inputs.pose if stamp == 0.0 else self.poses.at(stamp)
-            if pose is None:
-                rospy.logwarn_throttle(5.0, "cae_explorer: scan ignored: no odometry at its "
-                                       "stamp: %s" % self.poses.reason)
+            if pose is None and not finished:
+                self.inputs.fault("scan pose", "none", "scan ignored: no odometry at its "
+                                  "stamp: %s" % self.poses.reason)
                 return
+            self.inputs.good("scan pose", "odometry at the scans' stamps")
             now = rospy.get_time()
+        if finished:  # the run is over: the robot stays stopped
+            self.pub_cmd.publish(Twist())
+            return
+        with self.lock:
             if self.p.time_limit > 0 and now - self.goal_time > self.p.time_limit:
                 decision = self.explorer.finish("timeout")
             else:
@@ -146,25 +208,42 @@ class ExplorerNode:
         if decision.waypoint is not None:
             self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p.odom_frame,
                                                           stamp))
-        if changed or decision.state == "done":  # at once, not at status_rate: the policy
-            self.publish_status()                # node learns of a look-around or the end
-        if self.p.controller == "simple":
-            now = rospy.get_time()
-            v, w = decision_command(decision.waypoint, decision.turn,
-                                    lambda waypoint: go_to_point(self.controller, pose,
-                                                                 waypoint, beams))
-            cmd = Twist()
-            cmd.linear.x, cmd.angular.z = self.safety.filter(now, v, w, beams.points(), now,
-                                                             self.inputs.odom_time)
-            self.pub_cmd.publish(cmd)
-        elif decision.state == "done":
-            self.pub_cmd.publish(Twist())
+        if changed and decision.state != "done":  # at once, not at status_rate: the policy
+            self.publish_status()                  # node learns of a look-around (end: end())
         if decision.state == "done":
-            rospy.loginfo_once("cae_explorer: finished: %s" % decision.outcome)
-            if self.p.shutdown_on_done:
-                rospy.signal_shutdown("exploration finished: %s" % decision.outcome)
+            self.end(decision)
+        elif self.p.controller == "simple":
+            with self.lock:
+                now = rospy.get_time()
+                age = self.inputs.odom_age()  # on the wall clock (see policy_node)
+                v, w = decision_command(decision.waypoint, decision.turn,
+                                        lambda waypoint: go_to_point(self.controller, pose,
+                                                                     waypoint, beams))
+                v, w = self.safety.filter(now, v, w, beams.points(), now,
+                                          None if age is None else now - age)
+            cmd = Twist()
+            cmd.linear.x, cmd.angular.z = v, w
+            self.pub_cmd.publish(cmd)
 
-    def publish_status(self, _event=None):
+    def end(self, decision):
+        """The run is over: zero the robot, publish the final status, log the outcome."""
+        self.pub_cmd.publish(Twist())
+        self.publish_status()
+        rospy.loginfo_once("cae_explorer: finished: %s" % decision.outcome)
+        if self.p.shutdown_on_done:
+            rospy.signal_shutdown("exploration finished: %s" % decision.outcome)
+
+    def watchdog(self):
+        """With ~controller simple: zero the robot when accepted scans or odometry are
+        older than the safety layer's stale limit on the wall clock."""
+        with self.lock:
+            stale = self.inputs.stale(self.safety.params.stale_after)
+            if stale:
+                self.safety.filter(rospy.get_time(), 0.0, 0.0, None, None, None)
+        if stale:
+            self.pub_cmd.publish(Twist())
+
+    def publish_status(self):
         with self.lock:
             ex = self.explorer
             msg = ExplorationStatus(method=self.explorer_params.method)
@@ -186,7 +265,7 @@ class ExplorerNode:
                 msg.turn = self.turn
         self.pub_status.publish(msg)
 
-    def publish_candidates(self, _event=None):
+    def publish_candidates(self):
         with self.lock:
             ex = self.explorer
             if ex is None or self.inputs.pose is None:
@@ -201,7 +280,7 @@ class ExplorerNode:
             self.pub_markers.publish(convert.candidate_markers(store, ex.waypoint, frame, stamp))
             self.pub_path.publish(convert.path_msg(ex.trajectory, frame, stamp))
 
-    def publish_map(self, _event=None):
+    def publish_map(self):
         with self.lock:
             if self.explorer is None:
                 return

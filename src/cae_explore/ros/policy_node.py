@@ -2,8 +2,10 @@
 
 Subscribes ``scan``, ``odom``, ``waypoint`` (PoseStamped, the explorer's ``~waypoint``) and
 ``status`` (the explorer's ExplorationStatus); publishes ``cmd_vel`` once per scan (and
-zero from a 50 Hz watchdog when scans stop). Stops when there is no goal, when scan or
-odometry is older than ``~stale_after``, and when the explorer's run is over. While the explorer
+zero at once for a refused scan, and from a 50 Hz wall-clock watchdog when scans or
+odometry stop). Stops when there is no goal, when scan or odometry is older than
+``~stale_after`` on the wall clock, and when the explorer's run is over; a jump back of
+ROS time starts a new run (histories cleared). While the explorer
 has no waypoint it turns on the spot at the status's ``turn``, as the headless runner does
 (:func:`cae_explore.command.decision_command`). Every command passes the
 :class:`~cae_explore.safety.SafetyLayer` (``~safety_*``: stale sensors within
@@ -28,6 +30,7 @@ from cae_explore.node_params import PolicyNodeParams, split_params
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import PolicyDriver
 from cae_explore.ros.inputs import SensorInputs
+from cae_explore.ros.wall_timer import WallTimer
 from cae_explore.safety import SafetyLayer
 
 
@@ -36,27 +39,35 @@ class PolicyNode:
         self.p, self.robot, _ = split_params(rospy.get_param("~", {}), PolicyNodeParams)
         if not self.p.model:
             raise CaeError("~model: required: the path of an actor .npz (see models/)")
-        actor = NumpyActor.load(self.p.model)  # PolicyModelError names the file and problem
-        self.driver = PolicyDriver(actor, self.p.driver(self.robot))
-        self.safety = SafetyLayer(self.p.safety(self.robot))
-        self.inputs = SensorInputs("cae_policy", self.p.max_odom_jump, self.p.laser_mount,
-                                   self.robot)
+        self.actor = NumpyActor.load(self.p.model)  # PolicyModelError names file and problem
+        self.inputs = SensorInputs("cae_policy", self.p, self.robot)
         self.lock = threading.Lock()
-        self.goal = None
-        self.turn = 0.0  # rad/s the explorer turns on the spot while it has no waypoint
-        self.scan_time = None
-        self.finished = False
+        self._clear()
         self.pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=1)
         rospy.Subscriber("waypoint", PoseStamped, self.on_goal, queue_size=1)
         rospy.Subscriber("status", ExplorationStatus, self.on_status, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
-        rospy.Timer(rospy.Duration(0.02), self.watchdog)
-        rospy.loginfo("cae_policy: model %s (%s)", self.p.model, actor.meta.get("layout", "")[:40])
+        self.watchdog_timer = WallTimer(0.02, self.watchdog, "cae_policy watchdog")
+        rospy.loginfo("cae_policy: model %s (%s)", self.p.model,
+                      self.actor.meta.get("layout", "")[:40])
+
+    def _clear(self):
+        """The state of a new run: at start, and when ROS time moves back."""
+        self.driver = PolicyDriver(self.actor, self.p.driver(self.robot))
+        self.safety = SafetyLayer(self.p.safety(self.robot))
+        self.goal = None
+        self.turn = 0.0  # rad/s the explorer turns on the spot while it has no waypoint
+        self.finished = False
+
+    def _check_clock(self):
+        if self.inputs.clock_moved_back():
+            self._clear()
 
     def on_odom(self, msg):
         with self.lock:  # a refused message is not used: the odometry goes stale and the
-            self.inputs.odometry(msg)  # watchdog stops the robot
+            self._check_clock()  # watchdog stops the robot
+            self.inputs.odometry(msg)
 
     def on_goal(self, msg):
         x, y = msg.pose.position.x, msg.pose.position.y
@@ -72,43 +83,49 @@ class PolicyNode:
             self.turn = 0.0 if self.finished or msg.has_waypoint else float(msg.turn)
 
     def on_scan(self, msg):
-        now = rospy.get_time()
         with self.lock:
+            self._check_clock()
             beams = self.inputs.scan(msg)
-            if beams is None:
-                return
-            self.scan_time = now
-            pose, odom_time = self.inputs.pose, self.inputs.odom_time
-            fresh = (odom_time is not None
-                     and now - odom_time <= self.driver.params.stale_after)
-            if self.finished or not fresh:  # the driver's own stop
-                v, w = self.driver.command(now, beams, now, pose, odom_time, None)
+            now = rospy.get_time()  # ROS time: the limits on acceleration are in it
+            if beams is None:  # refused (logged): stop now, not at the watchdog's tick
+                self._stop(now)
+                v, w = 0.0, 0.0
             else:
-                v, w = decision_command(
-                    self.goal, self.turn,
-                    lambda waypoint: self.driver.command(now, beams, now, pose, odom_time,
-                                                         waypoint))
-            v, w = self.safety.filter(now, v, w, beams.points(), now, odom_time)
+                v, w = self._command(now, beams)
             reason = self.safety.last_reason
-        if reason is not None:
+        if reason in ("blocked", "not finite"):  # (stale is the watchdog's to report)
             rospy.logwarn_throttle(5.0, "cae_policy: safety layer: %s" % reason)
         self.publish(v, w)
 
-    def watchdog(self, _event):
-        """Zero the robot when scans or odometry stop arriving (the scan callback no longer
-        runs, or runs on old odometry)."""
-        now = rospy.get_time()
+    def _command(self, now, beams):
+        # Ages on the wall clock: at any real-time factor, and a stopped /clock cannot
+        # make old odometry look fresh. The core compares stamps with now: it gets
+        # now - age.
+        age = self.inputs.odom_age()
+        odom_time = None if age is None else now - age
+        pose = self.inputs.pose
+        fresh = odom_time is not None and now - odom_time <= self.driver.params.stale_after
+        if self.finished or not fresh:  # the driver's own stop
+            v, w = self.driver.command(now, beams, now, pose, odom_time, None)
+        else:
+            v, w = decision_command(
+                self.goal, self.turn,
+                lambda waypoint: self.driver.command(now, beams, now, pose, odom_time, waypoint))
+        return self.safety.filter(now, v, w, beams.points(), now, odom_time)
+
+    def _stop(self, now):
+        self.driver.command(now, None, None, self.inputs.pose, None, None)
+        self.safety.filter(now, 0.0, 0.0, None, None, None)
+
+    def watchdog(self):
+        """Zero the robot when accepted scans or odometry are older than the stale limit on
+        the wall clock (they stopped, or every one is refused)."""
         with self.lock:
             limit = min(self.driver.params.stale_after, self.safety.params.stale_after)
-            odom_time = self.inputs.odom_time
-            stale = (self.scan_time is None or now - self.scan_time > limit
-                     or odom_time is None or now - odom_time > limit)
+            stale = self.inputs.stale(limit)
             if stale:
-                self.driver.command(now, None, None, self.inputs.pose, None, None)
-                self.safety.filter(now, 0.0, 0.0, None, None, None)
+                self._stop(rospy.get_time())
         if stale:
-            if self.scan_time is not None:
-                rospy.logwarn_throttle(5.0, "cae_policy: scan or odometry stale: stopping")
             self.publish(0.0, 0.0)
 
     def publish(self, v, w):

@@ -2,8 +2,9 @@
 
 Publishes ``scan`` (LaserScan in ``base_laser_link``), ``odom`` (odom -> base_footprint),
 ``base_pose_ground_truth``, ``/clock``, TF odom -> base_footprint -> base_link ->
-base_laser_link, ``pedestrians`` (cae_explore/PedestrianArray) and ``pedestrian_markers``
-(MarkerArray). Subscribes ``cmd_vel``; a command older than ``~cmd_vel_timeout`` (sim time)
+base_laser_link, ``pedestrians`` (cae_explore/PedestrianArray), ``pedestrian_markers``
+(MarkerArray) and ``contacts`` (cae_explore/Contact, once when each contact starts: the
+explorer ends the run on it, ``cae-explore analyze`` counts them). Subscribes ``cmd_vel``; a command older than ``~cmd_vel_timeout`` (sim time)
 is replaced by zero. Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart
 the run. ``/use_sim_time`` must be true (sim.launch sets it).
 
@@ -24,7 +25,7 @@ from std_srvs.srv import Empty, EmptyResponse
 from visualization_msgs.msg import MarkerArray
 
 from cae_explore.errors import CaeError
-from cae_explore.msg import PedestrianArray
+from cae_explore.msg import Contact, PedestrianArray
 from cae_explore.node_params import SimNodeParams, from_mapping
 from cae_explore.sim import Simulator, laser_from_spec, load_world
 from cae_explore.ros import convert
@@ -50,6 +51,9 @@ class SimNode:
         self.pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self.pub_peds = rospy.Publisher("pedestrians", PedestrianArray, queue_size=2)
         self.pub_markers = rospy.Publisher("pedestrian_markers", MarkerArray, queue_size=2)
+        self.pub_contacts = rospy.Publisher("contacts", Contact, queue_size=10)
+        self.touching = None  # (kind, index) of the current contact
+        self.bad_command = False
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd_vel, queue_size=1)
@@ -64,6 +68,7 @@ class SimNode:
             self.sim.reset(seed=self.params.seed)
             self.command = (0.0, 0.0, -math.inf)
             self.steps = 0  # (the clock keeps running across resets)
+            self.touching = None
         lp = self.sim.laser
         stamp = rospy.Time(0)
         p = self.params
@@ -80,8 +85,11 @@ class SimNode:
     def on_cmd_vel(self, msg):
         v, w = msg.linear.x, msg.angular.z
         if not (math.isfinite(v) and math.isfinite(w)):
-            rospy.logwarn_throttle(5.0, "cmd_vel ignored: non-finite values v=%s w=%s" % (v, w))
+            if not self.bad_command:  # once per run of bad commands
+                rospy.logwarn("cae_sim: cmd_vel ignored: non-finite values v=%s w=%s" % (v, w))
+            self.bad_command = True
             return
+        self.bad_command = False
         with self.lock:
             self.command = (v, w, self.sim.time)  # run time, not ROS time
 
@@ -96,9 +104,7 @@ class SimNode:
         stamp = rospy.Time.from_sec(self.clock_offset + result.time)
         self.pub_clock.publish(Clock(clock=stamp))
         p = self.params
-        if result.collision is not None:
-            rospy.logwarn_throttle(2.0, "robot touches %s %d" % (result.collision.kind,
-                                                                  result.collision.index))
+        self.report_contact(result, stamp)
         if with_scan:
             self.pub_scan.publish(convert.scan_to_msg(result.scan, p.laser_frame, stamp))
         if self.steps % self.odom_every == 0:
@@ -112,6 +118,20 @@ class SimNode:
             if self.steps % (self.odom_every * 4) == 0:
                 self.pub_markers.publish(convert.pedestrian_markers(result.pedestrians,
                                                                     p.world_frame, stamp))
+
+    def report_contact(self, result, stamp):
+        """Publish (and log) a contact when it starts; a contact held over steps is one."""
+        c = result.collision
+        touching = None if c is None else (c.kind, c.index)
+        if touching is not None and touching != self.touching:
+            gt = result.ground_truth
+            msg = Contact(kind=c.kind, index=c.index)
+            msg.header.stamp, msg.header.frame_id = stamp, self.params.world_frame
+            msg.position.x, msg.position.y = gt.x, gt.y
+            self.pub_contacts.publish(msg)
+            rospy.logwarn("cae_sim: robot touches %s %d at (%.2f, %.2f)"
+                          % (c.kind, c.index, gt.x, gt.y))
+        self.touching = touching
 
     def now(self):
         """ROS time, s: keeps running across resets."""
