@@ -7,6 +7,7 @@ every key is the node's, the robot's, or (explorer only) the exploration's
 (:class:`~cae_explore.planning.ExplorerParams`); any other key is refused by name.
 ROS-free, so the defaults are testable without a master.
 """
+import math
 from dataclasses import dataclass, fields, replace
 from typing import Optional
 
@@ -100,6 +101,10 @@ class ExplorerNodeParams:
         _check_input_times(self)
         check_number("~max_goal_distance", self.max_goal_distance, 0, 5000, "m", low_open=True)
         check_bool("~end_on_contact", self.end_on_contact)
+        if self.goal is not None and math.hypot(*self.goal) > self.max_goal_distance:
+            raise ParameterError(f"~goal: {self.goal} is {math.hypot(*self.goal):.4g} m from the "
+                                 f"odom origin, more than ~max_goal_distance "
+                                 f"{self.max_goal_distance:g} m")
         check_number("~scan_odom_tolerance", self.scan_odom_tolerance, 0, 1, "s")
         check_bool("~shutdown_on_done", self.shutdown_on_done)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))

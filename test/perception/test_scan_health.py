@@ -24,8 +24,8 @@ def test_a_scan_with_no_usable_reading_is_blind_at_once(value):
 def test_nothing_but_no_returns_is_blind_after_the_documented_time(value):
     health = ScanHealth(ScanHealthParams(max_no_return_time=0.5))
     scan = beams([value] * 181)
-    assert [health.check(scan, t) for t in (0.0, 0.2, 0.5)] == [None, None, None]
-    assert "no return on any of 181 beams" in health.check(scan, 0.6)
+    assert [health.check(scan, t) for t in (0.0, 0.2, 0.49)] == [None, None, None]
+    assert "no return on any of 181 beams" in health.check(scan, 0.5)
     assert health.check(beams([value] * 90 + [3.0] + [value] * 90), 0.7) is None  # a wall
     assert health.check(scan, 0.8) is None  # a new run of no-returns starts the time again
 

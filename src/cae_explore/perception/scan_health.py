@@ -8,7 +8,7 @@ range). :func:`~cae_explore.perception.check_scan` keeps these apart in
 hit nor a no-return reading is blind at once: a laser in NaN, -1 or 0 on every beam
 (unplugged, dazzled, a driver fault). A scan of nothing but no-returns is possible in a
 hall larger than the laser's range, but not for long on a robot that moves among walls,
-and it leaves the safety layer nothing to stop for, so it counts as blind after
+and it leaves the safety layer nothing to stop for, so it counts as blind once it has lasted
 ``max_no_return_time``.
 """
 from dataclasses import dataclass
@@ -51,9 +51,9 @@ class ScanHealth:
                     % len(beams.hit))
         if self.no_return_since is None:
             self.no_return_since = now
-        if now - self.no_return_since > self.params.max_no_return_time:
+        if now - self.no_return_since >= self.params.max_no_return_time:
             return ("laser blind: no return on any of %d beams (+inf or beyond range_max) "
-                    "for more than %g s" % (len(beams.hit), self.params.max_no_return_time))
+                    "for %g s" % (len(beams.hit), self.params.max_no_return_time))
         return None
 
     def reset(self):

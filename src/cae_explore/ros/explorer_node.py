@@ -49,7 +49,7 @@ class ExplorerNode:
         self.controller = GoToPointParams(robot_radius=self.robot.radius)
         # With ~controller simple this node commands the robot: through the safety layer.
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
-        self.lock = threading.Lock()
+        self.lock = threading.RLock()  # (act publishes the status, which reads under it)
         self.explorer = None
         self.turn = 0.0           # rad/s the last decision turns on the spot (no waypoint)
         # Each scan is mapped with the pose at its own stamp (no smeared walls).
@@ -94,12 +94,13 @@ class ExplorerNode:
         with self.lock:
             here = (0.0, 0.0) if self.inputs.pose is None else self.inputs.pose[:2]
             distance = float(np.hypot(goal_xy[0] - here[0], goal_xy[1] - here[1]))
-            if distance > self.p.max_goal_distance:
-                rospy.logwarn("cae_explorer: goal (%.4g, %.4g) ignored: %.4g m away, more than "
-                              "~max_goal_distance %g m" % (goal_xy[0], goal_xy[1], distance,
-                                                           self.p.max_goal_distance))
-                return
-            self._restart(goal_xy)
+            refused = distance > self.p.max_goal_distance
+            if not refused:
+                self._restart(goal_xy)
+        if refused:
+            self.refuse_goal("(%.4g, %.4g) is %.4g m away, more than ~max_goal_distance %g m"
+                             % (goal_xy[0], goal_xy[1], distance, self.p.max_goal_distance))
+            return
         rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
                       self.p.odom_frame, self.explorer_params.method)
 
@@ -113,20 +114,30 @@ class ExplorerNode:
     def _check_clock(self):
         """A jump back of ROS time: a new run (the simulator, world or bag restarted), so
         the pose history and the exploration start again toward the same goal."""
-        if not self.inputs.clock_moved_back():
+        goal = None if self.explorer is None else self.explorer.goal
+        then = "" if goal is None else "; exploration restarted toward (%.2f, %.2f)" % tuple(goal)
+        if not self.inputs.clock_moved_back(then):
             return
         self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
-        if self.explorer is not None:
-            self._restart(self.explorer.goal)
-            rospy.logwarn("cae_explorer: exploration restarted toward (%.2f, %.2f)"
-                          % tuple(self.explorer.goal))
+        self.pub_cmd.publish(Twist())
+        if goal is not None:
+            self._restart(goal)
+
+    def refuse_goal(self, why):
+        """A goal that cannot be explored to: the exploration stops (the robot with it)
+        until a good goal comes."""
+        with self.lock:
+            self.explorer = None
+            rospy.logwarn("cae_explorer: goal refused: %s: stopping until a new goal" % why)
+            self.pub_cmd.publish(Twist())
+            self.publish_status()
 
     def on_goal(self, msg):
         frame = msg.header.frame_id or self.p.odom_frame
         x, y = msg.pose.position.x, msg.pose.position.y
         if not (np.isfinite(x) and np.isfinite(y)):
-            rospy.logwarn("cae_explorer: goal ignored: non-finite position")
+            self.refuse_goal("non-finite position (%s, %s)" % (x, y))
             return
         if frame != self.p.odom_frame:
             try:
@@ -134,8 +145,8 @@ class ExplorerNode:
                                                     rospy.Duration(0.5))
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                     tf2_ros.ExtrapolationException) as exc:
-                rospy.logwarn("cae_explorer: goal ignored: no transform from %s to %s (%s)"
-                              % (frame, self.p.odom_frame, exc))
+                self.refuse_goal("no transform from %s to %s (%s)" % (frame, self.p.odom_frame,
+                                                                       exc))
                 return
             tr, q = t.transform.translation, t.transform.rotation
             x, y = to_parent((tr.x, tr.y, yaw_of_quaternion(q.z, q.w)), (x, y))
@@ -177,20 +188,22 @@ class ExplorerNode:
             # stamp 0: the driver sets none; the newest odometry then
             pose = self.inputs.pose if stamp == 0.0 else self.poses.at(stamp)
             if pose is None and not finished:
-                self.inputs.fault("scan pose", "none", "scan ignored: no odometry at its "
-                                  "stamp: %s" % self.poses.reason)
+                if "odom" not in self.inputs.faults.active:  # (else reported already)
+                    self.inputs.fault("scan pose", "none", "scan ignored: no odometry at its "
+                                      "stamp: %s" % self.poses.reason)
                 return
             self.inputs.good("scan pose", "odometry at the scans' stamps")
+            if finished:  # the run is over: the robot stays stopped
+                self.pub_cmd.publish(Twist())
+                return
             now = rospy.get_time()
-        if finished:  # the run is over: the robot stays stopped
-            self.pub_cmd.publish(Twist())
-            return
-        with self.lock:
             if self.p.time_limit > 0 and now - self.goal_time > self.p.time_limit:
                 decision = self.explorer.finish("timeout")
             else:
                 decision = self.explorer.update(now, pose, beams)
-        self.act(decision, pose, beams, msg.header.stamp)
+            # Under the lock: a goal refused or a clock jump meanwhile cannot be overtaken
+            # by this (older) decision's waypoint.
+            self.act(decision, pose, beams, msg.header.stamp)
 
     # ------------------------------------------------------------------ outputs
 
@@ -213,14 +226,13 @@ class ExplorerNode:
         if decision.state == "done":
             self.end(decision)
         elif self.p.controller == "simple":
-            with self.lock:
-                now = rospy.get_time()
-                age = self.inputs.odom_age()  # on the wall clock (see policy_node)
-                v, w = decision_command(decision.waypoint, decision.turn,
-                                        lambda waypoint: go_to_point(self.controller, pose,
-                                                                     waypoint, beams))
-                v, w = self.safety.filter(now, v, w, beams.points(), now,
-                                          None if age is None else now - age)
+            now = rospy.get_time()
+            age = self.inputs.odom_age()  # on the wall clock (see policy_node)
+            v, w = decision_command(decision.waypoint, decision.turn,
+                                    lambda waypoint: go_to_point(self.controller, pose,
+                                                                 waypoint, beams))
+            v, w = self.safety.filter(now, v, w, beams.points(), now,
+                                      None if age is None else now - age)
             cmd = Twist()
             cmd.linear.x, cmd.angular.z = v, w
             self.pub_cmd.publish(cmd)

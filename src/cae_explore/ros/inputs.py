@@ -56,15 +56,16 @@ class SensorInputs:
         self.pose = self.odom_stamp = self.base_frame = None
         self.odom_wall = self.scan_wall = self.odom_arrived = self.scan_arrived = None
 
-    def clock_moved_back(self):
-        """True (once per jump, logged) when ROS time now lies before the last time seen;
-        every history is then cleared and the node must clear its own."""
+    def clock_moved_back(self, then=""):
+        """True (once per jump, logged in one line ending with ``then``) when ROS time now
+        lies before the last time seen; every history is then cleared and the node must
+        clear its own."""
         if not self.clock.moved_back(rospy.get_time()):
             return False
         self._clear()
         rospy.logwarn("%s: ROS time moved back %.2f s (a simulator, world or bag restarted): "
-                      "input histories cleared, waiting for new scans and odometry"
-                      % (self.node_name, self.clock.jump))
+                      "stopping, input histories cleared%s"
+                      % (self.node_name, self.clock.jump, then))
         return True
 
     def odometry(self, msg):
@@ -77,7 +78,7 @@ class SensorInputs:
             self.fault("odom", kind, "odometry ignored: %s" % gate.reason)
             return None
         if gate.resettled is not None:
-            rospy.logwarn("%s: odometry accepted again after a jump of %.2f m: the new stream "
+            rospy.loginfo("%s: odometry accepted again after a jump of %.2f m: the new stream "
                           "held for %g s" % (self.node_name, gate.resettled, gate.settle_time))
         self.good("odom", "odometry")
         self.pose, self.odom_wall, self.odom_stamp = pose, wall, msg.header.stamp.to_sec()
@@ -119,18 +120,19 @@ class SensorInputs:
 
     def stale(self, limit):
         """Whether the accepted scan or odometry is older than ``limit`` s of wall time
-        (or missing): the robot must stop. A stream that stopped arriving, once both had
-        started, is reported once (a refused stream is reported where it is refused, a
-        node still waiting for its first messages is not)."""
+        (or missing): the robot must stop. Streams that stopped arriving, once both had
+        started, are reported in one line (a refused stream is reported where it is
+        refused, a node still waiting for its first messages is not)."""
         wall = time.monotonic()
-        started = self.scan_arrived is not None and self.odom_arrived is not None
-        for source, what, arrived in (("scan stream", "scan", self.scan_arrived),
-                                      ("odometry stream", "odometry", self.odom_arrived)):
-            if started and wall - arrived > limit:
-                self.fault(source, "stopped", "no %s for more than %g s (wall clock)"
-                           % (what, limit))
-            elif started:
-                self.good(source, "%s stream" % what)
+        if self.scan_arrived is not None and self.odom_arrived is not None:
+            stopped = [what for what, arrived in (("scan", self.scan_arrived),
+                                                  ("odometry", self.odom_arrived))
+                       if wall - arrived > limit]
+            if stopped:
+                self.fault("streams", "stopped", "no %s for more than %g s (wall clock)"
+                           % (" and no ".join(stopped), limit))
+            else:
+                self.good("streams", "scan and odometry streams")
         return (self.scan_wall is None or wall - self.scan_wall > limit
                 or self.odom_wall is None or wall - self.odom_wall > limit)
 

@@ -57,12 +57,14 @@ class PolicyNode:
         self.driver = PolicyDriver(self.actor, self.p.driver(self.robot))
         self.safety = SafetyLayer(self.p.safety(self.robot))
         self.goal = None
+        self.cleared_at = None  # s, ROS time: the explorer's last status with no waypoint
         self.turn = 0.0  # rad/s the explorer turns on the spot while it has no waypoint
-        self.finished = False
+        self.idle = False  # no run: over, or none (the explorer waits for a goal)
 
     def _check_clock(self):
         if self.inputs.clock_moved_back():
             self._clear()
+            self.publish(0.0, 0.0)
 
     def on_odom(self, msg):
         with self.lock:  # a refused message is not used: the odometry goes stale and the
@@ -73,22 +75,27 @@ class PolicyNode:
         x, y = msg.pose.position.x, msg.pose.position.y
         if math.isfinite(x) and math.isfinite(y):
             with self.lock:
-                self.goal = (x, y)
+                # A waypoint decided before the explorer said it has none (it arrived
+                # late, on its own connection) is not driven to.
+                if self.cleared_at is None or msg.header.stamp.to_sec() >= self.cleared_at:
+                    self.goal = (x, y)
 
     def on_status(self, msg):
         with self.lock:
-            self.finished = msg.outcome != ""
-            if self.finished or not msg.has_waypoint:
+            # Over, or no exploration at all (no goal, or one refused): stand still now.
+            self.idle = msg.outcome != "" or msg.state == "waiting_for_goal"
+            if self.idle or not msg.has_waypoint:
                 self.goal = None
-            self.turn = 0.0 if self.finished or msg.has_waypoint else float(msg.turn)
+                self.cleared_at = msg.header.stamp.to_sec()
+            self.turn = 0.0 if self.idle or msg.has_waypoint else float(msg.turn)
 
     def on_scan(self, msg):
         with self.lock:
             self._check_clock()
             beams = self.inputs.scan(msg)
             now = rospy.get_time()  # ROS time: the limits on acceleration are in it
-            if beams is None:  # refused (logged): stop now, not at the watchdog's tick
-                self._stop(now)
+            if beams is None or self.idle:  # refused (logged) or no run: stop now (not
+                self._stop(now)                  # at the watchdog's tick, nor braking)
                 v, w = 0.0, 0.0
             else:
                 v, w = self._command(now, beams)
@@ -105,7 +112,7 @@ class PolicyNode:
         odom_time = None if age is None else now - age
         pose = self.inputs.pose
         fresh = odom_time is not None and now - odom_time <= self.driver.params.stale_after
-        if self.finished or not fresh:  # the driver's own stop
+        if self.idle or not fresh:  # the driver's own stop
             v, w = self.driver.command(now, beams, now, pose, odom_time, None)
         else:
             v, w = decision_command(
