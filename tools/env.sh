@@ -22,6 +22,12 @@ export PATH="$_cae_repo/.venv/bin:/usr/bin:$PATH"
 export ROS_HOME="$_cae_repo/build/ros_home"
 export ROS_LOG_DIR="$_cae_repo/build/ros_home/log"
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+# ROS 1 has no authentication: a master or node listening on every interface lets anyone
+# on the network publish cmd_vel. Simulations, the demo and the tests stay on loopback;
+# on a robot, set ROS_IP (or ROS_HOSTNAME) to its interface before sourcing this.
+if [ -z "${ROS_IP:-}" ] && [ -z "${ROS_HOSTNAME:-}" ]; then
+  export ROS_IP=127.0.0.1
+fi
 mkdir -p "$ROS_LOG_DIR"
 if [ "${BASH_SOURCE[0]}" = "$0" ] && [ $# -gt 0 ]; then
   exec "$@"

@@ -83,3 +83,10 @@ def test_gdae_cost_is_the_published_formula():
     l1, l2, d_rc, d_cg = 5.0, 10.0, 5.0, 4.0
     expected = np.tanh(np.exp((d_rc / l1) ** 2) / np.exp((l2 / l1) ** 2)) * l2 + d_cg + 1.0
     assert cost == pytest.approx(expected)  # no map: mean value 0, exp(0) = 1
+
+
+def test_costs_of_no_candidates_are_an_empty_array():
+    from cae_explore.planning import Explorer
+    explorer = Explorer(np.array([5.0, 0.0]))  # before its first scan: an empty map and store
+    idx, costs = explorer.open_costs(np.array([0.0, 0.0]))
+    assert idx.shape == (0,) and costs.shape == (0,)

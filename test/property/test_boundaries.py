@@ -13,7 +13,6 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repo_paths import REPO
-from cae_explore.errors import CaeError
 from cae_explore.perception import (OdometryError, ScanError, check_scan, cluster_candidates,
                                     gdae_points, pose_from_fields)
 from cae_explore.perception.pose_history import PoseHistory
@@ -36,11 +35,11 @@ RANGE = st.one_of(st.floats(-10, 100), st.just(math.inf), st.just(-math.inf),
 
 
 @st.composite
-def laser_scans(draw):
+def laser_scans(draw, plausible=None):
     """LaserScan fields: mostly plausible geometries (so the core gets past the checks),
-    sometimes anything at all."""
-    n = draw(st.integers(0, 1500))
-    if draw(st.booleans()):
+    sometimes anything at all; ``plausible`` True: only plausible ones (at least 2 beams)."""
+    n = draw(st.integers(2 if plausible else 0, 1500))
+    if plausible or draw(st.booleans()):
         fov = draw(st.floats(0.1, 2 * math.pi))
         increment = fov / max(n - 1, 1) * draw(st.sampled_from([1.0, -1.0]))
         angle_min = draw(st.floats(-math.pi, math.pi))
@@ -80,6 +79,15 @@ def test_check_scan_gives_clean_beams_or_scan_error(fields):
     assert not np.any(beams.hit & beams.open)
     assert np.all(np.isfinite(beams.range[beams.hit])) and np.all(beams.range[beams.hit] > 0)
     assert np.all(np.isfinite(beams.points()))
+
+
+@SETTINGS
+@given(laser_scans(plausible=True))
+def test_a_scan_of_plausible_geometry_is_accepted_whatever_its_readings(fields):
+    """Readings never make a scan unusable (they become hits, no-returns or neither): a
+    check that refused good scans would pass the test above, not this one."""
+    beams = check_scan(*fields)
+    assert len(beams.angle) == len(fields[4])
 
 
 @SETTINGS
@@ -172,10 +180,7 @@ def test_explorer_gives_finite_waypoints_for_any_scans(steps):
         beams = beams_or_none(fields)
         if beams is None:
             continue
-        try:
-            decision = explorer.update(0.1 * k, pose, beams)
-        except CaeError:
-            continue
+        decision = explorer.update(0.1 * k, pose, beams)  # a checked scan: never refused
         if decision.waypoint is not None:
             assert np.all(np.isfinite(decision.waypoint))
         assert math.isfinite(decision.turn)

@@ -1,7 +1,11 @@
 #!/usr/bin/env python3
-"""rostest node: explore.launch reaches the corridor goal; its bag analyses to the same run.
+"""rostest node: explore.launch runs to the expected outcome, its bag analyses to the same
+run, the headless runner agrees, and nothing listens beyond loopback.
 
-With ``~check_bag: false`` only the outcome is checked (the laser-profile tests).
+Parameters: ``~world`` (the world file the launch runs), ``~expect`` (outcome, default
+``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
+for the laser-profile tests), ``~compare_headless`` (the headless trial of the same world,
+method and seed with the same model: same outcome, time and distance within 10 %).
 
 Waits for the explorer's outcome, stops ``rosbag record`` (which closes the bag), then
 reads the bag with ``cae_explore.analysis.bags`` (rosbags), as ``cae-explore analyze`` does.
@@ -10,12 +14,16 @@ import os
 import threading
 import time
 import unittest
+import xmlrpc.client
 
+import rosgraph
 import rosnode
+import rospkg
 import rospy
 import rostest
 
 from cae_explore.msg import ExplorationStatus
+from listening import is_loopback, listening_addresses
 
 
 class ExploreCorridorTest(unittest.TestCase):
@@ -28,8 +36,26 @@ class ExploreCorridorTest(unittest.TestCase):
         with self.lock:
             self.status = msg
 
-    def test_goal_reached_and_bag_agrees(self):
+    def test_1_master_and_nodes_listen_on_loopback_only(self):
+        """As make demo runs them (through tools/env.sh): no socket on another interface."""
+        master = rosgraph.Master("/explore_corridor_test")
+        pids = {"master": master.getPid()}
+        for name in rosnode.get_node_names():
+            uri = rosnode.get_api_uri(master, name, skip_cache=True)
+            code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/explore_corridor_test")
+            self.assertEqual(code, 1, name)
+            pids[name] = pid
+        self.assertGreaterEqual(len(pids), 5, pids)  # master, rosout, sim, explorer, policy...
+        for name, pid in sorted(pids.items()):
+            addresses = listening_addresses(pid)
+            self.assertTrue(addresses, "%s (pid %d) listens on nothing?" % (name, pid))
+            wide = [a for a in addresses if not is_loopback(a[0])]
+            self.assertEqual(wide, [], "%s listens beyond loopback: %s" % (name, wide))
+        print("explore_corridor: %d processes listen on loopback only" % len(pids))
+
+    def test_2_outcome_and_bag_agree(self):
         limit = rospy.get_param("~sim_time_limit")
+        expect = rospy.get_param("~expect", "reached")
         bag = rospy.get_param("~bag", "")
         while not rospy.is_shutdown():
             with self.lock:
@@ -40,7 +66,7 @@ class ExploreCorridorTest(unittest.TestCase):
                 self.fail("no outcome after %.0f s of sim time (state %s, %.1f m)"
                           % (status.elapsed, status.state, status.distance_travelled))
             rospy.sleep(0.5)
-        self.assertEqual(status.outcome, "reached", "outcome %r after %.1f s, %.1f m"
+        self.assertEqual(status.outcome, expect, "outcome %r after %.1f s, %.1f m"
                          % (status.outcome, status.elapsed, status.distance_travelled))
         if not rospy.get_param("~check_bag", True):
             return
@@ -56,13 +82,29 @@ class ExploreCorridorTest(unittest.TestCase):
 
         from cae_explore.analysis.bags import analyze_bag  # needs rosbags (the .venv)
         row = analyze_bag(bag)
-        print("explore_corridor: status %.3f m, bag %.3f m, row %s" % (reported, row["distance_m"], row))
-        self.assertEqual(row["reached"], 1, row)
-        self.assertEqual(row["world"], "corridor", row)
-        self.assertEqual(row["method"], "cae", row)
-        self.assertGreater(row["distance_m"], 40.0, row)
-        self.assertLess(abs(row["distance_m"] - reported) / reported, 0.02,
+        print("explore_corridor: status %.3f m, bag %.3f m, row %s"
+              % (reported, row["distance_m"], row))
+        world = os.path.basename(rospy.get_param("~world")).rsplit(".", 1)[0]
+        self.assertEqual((row["outcome"], row["world"], row["method"]), (expect, world, "cae"))
+        self.assertEqual(row["collisions"], int(expect == "collision"), row)
+        self.assertLess(abs(row["distance_m"] - reported) / max(reported, 1.0), 0.02,
                         "bag %.2f m vs status %.2f m" % (row["distance_m"], reported))
+        if rospy.get_param("~compare_headless", False):
+            self.compare_headless(row, limit)
+
+    def compare_headless(self, row, limit):
+        from cae_explore.runner import run_trial
+        model = os.path.join(rospkg.RosPack().get_path("cae_explore"), "models", "pretrained.npz")
+        headless, _, _ = run_trial(rospy.get_param("~world"), method="cae", seed=0,
+                                   policy=model, time_limit=limit)
+        print("explore_corridor: headless %s" % (headless,))
+        self.assertEqual(headless.outcome, row["outcome"], headless)
+        self.assertEqual(headless.collisions, row["collisions"], headless)
+        for key in ("time_s", "distance_m"):
+            ours, theirs = row[key], getattr(headless, key)
+            self.assertLessEqual(abs(ours - theirs), 0.1 * theirs,
+                                 "%s: ROS %.2f vs headless %.2f (more than 10 %%)"
+                                 % (key, ours, theirs))
 
 
 if __name__ == "__main__":

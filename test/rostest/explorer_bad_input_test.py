@@ -62,43 +62,61 @@ class BadInputTest(unittest.TestCase):
             pub.publish(m)
             rospy.sleep(0.1)
 
+    def drive_once(self):
+        """A good scan with fresh odometry: the robot drives toward the goal (5, 0)."""
+        for _ in range(3):
+            self.pub_odom.publish(odom(0.0, 0.0))
+            rospy.sleep(0.02)
+            self.pub_scan.publish(scan([4.0] * 301))
+            rospy.sleep(0.08)
+
     def test_bad_inputs_are_refused(self):
-        self.send([odom(0.0, 0.0)] * 3, self.pub_odom)
+        self.drive_once()
+        rospy.sleep(0.3)
+        with self.lock:
+            forward = [v for v, _ in self.commands if v > 0.0]
+            self.commands = []
+        self.assertTrue(forward, "a good scan gave no forward command (the checks below "
+                                 "would see nothing)")
         nan_scan = scan([float("nan")] * 301)
         negative = scan([-1.0] * 301)
         empty = scan([])
         zero_increment = scan([1.0] * 301, angle_increment=0.0, angle_max=1.5)
         mismatch = scan([1.0] * 301, angle_max=2.9)
-        self.send([nan_scan, negative, empty, zero_increment, mismatch] * 2, self.pub_scan)
-        rospy.sleep(1.0)
+        for bad in [nan_scan, negative, empty, zero_increment, mismatch] * 2:
+            self.pub_odom.publish(odom(0.0, 0.0))  # fresh odometry: only the scan is bad
+            self.pub_scan.publish(bad)
+            rospy.sleep(0.1)
+        rospy.sleep(0.5)
         with self.lock:
             status, commands = self.status, list(self.commands)
         self.assertIsNotNone(status)
-        self.assertEqual(status.candidates_generated, 0)
-        for v, w in commands:
-            self.assertTrue(math.isfinite(v) and math.isfinite(w))
-            self.assertEqual(v, 0.0, "a bad scan made the robot drive forward")
+        self.assertGreaterEqual(len(commands), 10, "each refused scan zeroes cmd_vel")
+        self.assertEqual(set(commands), {(0.0, 0.0)}, "a bad scan made the robot move")
 
         # NaN and jumping odometry are refused: the distance travelled stays 0.
         bad_odom = odom(float("nan"), 0.0)
         self.send([bad_odom, odom(50.0, 0.0), odom(0.0, 0.0)], self.pub_odom)
-        self.send([scan([2.0] * 301)] * 3, self.pub_scan)
+        self.drive_once()
         rospy.sleep(1.0)
         with self.lock:
             self.assertLess(self.status.distance_travelled, 1e-6)
 
-        # A goal in a frame with no transform is refused: the goal stays (5, 0).
+        # A goal in a frame with no transform is refused: the exploration stops.
         goal = PoseStamped()
         goal.header.frame_id = "nowhere"
         goal.pose.position.x, goal.pose.orientation.w = -7.0, 1.0
         self.pub_goal.publish(goal)
         rospy.sleep(1.5)
         with self.lock:
-            self.assertAlmostEqual(self.status.goal.x, 5.0)
+            self.assertEqual(self.status.state, "waiting_for_goal")
             warnings = "\n".join(self.warnings)
-        # Each kind of bad input was reported, by name.
-        for expected in ("scan ignored", "odom ignored", "goal ignored: no transform"):
-            self.assertIn(expected, warnings)
+        # Each kind of bad input was reported, by name, once.
+        for expected in ("laser blind: no usable reading", "scan ignored: scan has no ranges",
+                         "scan ignored: scan angle_increment is 0",
+                         "scan ignored: scan has 301 ranges but", "odometry ignored: odometry pose",
+                         "odometry ignored: jumped", "goal refused: no transform"):
+            self.assertEqual(warnings.count(expected), 1, "%r in %s" % (expected, warnings))
 
 
 if __name__ == "__main__":

@@ -88,6 +88,8 @@ def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=(
         ``(len(indices),)`` float costs, m.
     """
     c = store.xy[indices]
+    if len(c) == 0:  # nothing open (the status and candidate topics ask anyway)
+        return np.zeros(0)
     d_rc = np.hypot(*(c - robot_xy).T)
     d_cg = np.hypot(*(c - goal_xy).T)
     if params.heuristic == "gdae":

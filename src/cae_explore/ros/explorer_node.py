@@ -39,7 +39,7 @@ from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.ros import convert
 from cae_explore.ros.inputs import SensorInputs
-from cae_explore.ros.wall_timer import WallTimer
+from cae_explore.ros.timers import RosTimer, WallTimer
 from cae_explore.safety import SafetyLayer, SafetyParams
 
 
@@ -77,12 +77,12 @@ class ExplorerNode:
         rospy.Subscriber("contacts", Contact, self.on_contact, queue_size=10)
         if self.p.goal is not None:
             self.start(self.p.goal)
-        # On the wall clock: they outlive a stopped or restarted /clock (see wall_timer).
+        # They outlive a restarted /clock; the watchdog also a stopped one (see timers).
         self.timers = [
-            WallTimer(1.0 / self.p.status_rate, self.publish_status, "cae_explorer status"),
-            WallTimer(1.0 / self.p.candidates_rate, self.publish_candidates,
-                      "cae_explorer candidates"),
-            WallTimer(1.0 / self.p.map_rate, self.publish_map, "cae_explorer map")]
+            RosTimer(1.0 / self.p.status_rate, self.publish_status, "cae_explorer status"),
+            RosTimer(1.0 / self.p.candidates_rate, self.publish_candidates,
+                     "cae_explorer candidates"),
+            RosTimer(1.0 / self.p.map_rate, self.publish_map, "cae_explorer map")]
         if self.p.controller == "simple":
             self.timers.append(WallTimer(0.02, self.watchdog, "cae_explorer watchdog"))
 

@@ -97,8 +97,8 @@ class SensorInputs:
         except MountUnavailable as exc:
             self.fault("scan", "mount", "scan ignored: %s" % exc)
             return None
-        except ScanError as exc:
-            self.fault("scan", "check", "scan ignored: %s" % exc)
+        except ScanError as exc:  # (its text is the kind: each broken field is named once)
+            self.fault("scan", str(exc), "scan ignored: %s" % exc)
             return None
         blind = self.health.check(beams, wall)
         if blind is not None:

@@ -30,7 +30,7 @@ from cae_explore.node_params import PolicyNodeParams, split_params
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import PolicyDriver
 from cae_explore.ros.inputs import SensorInputs
-from cae_explore.ros.wall_timer import WallTimer
+from cae_explore.ros.timers import WallTimer
 from cae_explore.safety import SafetyLayer
 
 
