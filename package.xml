@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <package format="3">
   <name>cae_explore</name>
-  <version>0.2.0</version>
+  <version>0.3.0</version>
   <description>
     Cluster Autonomous Exploration (CAE): mapless goal-directed exploration for a
     differential-drive robot with a 2D laser and odometry, with its own fast 2D simulator.

@@ -1,134 +1,202 @@
 #!/usr/bin/env python3
-"""Load test: explorer + policy + safety fed 1081-beam scans at 40 Hz, on one core.
+"""Load test through ROS: the explorer and policy nodes fed 1081-beam scans at 40 Hz.
 
-A UTM-30LX in the cafeteria (ten people) produces a scan every 25 ms of wall time; one
-thread takes the newest scan, runs the explorer update, the TD3 policy and the safety
-layer, and steps the simulated robot with the command. A scan whose slot passes while the
-previous one is still being processed is dropped (only the newest is used, as the nodes
-do with queue size 1). The simulator producing the scans runs on the same core (a real
-laser would not: pessimistic). When a run ends (goal reached, or the run gives up) a new
-one starts, so the explorer's state is created and thrown away many times.
+A real master (roscore on a free port, loopback only) and the shipped nodes
+(explorer.launch with ``controller: external`` and policy.launch, the default model)
+run as separate processes. This process is the robot: the core simulator in the cafeteria
+(ten people) with a UTM-30LX, stepped every 25 ms of wall time with the newest
+``cmd_vel``, publishing ``odom`` and then ``scan`` (stamped with the wall-clock ROS time;
+``/use_sim_time`` false). The policy answers each scan it processes with one ``cmd_vel``
+and the explorer with one ``~waypoint`` stamped as the scan.
 
-Reports: scans produced and dropped, processing latency (scan slot to command) p50 and
-p99, and resident memory after a warm-up and at the end. Targets: p99 < 25 ms, memory
-growth under 10 %.
+Measured, per scan: scan published -> its ``cmd_vel`` (the first command after it and
+before the next scan; none: the scan was dropped, as queue size 1 does under load), and
+scan published -> its waypoint (matched by stamp). Runs end at the outcome (the nodes are
+started again, a new seed) or at the time budget. Target: ``cmd_vel`` p99 < 25 ms.
+``bench/bench_load_core.py`` is the same load on the core alone, in one thread.
 
-Run: tools/env.sh python bench/bench_load.py [--minutes 10] [--warmup 30]
+Run: tools/env.sh python bench/bench_load.py [--minutes 3]
 """
 import argparse
 import os
+import socket
+import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
 import numpy as np  # noqa: E402
 
-from cae_explore.perception import check_scan  # noqa: E402
-from cae_explore.planning import Explorer  # noqa: E402
-from cae_explore.policy import NumpyActor  # noqa: E402
-from cae_explore.policy.driver import DriverParams, PolicyDriver  # noqa: E402
-from cae_explore.frames import to_local  # noqa: E402
-from cae_explore.safety import SafetyLayer  # noqa: E402
-from cae_explore.sim import PROFILES, Simulator, load_world  # noqa: E402
-
 PERIOD = 0.025  # s: a UTM-30LX scans at 40 Hz
-TARGET_P99_MS, TARGET_GROWTH = 25.0, 0.10
+TARGET_P99_MS = 25.0
 
 
-def rss_bytes():
-    """Resident set size of this process (Linux /proc), bytes."""
-    for line in Path("/proc/self/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) * 1024
-    raise RuntimeError("no VmRSS in /proc/self/status")
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
 
 
-class System:
-    """The simulated robot and the three stages the robot runs for each scan."""
+class Robot:
+    """The simulated robot behind ROS topics, and the latencies of the answers."""
 
-    def __init__(self, seed):
+    def __init__(self, rospy, seed):
+        from geometry_msgs.msg import PoseStamped, Twist
+        from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import LaserScan
+
+        from cae_explore.msg import ExplorationStatus
+        from cae_explore.sim import PROFILES, Simulator, load_world
+        self.rospy = rospy
         self.sim = Simulator(load_world(REPO / "worlds" / "cafeteria.yaml"),
                              laser=PROFILES["utm30lx"])
-        self.actor = NumpyActor.load(REPO / "models" / "pretrained.npz")
-        self.seed = seed
-        self.runs = 0
-        self.new_run()
+        self.lock = threading.Lock()
+        self.new_run(seed)
+        self.pub_scan = rospy.Publisher("scan", LaserScan, queue_size=1)
+        self.pub_odom = rospy.Publisher("odom", Odometry, queue_size=1)
+        rospy.Subscriber("cmd_vel", Twist, self.on_cmd, queue_size=10, tcp_nodelay=True)
+        rospy.Subscriber("cae_explorer/waypoint", PoseStamped, self.on_waypoint, queue_size=10,
+                         tcp_nodelay=True)
+        rospy.Subscriber("cae_explorer/status", ExplorationStatus, self.on_status, queue_size=5)
 
-    def new_run(self):
-        result = self.sim.reset(seed=self.seed + self.runs)
-        gt = result.ground_truth
-        self.explorer = Explorer(to_local((gt.x, gt.y, gt.yaw), self.sim.goal))
-        self.driver = PolicyDriver(self.actor, DriverParams())
-        self.safety = SafetyLayer()
-        self.result = result
-        self.runs += 1
+    def new_run(self, seed):
+        with self.lock:
+            self.result = self.sim.reset(seed=seed)
+            self.command = (0.0, 0.0)
+            self.sent = []         # (wall time, stamp s) of each scan
+            self.commands = []     # wall time of each cmd_vel
+            self.waypoints = {}    # stamp s -> wall time of its waypoint
+            self.outcome = ""
 
-    def process(self, now):
-        """Explorer, policy and safety for the newest scan: the command ``(v, w)``."""
-        scan, odom, lp = self.result.scan, self.result.odom, self.sim.laser
-        beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min,
-                           scan.range_max, scan.ranges, scan.angle_max,
-                           (lp.mount_x, lp.mount_y, lp.mount_yaw))
-        pose = (odom.x, odom.y, odom.yaw)
-        decision = self.explorer.update(now, pose, beams)
-        if decision.state == "done" or self.result.collision is not None:
-            return None
-        if decision.waypoint is not None:
-            v, w = self.driver.command(now, beams, now, pose, now, decision.waypoint)
-        else:
-            v, w = 0.0, decision.turn
-        return self.safety.filter(now, v, w, beams.points(), now, now)
+    def on_cmd(self, msg):
+        with self.lock:
+            self.commands.append(time.perf_counter())
+            self.command = (msg.linear.x, msg.angular.z)
+
+    def on_waypoint(self, msg):
+        with self.lock:
+            self.waypoints.setdefault(msg.header.stamp.to_sec(), time.perf_counter())
+
+    def on_status(self, msg):
+        if msg.outcome:
+            self.outcome = msg.outcome
+
+    def publish(self):
+        from cae_explore.ros import convert
+        stamp = self.rospy.Time.now()
+        self.pub_odom.publish(convert.odometry_msg(self.result.odom, "odom", "base_footprint",
+                                                   stamp))
+        scan = convert.scan_to_msg(self.result.scan, "base_laser_link", stamp)
+        with self.lock:
+            self.sent.append((time.perf_counter(), stamp.to_sec()))
+        self.pub_scan.publish(scan)
+
+    def step(self):
+        with self.lock:
+            v, w = self.command
+        self.result = self.sim.step(v, w, PERIOD)
+
+    def latencies(self, since):
+        """``(policy, explorer)`` latencies in ms of the scans sent after ``since``, and
+        the number of scans without a command."""
+        with self.lock:
+            sent, commands, waypoints = list(self.sent), np.array(self.commands), dict(self.waypoints)
+        policy, explorer, missing = [], [], 0
+        for k, (t, stamp) in enumerate(sent[:-1]):
+            if t < since:
+                continue
+            nxt = sent[k + 1][0]
+            answers = commands[(commands > t) & (commands <= nxt + 0.1)]
+            first = answers.min() if len(answers) else None
+            if first is None or first > nxt:
+                missing += 1
+            else:
+                policy.append(1e3 * (first - t))
+            if stamp in waypoints:
+                explorer.append(1e3 * (waypoints[stamp] - t))
+        return policy, explorer, missing
+
+
+def launch_nodes(goal):
+    cmd = ["roslaunch", "--wait", "cae_explore", "explorer.launch", "controller:=external",
+           "goal:=[%.3f, %.3f]" % goal]
+    explorer = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    policy = subprocess.Popen(["roslaunch", "--wait", "cae_explore", "policy.launch"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    return [explorer, policy]
+
+
+def stop(processes):
+    for p in processes:
+        p.terminate()
+    for p in processes:
+        try:
+            p.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.kill()
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--minutes", type=float, default=10.0, help="wall time, min")
-    parser.add_argument("--warmup", type=float, default=30.0,
-                        help="s before the baseline memory reading")
+    parser.add_argument("--minutes", type=float, default=3.0, help="measured wall time, min")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
-    system = System(args.seed)
-    latencies, produced, dropped = [], 0, 0
-    rss_start = None
-    t0 = time.perf_counter()
-    slot = t0
-    end = t0 + 60.0 * args.minutes
-    while slot < end:
-        now = time.perf_counter()
-        if now < slot:
-            time.sleep(slot - now)
-        # The scan of this slot arrives; those whose slots passed meanwhile were dropped.
-        missed = int((time.perf_counter() - slot) // PERIOD)
-        produced += 1 + missed
-        dropped += missed
-        slot += missed * PERIOD
-        sim_now = system.sim.time
-        command = system.process(sim_now)
-        latencies.append(time.perf_counter() - slot)
-        if command is None:
-            system.new_run()
-        else:
-            system.result = system.sim.step(command[0], command[1], PERIOD)
-        if rss_start is None and time.perf_counter() - t0 >= args.warmup:
-            rss_start = rss_bytes()
-        slot += PERIOD
-    rss_end = rss_bytes()
-    lat = np.array(latencies) * 1e3
-    p50, p99 = np.percentile(lat, [50, 99])
-    growth = (rss_end - rss_start) / rss_start if rss_start else float("nan")
-    print(f"load test: {args.minutes:g} min at 40 Hz, 1081-beam scans, {system.runs} runs")
-    print(f"scans produced {produced}, processed {len(lat)}, dropped {dropped} "
-          f"({100.0 * dropped / max(produced, 1):.2f} %)")
-    print(f"latency (scan slot to command): p50 {p50:.2f} ms, p99 {p99:.2f} ms, max "
-          f"{lat.max():.2f} ms (target p99 < {TARGET_P99_MS:g} ms: "
-          f"{'met' if p99 < TARGET_P99_MS else 'MISSED'})")
-    print(f"resident memory: {rss_start / 2**20:.1f} MiB after {args.warmup:g} s, "
-          f"{rss_end / 2**20:.1f} MiB at the end: {100 * growth:+.1f} % (target < "
-          f"{100 * TARGET_GROWTH:g} %: {'met' if growth < TARGET_GROWTH else 'MISSED'})")
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+    os.environ.setdefault("ROS_IP", "127.0.0.1")
+    master = subprocess.Popen(["roscore", "-p", str(port)], stdout=subprocess.DEVNULL,
+                              stderr=subprocess.STDOUT)
+    import rospy
+    from cae_explore.frames import to_local
+    try:
+        rospy.init_node("bench_load_robot", disable_signals=True)
+        rospy.set_param("/use_sim_time", False)
+        policy, explorer, missing, runs = [], [], 0, 0
+        budget = 60.0 * args.minutes
+        robot = Robot(rospy, args.seed)
+        while budget > 0 and not rospy.is_shutdown():
+            robot.new_run(args.seed + runs)
+            gt = robot.result.ground_truth
+            goal = tuple(to_local((gt.x, gt.y, gt.yaw), robot.sim.goal))
+            nodes = launch_nodes(goal)
+            runs += 1
+            # Until both nodes answer (their start is not measured), then the run.
+            slot, started = time.perf_counter(), None
+            while True:
+                robot.publish()
+                if started is None and robot.commands and robot.waypoints:
+                    started = time.perf_counter()
+                if started is not None and (robot.outcome or robot.result.collision is not None
+                                            or time.perf_counter() - started > budget):
+                    break
+                robot.step()
+                slot += PERIOD
+                time.sleep(max(0.0, slot - time.perf_counter()))
+            budget -= time.perf_counter() - started
+            p, e, m = robot.latencies(started + 1.0)
+            policy += p
+            explorer += e
+            missing += m
+            stop(nodes)
+            rospy.loginfo("run %d: %s, %d scans" % (runs, robot.outcome or "budget", len(p) + m))
+        p50, p99 = np.percentile(policy, [50, 99])
+        e50, e99 = np.percentile(explorer, [50, 99])
+        total = len(policy) + missing
+        print(f"load test through ROS: {args.minutes:g} min at 40 Hz, 1081-beam scans, "
+              f"{runs} runs, the shipped explorer and policy nodes")
+        print(f"scans {total}, answered by cmd_vel {len(policy)}, not answered {missing} "
+              f"({100.0 * missing / max(total, 1):.2f} %)")
+        print(f"scan -> cmd_vel: p50 {p50:.2f} ms, p99 {p99:.2f} ms, max {max(policy):.2f} ms "
+              f"(target p99 < {TARGET_P99_MS:g} ms: {'met' if p99 < TARGET_P99_MS else 'MISSED'})")
+        print(f"scan -> waypoint: p50 {e50:.2f} ms, p99 {e99:.2f} ms ({len(explorer)} scans)")
+    finally:
+        rospy.signal_shutdown("done")
+        master.terminate()
+        master.wait(timeout=20)
 
 
 if __name__ == "__main__":

@@ -3,4 +3,4 @@
 The core (everything here except :mod:`cae_explore.ros`) is ROS-free and runs on
 Python 3.8 with numpy, scipy and pyyaml only.
 """
-__version__ = "0.2.0"
+__version__ = "0.3.0"

@@ -78,6 +78,8 @@ def test_profiles_override_known_keys_with_valid_values(profile):
     ({"stale_after": 0.0}, r"policy\.stale_after"),
     ({"laser_mount": "urdf"}, r"~laser_mount: 'urdf' is not one of"),
     ({"model": 3}, r"~model: expected a string"),
+    ({"odom_settle_time": -1.0}, r"~odom_settle_time"),
+    ({"max_no_return_time": 100.0}, r"scan_health\.max_no_return_time"),
 ])
 def test_policy_node_names_bad_parameters(private, match):
     with pytest.raises(ParameterError, match=match):
@@ -92,6 +94,11 @@ def test_policy_node_names_bad_parameters(private, match):
     ({"status_rate": 0}, r"~status_rate"),
     ({"odom_frame": ""}, r"~odom_frame: a frame id cannot be empty"),
     ({"seed": 1.5}, r"~seed: expected a whole number"),
+    ({"goal": [300.0, 0.0]}, r"~goal: \[300.0, 0.0\] is 300 m from the odom origin, more than "
+                             r"~max_goal_distance 200 m"),
+    ({"max_goal_distance": 0.0}, r"~max_goal_distance"),
+    ({"end_on_contact": "no"}, r"~end_on_contact: expected true or false"),
+    ({"grid": {"max_size": 0.5}}, r"map\.max_size"),
 ])
 def test_explorer_node_names_bad_parameters(private, match):
     with pytest.raises(ParameterError, match=match):

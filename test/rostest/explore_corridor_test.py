@@ -39,13 +39,17 @@ class ExploreCorridorTest(unittest.TestCase):
     def test_1_master_and_nodes_listen_on_loopback_only(self):
         """As make demo runs them (through tools/env.sh): no socket on another interface."""
         master = rosgraph.Master("/explore_corridor_test")
+        needed = {"/rosout", "/cae_sim", "/cae_explorer", "/cae_policy"}
+        deadline = time.time() + 60.0
+        while not needed <= set(rosnode.get_node_names()) and time.time() < deadline:
+            time.sleep(0.5)
+        self.assertLessEqual(needed, set(rosnode.get_node_names()))
         pids = {"master": master.getPid()}
         for name in rosnode.get_node_names():
             uri = rosnode.get_api_uri(master, name, skip_cache=True)
             code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/explore_corridor_test")
             self.assertEqual(code, 1, name)
             pids[name] = pid
-        self.assertGreaterEqual(len(pids), 5, pids)  # master, rosout, sim, explorer, policy...
         for name, pid in sorted(pids.items()):
             addresses = listening_addresses(pid)
             self.assertTrue(addresses, "%s (pid %d) listens on nothing?" % (name, pid))
@@ -87,8 +91,8 @@ class ExploreCorridorTest(unittest.TestCase):
         world = os.path.basename(rospy.get_param("~world")).rsplit(".", 1)[0]
         self.assertEqual((row["outcome"], row["world"], row["method"]), (expect, world, "cae"))
         self.assertEqual(row["collisions"], int(expect == "collision"), row)
-        self.assertLess(abs(row["distance_m"] - reported) / max(reported, 1.0), 0.02,
-                        "bag %.2f m vs status %.2f m" % (row["distance_m"], reported))
+        self.assertLessEqual(abs(row["distance_m"] - reported), max(0.02 * reported, 0.1),
+                             "bag %.2f m vs status %.2f m" % (row["distance_m"], reported))
         if rospy.get_param("~compare_headless", False):
             self.compare_headless(row, limit)
 

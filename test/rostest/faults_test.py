@@ -40,11 +40,12 @@ class FakeRobot:
         self.lock = threading.Lock()
         self.command = (0.0, 0.0, -math.inf)  # v, w, wall time
         self.ranges = None       # a value every beam reads (a blind laser), or None
+        self.frame = "base_laser_link"  # the scans' frame_id
         self.paused = False      # nothing is published: a dead simulator
         self.odom_offset = 0.0   # m added to the odometry's x (a relocalising driver)
         self.clock_base = 0.0    # s: ROS time = clock_base + sim time
         self.last_published = None  # wall time of the last message
-        self.blind_since = None  # wall time of the first scan of the current blind value
+        self.scan_changed_at = None  # wall time of the first scan since ranges or frame changed
         self.pub_clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self.pub_scan = rospy.Publisher("scan", LaserScan, queue_size=2)
         self.pub_odom = rospy.Publisher("odom", Odometry, queue_size=5)
@@ -76,19 +77,19 @@ class FakeRobot:
                 steps += 1
                 result = self.sim.step(v, w, STEP, scan=steps % 2 == 0)
                 stamp = rospy.Time.from_sec(self.clock_base + result.time)
-                ranges, offset = self.ranges, self.odom_offset
+                ranges, offset, frame = self.ranges, self.odom_offset, self.frame
             self.pub_clock.publish(Clock(clock=stamp))
             o = result.odom
             odom = convert.odometry_msg(o, "odom", "base_footprint", stamp)
             odom.pose.pose.position.x += offset
             self.pub_odom.publish(odom)
             if result.scan is not None:
-                msg = convert.scan_to_msg(result.scan, "base_laser_link", stamp)
+                msg = convert.scan_to_msg(result.scan, frame, stamp)
                 if ranges is not None:
                     msg.ranges = [ranges] * len(msg.ranges)
                 self.pub_scan.publish(msg)
-                if ranges is not None and self.blind_since is None:
-                    self.blind_since = time.monotonic()
+                if self.scan_changed_at is None:
+                    self.scan_changed_at = time.monotonic()
             self.last_published = time.monotonic()
 
 
@@ -179,10 +180,10 @@ class FaultsTest(unittest.TestCase):
     def blind(self, value):
         def start():  # the fault starts with the first blind scan
             with self.robot.lock:
-                self.robot.ranges, self.robot.blind_since = value, None
-            while self.robot.blind_since is None:
+                self.robot.ranges, self.robot.scan_changed_at = value, None
+            while self.robot.scan_changed_at is None:
                 time.sleep(0.005)
-            return self.robot.blind_since
+            return self.robot.scan_changed_at
 
         def stop():
             with self.robot.lock:
@@ -192,12 +193,32 @@ class FaultsTest(unittest.TestCase):
     def test_faults_stop_the_robot_and_are_reported_once(self):
         while not rospy.is_shutdown() and rospy.get_time() < 1.0:
             time.sleep(0.05)
+        self.wait_driving()
+        time.sleep(0.3)
+        with self.lock:  # a good start warns of nothing (no "stale" before the first scan)
+            self.assertEqual([m for _, n, m in self.warnings
+                              if n in ("/cae_policy", "/cae_explorer")], [])
         # A blind laser (REP 117): errors and too-near readings at once, no-return after
         # the documented 0.5 s (~max_no_return_time).
         for value in (math.nan, -1.0, 0.0, 0.01):
             self.inject("blind laser %g" % value, *self.blind(value), r"laser blind: no usable")
         self.inject("blind laser +inf", *self.blind(math.inf), r"laser blind: no return",
                     react=0.5)
+
+        # Scans from another frame than the laser's (a second laser, a misconfigured driver).
+        def other_frame():  # the fault starts with the first scan from it
+            with self.robot.lock:
+                self.robot.frame, self.robot.scan_changed_at = "other_laser", None
+            while self.robot.scan_changed_at is None:
+                time.sleep(0.005)
+            return self.robot.scan_changed_at
+
+        def laser_frame():
+            with self.robot.lock:
+                self.robot.frame = "base_laser_link"
+        self.inject("scan from another frame", other_frame, laser_frame,
+                    r"scan ignored: scan from frame 'other_laser', but the laser's is "
+                    r"'base_laser_link'")
 
         # A dead clock: the simulator stops publishing anything.
         def pause():

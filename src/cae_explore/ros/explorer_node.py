@@ -111,12 +111,12 @@ class ExplorerNode:
         self.last_state = None
         self.turn = 0.0
 
-    def _check_clock(self):
+    def _check_clock(self, msg):
         """A jump back of ROS time: a new run (the simulator, world or bag restarted), so
         the pose history and the exploration start again toward the same goal."""
         goal = None if self.explorer is None else self.explorer.goal
         then = "" if goal is None else "; exploration restarted toward (%.2f, %.2f)" % tuple(goal)
-        if not self.inputs.clock_moved_back(then):
+        if not self.inputs.clock_moved_back(msg.header.stamp.to_sec(), then):
             return
         self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
@@ -154,7 +154,7 @@ class ExplorerNode:
 
     def on_odom(self, msg):
         with self.lock:
-            self._check_clock()
+            self._check_clock(msg)
             pose = self.inputs.odometry(msg)
             if pose is not None:
                 if self.inputs.odom_gate.resettled is not None:  # a new stream: the old
@@ -176,7 +176,7 @@ class ExplorerNode:
 
     def on_scan(self, msg):
         with self.lock:
-            self._check_clock()
+            self._check_clock(msg)
             beams = self.inputs.scan(msg)
             if beams is None and self.p.controller == "simple":  # refused (logged): stop now
                 self.safety.filter(rospy.get_time(), 0.0, 0.0, None, None, None)

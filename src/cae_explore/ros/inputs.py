@@ -27,6 +27,8 @@ from cae_explore.perception.stamps import ClockWatch, StampOrder
 from cae_explore.ros import convert
 from cae_explore.ros.laser_mount import LaserMount, MountUnavailable
 
+SAME_JUMP = 2.0  # s of wall time: a jump back seen again this soon (by the other clue) is one
+
 
 class SensorInputs:
     """The last accepted odometry and the checks for the next scan.
@@ -44,7 +46,9 @@ class SensorInputs:
         self.node_name = node_name
         self.params = params
         self.mount = LaserMount(node_name, params.laser_mount, robot.mount, tf_buffer)
-        self.clock = ClockWatch()
+        self.clock = ClockWatch()  # ROS time
+        self.stamp_clock = ClockWatch(tolerance=1.0)  # the messages' stamps
+        self.cleared_at = -float("inf")  # wall time of the last clear
         self.faults = FaultLatch()
         self._clear()
 
@@ -56,16 +60,22 @@ class SensorInputs:
         self.pose = self.odom_stamp = self.base_frame = None
         self.odom_wall = self.scan_wall = self.odom_arrived = self.scan_arrived = None
 
-    def clock_moved_back(self, then=""):
-        """True (once per jump, logged in one line ending with ``then``) when ROS time now
-        lies before the last time seen; every history is then cleared and the node must
-        clear its own."""
-        if not self.clock.moved_back(rospy.get_time()):
+    def clock_moved_back(self, stamp, then=""):
+        """True (once per jump, logged in one line ending with ``then``) when ROS time now,
+        or the stamp of the message just received (s), lies before the last one seen (a
+        stamp by more than 1 s: the message may come before ``/clock`` says so); every
+        history is then cleared and the node must clear its own."""
+        back = self.clock.moved_back(rospy.get_time())
+        if stamp != 0.0:  # (0: unset by the driver)
+            back |= self.stamp_clock.moved_back(stamp)
+        wall = time.monotonic()
+        if not back or wall - self.cleared_at < SAME_JUMP:
             return False
+        self.cleared_at = wall
+        jump = max(self.clock.jump, self.stamp_clock.jump)
         self._clear()
         rospy.logwarn("%s: ROS time moved back %.2f s (a simulator, world or bag restarted): "
-                      "stopping, input histories cleared%s"
-                      % (self.node_name, self.clock.jump, then))
+                      "stopping, input histories cleared%s" % (self.node_name, jump, then))
         return True
 
     def odometry(self, msg):

@@ -61,14 +61,14 @@ class PolicyNode:
         self.turn = 0.0  # rad/s the explorer turns on the spot while it has no waypoint
         self.idle = False  # no run: over, or none (the explorer waits for a goal)
 
-    def _check_clock(self):
-        if self.inputs.clock_moved_back():
+    def _check_clock(self, msg):
+        if self.inputs.clock_moved_back(msg.header.stamp.to_sec()):
             self._clear()
             self.publish(0.0, 0.0)
 
     def on_odom(self, msg):
         with self.lock:  # a refused message is not used: the odometry goes stale and the
-            self._check_clock()  # watchdog stops the robot
+            self._check_clock(msg)  # watchdog stops the robot
             self.inputs.odometry(msg)
 
     def on_goal(self, msg):
@@ -91,7 +91,7 @@ class PolicyNode:
 
     def on_scan(self, msg):
         with self.lock:
-            self._check_clock()
+            self._check_clock(msg)
             beams = self.inputs.scan(msg)
             now = rospy.get_time()  # ROS time: the limits on acceleration are in it
             if beams is None or self.idle:  # refused (logged) or no run: stop now (not
