@@ -31,6 +31,7 @@ catkin_install_python(PROGRAMS
   nodes/sim_node
   nodes/explorer_node
   nodes/policy_node
+  nodes/record_node
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

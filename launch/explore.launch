@@ -49,10 +49,13 @@
     <arg name="laser_mount" value="$(arg laser_mount)"/>
   </include>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(arg bag) /odom /scan /base_pose_ground_truth /pedestrians /map
-              /cae_explorer/status /cae_explorer/candidates /cae_explorer/waypoint /cmd_vel
-              /cae_explore/run_info /contacts"/>
+  <!-- cae_explore's recorder, not rosbag record: it stays on loopback (see ros/recorder.py) -->
+  <node if="$(arg record)" pkg="cae_explore" type="record_node" name="record">
+    <param name="bag" value="$(arg bag)"/>
+    <rosparam param="topics">[/odom, /scan, /base_pose_ground_truth, /pedestrians, /map,
+      /cae_explorer/status, /cae_explorer/candidates, /cae_explorer/waypoint, /cmd_vel,
+      /cae_explore/run_info, /contacts]</rosparam>
+  </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find cae_explore)/rviz/explore.rviz"/>

@@ -9,11 +9,16 @@ out="runs/$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 # A master of its own on a free port, so a running roscore or a test is not disturbed.
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://localhost:$port"
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI="http://127.0.0.1:$port"
+# The master alone (rosmaster, Python: on loopback with tools/env.sh's ROS_IP). roslaunch
+# would add the C++ rosout, whose XML-RPC server listens on every interface.
+tools/env.sh rosmaster --core -p "$port" > "$out/master.log" 2>&1 &
+master=$!
+trap 'kill $master 2>/dev/null || true' EXIT
 echo "cae_explore demo: exploring (roslaunch cae_explore explore.launch record:=true), log in $out/launch.log"
 set +e
-tools/env.sh roslaunch -p "$port" cae_explore explore.launch record:=true bag:="$out/run.bag" \
+tools/env.sh roslaunch --wait cae_explore explore.launch record:=true bag:="$out/run.bag" \
   real_time_factor:="${DEMO_RTF:-4.0}" ${DEMO_ARGS:-} > "$out/launch.log" 2>&1
 status=$?
 set -e

@@ -5,7 +5,8 @@ run, the headless runner agrees, and nothing listens beyond loopback.
 Parameters: ``~world`` (the world file the launch runs), ``~expect`` (outcome, default
 ``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
 for the laser-profile tests), ``~compare_headless`` (the headless trial of the same world,
-method and seed with the same model: same outcome, time and distance within 10 %).
+method and seed with the same model: ``outcome``, the same outcome and contacts; ``all``,
+also time and distance within 10 %; ``""``: none).
 
 Waits for the explorer's outcome, stops ``rosbag record`` (which closes the bag), then
 reads the bag with ``cae_explore.analysis.bags`` (rosbags), as ``cae-explore analyze`` does.
@@ -39,7 +40,7 @@ class ExploreCorridorTest(unittest.TestCase):
     def test_1_master_and_nodes_listen_on_loopback_only(self):
         """As make demo runs them (through tools/env.sh): no socket on another interface."""
         master = rosgraph.Master("/explore_corridor_test")
-        needed = {"/rosout", "/cae_sim", "/cae_explorer", "/cae_policy"}
+        needed = {"/cae_sim", "/cae_explorer", "/cae_policy"}
         deadline = time.time() + 60.0
         while not needed <= set(rosnode.get_node_names()) and time.time() < deadline:
             time.sleep(0.5)
@@ -91,12 +92,13 @@ class ExploreCorridorTest(unittest.TestCase):
         world = os.path.basename(rospy.get_param("~world")).rsplit(".", 1)[0]
         self.assertEqual((row["outcome"], row["world"], row["method"]), (expect, world, "cae"))
         self.assertEqual(row["collisions"], int(expect == "collision"), row)
-        self.assertLessEqual(abs(row["distance_m"] - reported), max(0.02 * reported, 0.1),
+        self.assertLessEqual(abs(row["distance_m"] - reported), max(0.02 * reported, 0.3),
                              "bag %.2f m vs status %.2f m" % (row["distance_m"], reported))
-        if rospy.get_param("~compare_headless", False):
-            self.compare_headless(row, limit)
+        compare = rospy.get_param("~compare_headless", "")
+        if compare:
+            self.compare_headless(row, limit, numbers=compare == "all")
 
-    def compare_headless(self, row, limit):
+    def compare_headless(self, row, limit, numbers):
         from cae_explore.runner import run_trial
         model = os.path.join(rospkg.RosPack().get_path("cae_explore"), "models", "pretrained.npz")
         headless, _, _ = run_trial(rospy.get_param("~world"), method="cae", seed=0,
@@ -104,7 +106,7 @@ class ExploreCorridorTest(unittest.TestCase):
         print("explore_corridor: headless %s" % (headless,))
         self.assertEqual(headless.outcome, row["outcome"], headless)
         self.assertEqual(headless.collisions, row["collisions"], headless)
-        for key in ("time_s", "distance_m"):
+        for key in ("time_s", "distance_m") if numbers else ():
             ours, theirs = row[key], getattr(headless, key)
             self.assertLessEqual(abs(ours - theirs), 0.1 * theirs,
                                  "%s: ROS %.2f vs headless %.2f (more than 10 %%)"

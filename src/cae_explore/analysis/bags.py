@@ -3,7 +3,7 @@
 
 Topics used: ``/odom`` (nav_msgs/Odometry: the distance travelled), and
 ``/cae_explorer/status`` (cae_explore/ExplorationStatus: outcome, elapsed time, candidates,
-map area). ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed"}``)
+map area; the first status with an outcome ends the run, later ones are not read). ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed"}``)
 names the run when present; ``/map`` (nav_msgs/OccupancyGrid) and
 ``/cae_explorer/candidates`` (cae_explore/CandidateArray), when present, give the pictures
 (their last message counts). Contacts are counted up to the end of the run from
@@ -198,10 +198,11 @@ def read_bag(path):
             for conn, _, raw in reader.messages(connections=wanted):
                 msg = reader.deserialize(raw, conn.msgtype)
                 if conn.topic == ODOM_TOPIC:
-                    odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
-                elif conn.topic == STATUS_TOPIC:
-                    status = msg
-                    if end is None and msg.outcome:
+                    if end is None:  # (standing still after the end)
+                        odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
+                elif conn.topic == STATUS_TOPIC and end is None:  # the run ends at its
+                    status = msg                                     # first outcome
+                    if msg.outcome:
                         end = _seconds(msg.header.stamp)
                 elif conn.topic == CONTACTS_TOPIC:
                     contacts.append(_seconds(msg.header.stamp))

@@ -56,6 +56,8 @@ class ExplorerNode:
         self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
         self.goal_time = None
         self.last_state = None    # the last decision's state (transitions are logged)
+        self.lag_reported = False  # a scan skipped for want of odometry at its stamp was said
+        self.ended_after = None   # s of ROS time from the goal to the end of the run
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.inputs = SensorInputs("cae_explorer", self.p, self.robot, self.tf_buffer)
@@ -109,6 +111,7 @@ class ExplorerNode:
         self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
         self.goal_time = rospy.get_time()
         self.last_state = None
+        self.ended_after = None
         self.turn = 0.0
 
     def _check_clock(self, msg):
@@ -188,11 +191,13 @@ class ExplorerNode:
             # stamp 0: the driver sets none; the newest odometry then
             pose = self.inputs.pose if stamp == 0.0 else self.poses.at(stamp)
             if pose is None and not finished:
-                if "odom" not in self.inputs.faults.active:  # (else reported already)
-                    self.inputs.fault("scan pose", "none", "scan ignored: no odometry at its "
-                                      "stamp: %s" % self.poses.reason)
+                # Skipped, not a fault (the policy still drives): said once, with the remedy.
+                if "odom" not in self.inputs.faults.active and not self.lag_reported:
+                    self.lag_reported = True
+                    rospy.logwarn("cae_explorer: a scan skipped: no odometry at its stamp: %s "
+                                  "(odometry lags the scans: raise ~scan_odom_tolerance if "
+                                  "this is frequent; said once)" % self.poses.reason)
                 return
-            self.inputs.good("scan pose", "odometry at the scans' stamps")
             if finished:  # the run is over: the robot stays stopped
                 self.pub_cmd.publish(Twist())
                 return
@@ -239,6 +244,9 @@ class ExplorerNode:
 
     def end(self, decision):
         """The run is over: zero the robot, publish the final status, log the outcome."""
+        with self.lock:
+            if self.ended_after is None:
+                self.ended_after = rospy.get_time() - self.goal_time
         self.pub_cmd.publish(Twist())
         self.publish_status()
         rospy.loginfo_once("cae_explorer: finished: %s" % decision.outcome)
@@ -270,7 +278,8 @@ class ExplorerNode:
                 if ex.waypoint is not None:
                     msg.waypoint.x, msg.waypoint.y = float(ex.waypoint[0]), float(ex.waypoint[1])
                 msg.distance_travelled = ex.distance
-                msg.elapsed = rospy.get_time() - self.goal_time
+                msg.elapsed = (rospy.get_time() - self.goal_time if self.ended_after is None
+                               else self.ended_after)  # the run's, not the node's
                 msg.candidates_generated = ex.store.generated
                 msg.candidates_open = len(ex.store.open_indices())
                 msg.map_area = ex.grid.known_area()
