@@ -2,6 +2,7 @@
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags
@@ -70,3 +71,61 @@ def test_world_figures_one_per_world_with_a_panel_per_method(run, tmp_path):
     # Two panels of 6 in at 110 dpi side by side (one would be 660 px wide).
     width = int.from_bytes(paths[0].read_bytes()[16:20], "big")
     assert width == 1320
+
+
+def test_a_contact_in_a_bag_is_counted_up_to_the_end_of_the_run(tmp_path):
+    """The head-on walker touches the robot: the runner's bag has the contact event."""
+    result, _, _ = run_trial(REPO / "test" / "data" / "head_on.yaml", method="cae", seed=0,
+                             policy=REPO / "models" / "pretrained.npz", time_limit=60,
+                             bag=tmp_path / "h.bag")
+    row = analyze_bag(tmp_path / "h.bag")
+    assert (result.outcome, result.collisions) == ("collision", 1)
+    assert (row["outcome"], row["collisions"]) == ("collision", 1)
+
+
+def _bag_without_contact_events(path, ped_x):
+    """Odometry, a final status (t = 2 s) and ground truth with one pedestrian at
+    ``ped_x(t)``, as a recording of an older simulator would have them."""
+    from cae_explore.analysis.bags import PEDESTRIANS_TOPIC, TRUTH_TOPIC, RunBagWriter
+    from cae_explore.planning import Explorer
+    writer = RunBagWriter(path, {"world": "w", "method": "cae", "seed": 0, "robot_radius": 0.2})
+    t, store = writer._t, writer.store
+    truth = writer.writer.add_connection(TRUTH_TOPIC, "nav_msgs/msg/Odometry", typestore=store)
+    peds = writer.writer.add_connection(PEDESTRIANS_TOPIC, "cae_explore/msg/PedestrianArray",
+                                        typestore=store)
+    point = lambda x: t["geometry_msgs/msg/Point"](x=float(x), y=0.0, z=0.0)  # noqa: E731
+    for k in range(31):
+        time_s = 0.1 * k
+        writer.write_odom(time_s, (0.1 * k, 0.0, 0.0))
+        odom = t["nav_msgs/msg/Odometry"](
+            header=writer._header(time_s, "map"), child_frame_id="base_footprint",
+            pose=t["geometry_msgs/msg/PoseWithCovariance"](
+                pose=t["geometry_msgs/msg/Pose"](
+                    position=point(0.1 * k),
+                    orientation=t["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0)),
+                covariance=np.zeros(36)),
+            twist=t["geometry_msgs/msg/TwistWithCovariance"](
+                twist=t["geometry_msgs/msg/Twist"](
+                    linear=t["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0),
+                    angular=t["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0)),
+                covariance=np.zeros(36)))
+        writer._write(truth, time_s, odom)
+        walker = t["cae_explore/msg/Pedestrian"](
+            id=0, position=point(ped_x(time_s)),
+            velocity=t["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0), radius=0.25)
+        writer._write(peds, time_s, t["cae_explore/msg/PedestrianArray"](
+            header=writer._header(time_s, "map"), pedestrians=[walker]))
+        if k == 20:
+            explorer = Explorer(np.array([5.0, 0.0]))
+            explorer.finish("timeout")
+            writer.write_status(time_s, explorer, "cae")
+    writer.close()
+
+
+def test_without_contact_events_pedestrian_contacts_come_from_the_ground_truth(tmp_path):
+    # The walker stands on the path at x = 1.3: touching while the robot is within 0.45 m.
+    _bag_without_contact_events(tmp_path / "a.bag", lambda time_s: 1.0 + 0.3)
+    assert analyze_bag(tmp_path / "a.bag")["collisions"] == 1
+    # Touching only after the run ended (2 s) does not count.
+    _bag_without_contact_events(tmp_path / "b.bag", lambda time_s: 2.6 if time_s > 2.2 else 9.0)
+    assert analyze_bag(tmp_path / "b.bag")["collisions"] == 0

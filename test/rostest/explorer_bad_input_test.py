@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
 """rostest node: bad scans, odometry and goals never become candidates or commands."""
-import math
 import threading
 import unittest
 

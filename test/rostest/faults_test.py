@@ -9,7 +9,6 @@ inputs are good again; each node that sees the fault says so in exactly one warn
 naming itself and the cause.
 """
 import math
-import re
 import threading
 import time
 import unittest

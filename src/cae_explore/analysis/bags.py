@@ -3,15 +3,16 @@
 
 Topics used: ``/odom`` (nav_msgs/Odometry: the distance travelled), and
 ``/cae_explorer/status`` (cae_explore/ExplorationStatus: outcome, elapsed time, candidates,
-map area; the first status with an outcome ends the run, later ones are not read). ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed"}``)
-names the run when present; ``/map`` (nav_msgs/OccupancyGrid) and
+map area; the first status with an outcome ends the run, later ones are not read).
+``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed",
+"robot_radius"}``) names the run when present; ``/map`` (nav_msgs/OccupancyGrid) and
 ``/cae_explorer/candidates`` (cae_explore/CandidateArray), when present, give the pictures
 (their last message counts). Contacts are counted up to the end of the run from
 ``/contacts`` (cae_explore/Contact, the simulator's events, which the headless runner
 writes too); a bag without them but with ``/base_pose_ground_truth`` and ``/pedestrians``
 has its pedestrian contacts counted from those (walls are then not seen); a bag with
-neither counts the outcome ``collision`` as one. Offline analysis needs rosbags (Python >= 3.10); the robot side
-never imports this module.
+neither counts the outcome ``collision`` as one. Offline analysis needs rosbags
+(Python >= 3.10); the robot side never imports this module.
 """
 import json
 import math
@@ -66,8 +67,7 @@ class RunBagWriter:
                                               typestore=self.store)
         self.candidates = self.writer.add_connection(
             CANDIDATES_TOPIC, "cae_explore/msg/CandidateArray", typestore=self.store)
-        self.contacts = self.writer.add_connection(CONTACTS_TOPIC, "cae_explore/msg/Contact",
-                                                   typestore=self.store)
+        self.contacts = None  # added with the first contact
 
     def _write(self, conn, time_s, msg):
         ns = int(round(time_s * 1e9))
@@ -117,6 +117,9 @@ class RunBagWriter:
         """A contact's start (cae_explore/Contact), as the simulator node publishes it;
         ``collision``: the simulator's Collision; ``position``: the robot's, world frame, m."""
         t = self._t
+        if self.contacts is None:
+            self.contacts = self.writer.add_connection(CONTACTS_TOPIC, "cae_explore/msg/Contact",
+                                                       typestore=self.store)
         msg = t["cae_explore/msg/Contact"](
             header=self._header(time_s, "map"), kind=collision.kind, index=int(collision.index),
             position=t["geometry_msgs/msg/Point"](x=float(position[0]), y=float(position[1]),
@@ -233,7 +236,9 @@ def read_bag(path):
            "time_s": round(float(status.elapsed), 3), "distance_m": round(distance, 3),
            "candidates": int(status.candidates_generated),
            "map_area_m2": round(float(status.map_area), 3),
-           "collisions": int(outcome == "collision"), "min_clearance_m": float("nan"),
+           "collisions": _contacts(topics, contacts, truth, peds, end, outcome,
+                                   float(info.get("robot_radius", TURTLEBOT2.radius))),
+           "min_clearance_m": float("nan"),
            "wall_s": float("nan")}
     built = None
     if grid is not None and grid.info.width * grid.info.height == len(grid.data) > 0:
