@@ -5,8 +5,8 @@ Publishes ``scan`` (LaserScan in ``base_laser_link``), ``odom`` (odom -> base_fo
 base_laser_link, ``pedestrians`` (cae_explore/PedestrianArray), ``pedestrian_markers``
 (MarkerArray) and ``contacts`` (cae_explore/Contact, once when each contact starts: the
 explorer ends the run on it, ``cae-explore analyze`` counts them). Subscribes
-``cmd_vel``; a command older than ``~cmd_vel_timeout`` (sim time) is replaced by zero. Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart
-the run. ``/use_sim_time`` must be true (sim.launch sets it).
+``cmd_vel``; a command older than ``~cmd_vel_timeout`` (sim time) is replaced by zero.
+Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart the run. ``/use_sim_time`` must be true (sim.launch sets it).
 
 Private parameters: :class:`~cae_explore.node_params.SimNodeParams` (defaults in
 params/sim.yaml); ``~world`` is required.
