@@ -6,7 +6,8 @@ base_laser_link, ``pedestrians`` (cae_explore/PedestrianArray), ``pedestrian_mar
 (MarkerArray) and ``contacts`` (cae_explore/Contact, once when each contact starts: the
 explorer ends the run on it, ``cae-explore analyze`` counts them). Subscribes
 ``cmd_vel``; a command older than ``~cmd_vel_timeout`` (sim time) is replaced by zero.
-Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart the run. ``/use_sim_time`` must be true (sim.launch sets it).
+Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart the run.
+``/use_sim_time`` must be true (sim.launch sets it).
 
 Private parameters: :class:`~cae_explore.node_params.SimNodeParams` (defaults in
 params/sim.yaml); ``~world`` is required.
