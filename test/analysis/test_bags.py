@@ -115,7 +115,7 @@ def _bag_without_contact_events(path, ped_x):
             velocity=t["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0), radius=0.25)
         writer._write(peds, time_s, t["cae_explore/msg/PedestrianArray"](
             header=writer._header(time_s, "map"), pedestrians=[walker]))
-        if k == 20:
+        if k in (20, 30):  # the end, and a node still publishing its status after it
             explorer = Explorer(np.array([5.0, 0.0]))
             explorer.finish("timeout")
             writer.write_status(time_s, explorer, "cae")
@@ -125,7 +125,10 @@ def _bag_without_contact_events(path, ped_x):
 def test_without_contact_events_pedestrian_contacts_come_from_the_ground_truth(tmp_path):
     # The walker stands on the path at x = 1.3: touching while the robot is within 0.45 m.
     _bag_without_contact_events(tmp_path / "a.bag", lambda time_s: 1.0 + 0.3)
-    assert analyze_bag(tmp_path / "a.bag")["collisions"] == 1
+    row = analyze_bag(tmp_path / "a.bag")
+    assert row["collisions"] == 1
+    # The run is what came before its first outcome: 2 s and 2 m, not 3 s and 3 m.
+    assert (row["time_s"], row["distance_m"]) == (pytest.approx(2.0), pytest.approx(2.0))
     # Touching only after the run ended (2 s) does not count.
     _bag_without_contact_events(tmp_path / "b.bag", lambda time_s: 2.6 if time_s > 2.2 else 9.0)
     assert analyze_bag(tmp_path / "b.bag")["collisions"] == 0

@@ -203,10 +203,10 @@ def read_bag(path):
                 if conn.topic == ODOM_TOPIC:
                     if end is None:  # (standing still after the end)
                         odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
-                elif conn.topic == STATUS_TOPIC and end is None:  # the run ends at its
-                    status = msg                                     # first outcome
-                    if msg.outcome:
-                        end = _seconds(msg.header.stamp)
+                elif conn.topic == STATUS_TOPIC:
+                    if end is None:  # the run ends at its first outcome
+                        status = msg
+                        end = _seconds(msg.header.stamp) if msg.outcome else None
                 elif conn.topic == CONTACTS_TOPIC:
                     contacts.append(_seconds(msg.header.stamp))
                 elif conn.topic == TRUTH_TOPIC:
@@ -219,7 +219,7 @@ def read_bag(path):
                     info = json.loads(msg.data)
                 elif conn.topic == MAP_TOPIC:
                     grid = msg
-                else:
+                elif conn.topic == CANDIDATES_TOPIC:
                     candidates = msg
     except BagError:
         raise
