@@ -21,15 +21,13 @@ import argparse
 import os
 import socket
 import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO / "src"))
 
-import numpy as np  # noqa: E402
+import numpy as np  # noqa: E402  (cae_explore and its messages: from tools/env.sh's workspace)
 
 PERIOD = 0.025  # s: a UTM-30LX scans at 40 Hz
 TARGET_P99_MS = 25.0
@@ -155,7 +153,7 @@ def main():
     try:
         rospy.init_node("bench_load_robot", disable_signals=True)
         rospy.set_param("/use_sim_time", False)
-        policy, explorer, missing, runs = [], [], 0, 0
+        policy, explorer, missing, runs, measured = [], [], 0, 0, 0.0
         budget = 60.0 * args.minutes
         robot = Robot(rospy, args.seed)
         while budget > 0 and not rospy.is_shutdown():
@@ -177,19 +175,21 @@ def main():
                 slot += PERIOD
                 time.sleep(max(0.0, slot - time.perf_counter()))
             budget -= time.perf_counter() - started
+            measured += time.perf_counter() - started - 1.0
             p, e, m = robot.latencies(started + 1.0)
             policy += p
             explorer += e
             missing += m
             stop(nodes)
-            rospy.loginfo("run %d: %s, %d scans" % (runs, robot.outcome or "budget", len(p) + m))
+            end = robot.outcome or ("contact" if robot.result.collision is not None else "budget")
+            rospy.loginfo("run %d: %s, %d scans" % (runs, end, len(p) + m))
         p50, p99 = np.percentile(policy, [50, 99])
         e50, e99 = np.percentile(explorer, [50, 99])
         total = len(policy) + missing
         print(f"load test through ROS: {args.minutes:g} min at 40 Hz, 1081-beam scans, "
               f"{runs} runs, the shipped explorer and policy nodes")
-        print(f"scans {total}, answered by cmd_vel {len(policy)}, not answered {missing} "
-              f"({100.0 * missing / max(total, 1):.2f} %)")
+        print(f"scans {total} ({total / measured:.1f} Hz achieved), answered by cmd_vel "
+              f"{len(policy)}, not answered {missing} ({100.0 * missing / max(total, 1):.2f} %)")
         print(f"scan -> cmd_vel: p50 {p50:.2f} ms, p99 {p99:.2f} ms, max {max(policy):.2f} ms "
               f"(target p99 < {TARGET_P99_MS:g} ms: {'met' if p99 < TARGET_P99_MS else 'MISSED'})")
         print(f"scan -> waypoint: p50 {e50:.2f} ms, p99 {e99:.2f} ms ({len(explorer)} scans)")
