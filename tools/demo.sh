@@ -16,9 +16,15 @@ export ROS_MASTER_URI="http://127.0.0.1:$port"
 tools/env.sh rosmaster --core -p "$port" > "$out/master.log" 2>&1 &
 master=$!
 trap 'kill $master 2>/dev/null || true' EXIT
+# (not roslaunch --wait: with /use_sim_time set it waits on a clock nobody publishes yet)
+tools/env.sh python -c 'import time, rosgraph
+for _ in range(300):
+    if rosgraph.Master("/demo").is_online(): break
+    time.sleep(0.1)
+else: raise SystemExit("cae_explore demo: the master did not start")' 
 echo "cae_explore demo: exploring (roslaunch cae_explore explore.launch record:=true), log in $out/launch.log"
 set +e
-tools/env.sh roslaunch --wait cae_explore explore.launch record:=true bag:="$out/run.bag" \
+tools/env.sh roslaunch cae_explore explore.launch record:=true bag:="$out/run.bag" \
   real_time_factor:="${DEMO_RTF:-4.0}" ${DEMO_ARGS:-} > "$out/launch.log" 2>&1
 status=$?
 set -e
