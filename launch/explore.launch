@@ -8,6 +8,9 @@
   <arg name="method" default="cae"/>
   <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
   <arg name="real_time_factor" default="1.0"/>
+  <!-- The simulator waits for the policy's command after each scan: a busy machine slows
+       the run instead of changing it (off: the simulator never waits). -->
+  <arg name="lockstep" default="true"/>
   <arg name="seed" default="0"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="$(optenv ROS_HOME /tmp)/explore.bag"/>
@@ -27,6 +30,7 @@
     <arg name="laser" value="$(arg laser)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
 
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen"

@@ -4,12 +4,14 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="seed" default="0"/>
   <arg name="laser" default=""/>
+  <arg name="lockstep" default="false"/>  <!-- wait for each scan's cmd_vel (params/sim.yaml) -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="cae_explore" type="sim_node" name="cae_sim" output="screen" required="true">
     <rosparam command="load" file="$(find cae_explore)/params/sim.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
     <!-- laser: a profile name (urg04lx, utm30lx) or a YAML mapping of overrides, e.g.
          "{profile: utm30lx, angle_min: 2.356, angle_max: -2.356}" (reversed order). -->
     <rosparam if="$(eval arg('laser') != '')" param="laser" subst_value="true">$(arg laser)</rosparam>

@@ -6,6 +6,9 @@ update_rate: 40.0        # Hz of simulated time, (0, 1000]: physics steps per si
 odom_rate: 20.0          # Hz, (0, update_rate]: odom, TF and ground-truth publishing rate
 real_time_factor: 1.0    # simulated s per wall s, [0, 1000]; 0 = as fast as possible
 cmd_vel_timeout: 0.2     # s of sim time, (0, 10]: older commands are replaced by zero (stage_ros)
+lockstep: false          # after each scan wait for the next cmd_vel (once one came) before
+                         # simulating on: at any real_time_factor runs drive as at 1
+lockstep_timeout: 0.5    # s of wall time, (0, 10]: waited at most for that command
 odom_frame: odom
 base_frame: base_footprint
 robot_frame: base_link

@@ -180,6 +180,12 @@ class SimNodeParams:
         odom_rate: Hz of odometry, TF and ground truth, at most update_rate.
         real_time_factor: simulated s per wall s; 0 runs as fast as possible.
         cmd_vel_timeout: s of sim time after which a command is replaced by zero.
+        lockstep: after each scan, wait for the next cmd_vel (at most ``lockstep_timeout``
+            s of wall time) before simulating on, once a controller has answered one: a
+            busy machine then slows the simulation down instead of making the nodes drop
+            scans, so a run at real_time_factor 4 drives as at 1 (Gazebo's lockstep
+            idea; our choice). Off: the simulator never waits (as stage_ros).
+        lockstep_timeout: s of wall time waited for a command after a scan.
         odom_frame, base_frame, robot_frame, laser_frame, world_frame: frame ids.
     """
 
@@ -193,6 +199,8 @@ class SimNodeParams:
     odom_rate: float = 20.0
     real_time_factor: float = 1.0
     cmd_vel_timeout: float = 0.2
+    lockstep: bool = False
+    lockstep_timeout: float = 0.5
     odom_frame: str = "odom"
     base_frame: str = "base_footprint"
     robot_frame: str = "base_link"
@@ -208,6 +216,8 @@ class SimNodeParams:
         check_number("~odom_rate", self.odom_rate, 0, self.update_rate, "Hz", low_open=True)
         check_number("~real_time_factor", self.real_time_factor, 0, 1000)
         check_number("~cmd_vel_timeout", self.cmd_vel_timeout, 0, 10, "s", low_open=True)
+        check_bool("~lockstep", self.lockstep)
+        check_number("~lockstep_timeout", self.lockstep_timeout, 0, 10, "s", low_open=True)
         for name in ("odom_frame", "base_frame", "robot_frame", "laser_frame", "world_frame"):
             _check_frame(f"~{name}", getattr(self, name))
 

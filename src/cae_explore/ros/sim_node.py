@@ -55,6 +55,9 @@ class SimNode:
         self.pub_contacts = rospy.Publisher("contacts", Contact, queue_size=10)
         self.touching = None  # (kind, index) of the current contact
         self.bad_command = False
+        self.scans_sent = 0      # (lockstep) scans published
+        self.commands_seen = 0   # (lockstep) scans answered by a later cmd_vel
+        self.answered = threading.Event()
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd_vel, queue_size=1)
@@ -93,6 +96,8 @@ class SimNode:
         self.bad_command = False
         with self.lock:
             self.command = (v, w, self.sim.time)  # run time, not ROS time
+            self.commands_seen = self.scans_sent
+        self.answered.set()
 
     def step(self):
         with self.lock:
@@ -107,6 +112,9 @@ class SimNode:
         p = self.params
         self.report_contact(result, stamp)
         if with_scan:
+            with self.lock:
+                self.scans_sent += 1
+                self.answered.clear()
             self.pub_scan.publish(convert.scan_to_msg(result.scan, p.laser_frame, stamp))
         if self.steps % self.odom_every == 0:
             o = result.odom
@@ -144,6 +152,14 @@ class SimNode:
         wall0, sim0 = time.monotonic(), self.now()
         while not rospy.is_shutdown():
             self.step()
+            if self.params.lockstep and self.commands_seen > 0:
+                # Wait for this scan's command (a controller is there: one came before);
+                # the time waited does not count against the pace.
+                waited_from = time.monotonic()
+                while self.commands_seen < self.scans_sent and not rospy.is_shutdown():
+                    if not self.answered.wait(self.params.lockstep_timeout):
+                        break  # no answer: go on at the normal pace
+                wall0 += time.monotonic() - waited_from
             if rtf > 0:
                 ahead = (self.now() - sim0) / rtf - (time.monotonic() - wall0)
                 if ahead > 0:
