@@ -1,0 +1,237 @@
+"""People from the laser: person-sized segments of each scan, tracked with constant velocity.
+
+**Detection** (:func:`detect_people`). The hits of a checked scan, in angle order, are cut
+into segments wherever two neighbouring hits lie more than ``segment_gap`` apart (plus the
+spacing of the beams at that range) or a beam without a hit lies between them. A segment
+of at least ``min_points`` hits whose end-to-end width lies in ``[min_width, max_width]``
+(a leg, a body or a pair of legs) and whose mean range is within ``max_range`` is a
+candidate person. The laser sees the near side of a body: its centre is put half a radius
+behind the points' mean, along the ray, and its radius is half the width. With the
+explorer's map, a segment whose cells were seen free at some scan (``was_free``: something
+came where there was nothing) is marked ``dynamic``.
+
+**Tracking** (:class:`PeopleTracker`). One constant-velocity Kalman filter per track in
+the odom frame (state ``x, y, vx, vy``; white-noise acceleration ``accel_std``), detections
+assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``) on the
+distance to each track's prediction, gated at ``gate``. A detection left over starts a
+tentative track; a track is reported once it has ``confirm_hits`` detections and is a
+person: dynamic (seen where the map was free) or faster than ``moving_speed``, so that a
+table leg or a wall corner of person size is not one. A track without a detection for
+``max_coast`` s dies.
+
+The filter is our own (twenty lines of numpy) rather than filterpy's: the nodes run on the
+distribution's Python with its packages only, and filterpy is not among them. The values
+are our choice (the paper has no tracker); they follow the leg trackers of the ROS world
+(leg widths 0.1-0.3 m, people up to 0.8 m across, gates of about 0.5-1 m at 10-40 Hz).
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ..frames import to_parent
+from ..params import check_int, check_number
+
+
+@dataclass(frozen=True)
+class PeopleParams:
+    """Attributes:
+        segment_gap: m between neighbouring hits of one segment, beyond the beam spacing.
+        min_points: hits in the smallest segment kept.
+        min_width, max_width: m, end-to-end width of a person-sized segment.
+        max_range: m; farther segments are too sparse to tell a person.
+        gate: m from a track's predicted position within which a detection can be it.
+        accel_std: m/s^2, the filter's white-noise acceleration (people start, turn, stop).
+        measurement_std: m, the detections' position noise.
+        initial_speed_std: m/s, a new track's velocity uncertainty.
+        confirm_hits: detections before a track is reported.
+        max_coast: s a track lives on without a detection.
+        moving_speed, min_travel: m/s and m; a track this fast that has gone this far from
+            where it was first seen is a person (segments of walls and furniture jitter,
+            but stay).
+        use_map: also count a track as a person when its detections lay where the map is
+            free (a person standing still is then found once the map has seen the floor).
+    """
+
+    segment_gap: float = 0.15
+    min_points: int = 3
+    min_width: float = 0.08
+    max_width: float = 0.9
+    max_range: float = 8.0
+    gate: float = 0.8
+    accel_std: float = 2.0
+    measurement_std: float = 0.08
+    initial_speed_std: float = 1.0
+    confirm_hits: int = 3
+    max_coast: float = 0.6
+    moving_speed: float = 0.25
+    min_travel: float = 0.5
+    use_map: bool = False
+
+    def __post_init__(self):
+        check_number("people.segment_gap", self.segment_gap, 0, 2, "m", low_open=True)
+        check_int("people.min_points", self.min_points, 1, 1000)
+        check_number("people.min_width", self.min_width, 0, 5, "m")
+        check_number("people.max_width", self.max_width, self.min_width, 5, "m", low_open=True)
+        check_number("people.max_range", self.max_range, 0, 100, "m", low_open=True)
+        check_number("people.gate", self.gate, 0, 10, "m", low_open=True)
+        check_number("people.accel_std", self.accel_std, 0, 50, "m/s^2", low_open=True)
+        check_number("people.measurement_std", self.measurement_std, 0, 2, "m", low_open=True)
+        check_number("people.initial_speed_std", self.initial_speed_std, 0, 10, "m/s",
+                     low_open=True)
+        check_int("people.confirm_hits", self.confirm_hits, 1, 100)
+        check_number("people.max_coast", self.max_coast, 0, 10, "s", low_open=True)
+        check_number("people.moving_speed", self.moving_speed, 0, 10, "m/s")
+        check_number("people.min_travel", self.min_travel, 0, 10, "m")
+
+
+@dataclass
+class Detections:
+    """People seen in one scan, odom frame: ``xy`` ``(K, 2)`` m, ``radius`` ``(K,)`` m,
+    ``dynamic`` ``(K,)`` bool (seen where the map was free)."""
+
+    xy: np.ndarray
+    radius: np.ndarray
+    dynamic: np.ndarray
+
+
+def detect_people(beams, pose, params=PeopleParams(), grid=None):
+    """Person-sized segments of ``beams`` (checked :class:`~.scan.Beams`) seen from
+    ``pose`` ``(x, y, yaw)`` (odom frame), as :class:`Detections`; ``grid``: the
+    explorer's :class:`~cae_explore.mapping.OccupancyGrid` (None: nothing is dynamic)."""
+    points = beams.points()
+    empty = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool))
+    if len(points) < params.min_points:
+        return empty
+    index = np.flatnonzero(beams.hit)
+    rel = points - beams.origin
+    ranges = np.hypot(rel[:, 0], rel[:, 1])
+    step = np.abs(np.diff(beams.angle[index]))  # rad between neighbouring hits
+    gap = np.hypot(*np.diff(points, axis=0).T)
+    # A break: far apart beyond what the beam spacing makes at that range, or not adjacent.
+    spacing = np.minimum(ranges[:-1], ranges[1:]) * step
+    cut = (gap > params.segment_gap + spacing) | (np.diff(index) > 1)
+    starts = np.concatenate([[0], np.flatnonzero(cut) + 1])
+    ends = np.concatenate([starts[1:], [len(points)]])  # exclusive
+    count = ends - starts
+    width = np.hypot(*(points[ends - 1] - points[starts]).T)
+    sums = np.add.reduceat(rel, starts, axis=0)
+    mean = sums / count[:, None]
+    mean_range = np.hypot(mean[:, 0], mean[:, 1])
+    keep = ((count >= params.min_points) & (width >= params.min_width)
+            & (width <= params.max_width) & (mean_range <= params.max_range))
+    if not keep.any():
+        return empty
+    radius = 0.5 * width[keep]
+    along = mean[keep] / np.maximum(mean_range[keep], 1e-9)[:, None]
+    centre = mean[keep] + 0.5 * radius[:, None] * along + beams.origin
+    xy = to_parent(pose, centre)
+    dynamic = np.zeros(len(xy), bool)
+    if grid is not None and params.use_map:
+        # Where the map says free (it was seen free more often than hit, this scan's hit
+        # included): something came where there was nothing. Walls and furniture build up
+        # occupied cells; a person standing since the first scan is found once it moves.
+        free = grid.free_at(to_parent(pose, points))
+        seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
+        free_share = np.bincount(seg_of, weights=free, minlength=len(starts)) / count
+        dynamic = free_share[keep] >= 0.5
+    return Detections(xy, radius, dynamic)
+
+
+class Track:
+    """One person: ``id``; ``state`` ``(4,)`` ``x, y, vx, vy`` (m, m/s, odom frame);
+    ``covariance`` ``(4, 4)``; ``radius`` m; ``hits``; ``born`` and ``seen_at`` s;
+    ``dynamic``."""
+
+    def __init__(self, track_id, xy, radius, time, dynamic, params):
+        self.id = track_id
+        self.state = np.array([xy[0], xy[1], 0.0, 0.0])
+        r2, v2 = params.measurement_std ** 2, params.initial_speed_std ** 2
+        self.covariance = np.diag([r2, r2, v2, v2])
+        self.radius = float(radius)
+        self.hits, self.seen_at, self.time, self.dynamic = 1, time, time, bool(dynamic)
+        self.born_at = np.array(xy, np.float64)  # where it was first seen, m
+        self.born = time  # s
+
+    @property
+    def position(self):
+        return self.state[:2]
+
+    @property
+    def velocity(self):
+        return self.state[2:]
+
+    @property
+    def travelled(self):
+        """m from where it was first seen."""
+        return float(np.hypot(*(self.state[:2] - self.born_at)))
+
+    def predict(self, time, accel_std):
+        dt = time - self.time
+        if dt <= 0.0:
+            return
+        f = np.eye(4)
+        f[0, 2] = f[1, 3] = dt
+        # Discrete white-noise acceleration, per axis: G = [dt^2/2, dt], Q = q G G^T.
+        g = np.array([0.5 * dt * dt, dt])
+        q = accel_std ** 2 * np.outer(g, g)
+        noise = np.zeros((4, 4))
+        noise[np.ix_([0, 2], [0, 2])] = q
+        noise[np.ix_([1, 3], [1, 3])] = q
+        self.state = f @ self.state
+        self.covariance = f @ self.covariance @ f.T + noise
+        self.time = time
+
+    def correct(self, xy, radius, dynamic, measurement_std):
+        p = self.covariance
+        s = p[:2, :2] + measurement_std ** 2 * np.eye(2)  # H P H^T + R, H = [I 0]
+        gain = p[:, :2] @ np.linalg.inv(s)
+        self.state = self.state + gain @ (np.asarray(xy) - self.state[:2])
+        self.covariance = p - gain @ p[:2, :]
+        self.radius = 0.8 * self.radius + 0.2 * float(radius)  # steadier than one scan's
+        self.hits += 1
+        self.seen_at = self.time
+        self.dynamic |= bool(dynamic)
+
+
+class PeopleTracker:
+    """Tracks people over scans; :meth:`update` once per scan, :meth:`people` the reported."""
+
+    def __init__(self, params=PeopleParams()):
+        self.params = params
+        self.tracks = []
+        self.next_id = 0
+
+    def update(self, time, detections):
+        """Take one scan's :class:`Detections` at ``time`` (s); returns :meth:`people`."""
+        p = self.params
+        for track in self.tracks:
+            track.predict(time, p.accel_std)
+        used = np.zeros(len(detections.xy), bool)
+        if self.tracks and len(detections.xy):
+            predicted = np.array([t.position for t in self.tracks])
+            cost = np.hypot(predicted[:, None, 0] - detections.xy[None, :, 0],
+                            predicted[:, None, 1] - detections.xy[None, :, 1])
+            rows, cols = linear_sum_assignment(np.where(cost <= p.gate, cost, 1e6))
+            for r, c in zip(rows, cols):
+                if cost[r, c] <= p.gate:
+                    self.tracks[r].correct(detections.xy[c], detections.radius[c],
+                                           detections.dynamic[c], p.measurement_std)
+                    used[c] = True
+        for k in np.flatnonzero(~used):
+            self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
+                                     detections.dynamic[k], p))
+            self.next_id += 1
+        self.tracks = [t for t in self.tracks if time - t.seen_at <= p.max_coast]
+        return self.people()
+
+    def people(self):
+        """The confirmed tracks that are people (dynamic, or moving), oldest first."""
+        p = self.params
+        return [t for t in self.tracks if t.hits >= p.confirm_hits
+                and (t.dynamic or (t.travelled >= p.min_travel
+                                   and math.hypot(*t.velocity) > p.moving_speed))]
+
+    def reset(self):
+        self.tracks = []

@@ -1,0 +1,93 @@
+"""The laser people tracker: person-sized segments, constant-velocity tracks, people only."""
+import math
+
+import numpy as np
+import pytest
+
+from cae_explore.errors import CaeError
+from cae_explore.perception import check_scan
+from cae_explore.perception.people import (Detections, PeopleParams, PeopleTracker,
+                                           detect_people)
+
+N = 541  # beams over 270 degrees: 0.5 degree apart
+
+
+def scan_of(circles, room=6.0):
+    """A square room of half-side ``room`` (m) and circles ``[(x, y, r)]`` seen from the
+    origin, robot frame."""
+    angles = np.linspace(-0.75 * math.pi, 0.75 * math.pi, N)
+    c, s = np.cos(angles), np.sin(angles)
+    ranges = room / np.maximum(np.abs(c), np.abs(s))
+    for x, y, r in circles:
+        b = c * x + s * y
+        disc = b * b - (x * x + y * y - r * r)
+        t = b - np.sqrt(np.maximum(disc, 0.0))
+        ranges = np.where((disc > 0) & (t > 0) & (t < ranges), t, ranges)
+    return check_scan(angles[0], angles[1] - angles[0], 0.05, 30.0, ranges, angles[-1])
+
+
+def test_a_body_is_detected_at_its_centre_and_the_walls_are_not():
+    found = detect_people(scan_of([(3.0, 1.0, 0.25)]), (0.0, 0.0, 0.0))
+    assert len(found.xy) == 1
+    assert np.hypot(*(found.xy[0] - [3.0, 1.0])) < 0.1 and 0.15 < found.radius[0] < 0.3
+    assert len(detect_people(scan_of([]), (0.0, 0.0, 0.0)).xy) == 0
+
+
+def test_detections_are_in_the_odom_frame():
+    found = detect_people(scan_of([(3.0, 0.0, 0.25)]), (1.0, 2.0, math.pi / 2))
+    assert np.hypot(*(found.xy[0] - [1.0, 5.0])) < 0.1
+
+
+def test_too_wide_and_too_far_segments_are_not_people():
+    assert len(detect_people(scan_of([(3.0, 0.0, 0.8)]), (0, 0, 0)).xy) == 0  # 1.6 m wide
+    far = PeopleParams(max_range=2.0)
+    assert len(detect_people(scan_of([(3.0, 0.0, 0.25)]), (0, 0, 0), far).xy) == 0
+
+
+def detections(*xy):
+    xy = np.array(xy, np.float64).reshape(-1, 2)
+    return Detections(xy, np.full(len(xy), 0.25), np.zeros(len(xy), bool))
+
+
+def test_a_walking_person_becomes_one_track_with_its_velocity():
+    tracker = PeopleTracker()
+    for k in range(21):  # 1 m/s along x, 0.5 m/s along y, 10 Hz, 2 s
+        t = 0.1 * k
+        people = tracker.update(t, detections((1.0 + t, 0.5 * t)))
+    assert len(people) == 1 and people[0].id == 0
+    assert np.allclose(people[0].velocity, [1.0, 0.5], atol=0.1)
+    assert np.allclose(people[0].position, [3.0, 1.0], atol=0.05)
+
+
+def test_something_that_never_moves_is_not_a_person():
+    tracker = PeopleTracker()
+    for k in range(30):
+        people = tracker.update(0.1 * k, detections((2.0, 0.0)))
+    assert people == [] and len(tracker.tracks) == 1
+
+
+def test_two_people_crossing_keep_their_ids():
+    tracker = PeopleTracker()
+    for k in range(41):  # they pass 0.6 m apart at t = 2 s
+        t = 0.1 * k
+        tracker.update(t, detections((t, 0.3), (4.0 - t, -0.3)))
+    by_id = {p.id: p for p in tracker.people()}
+    assert sorted(by_id) == [0, 1]
+    assert by_id[0].velocity[0] > 0.8 and by_id[1].velocity[0] < -0.8
+
+
+def test_a_track_dies_after_the_coast_time():
+    tracker = PeopleTracker(PeopleParams(max_coast=0.5))
+    for k in range(10):
+        tracker.update(0.1 * k, detections((0.1 * k, 0.0)))
+    tracker.update(1.3, detections())  # 0.4 s since the last: still there
+    assert len(tracker.tracks) == 1
+    tracker.update(1.5, detections())  # 0.6 s
+    assert tracker.tracks == []
+
+
+def test_parameters_are_checked():
+    with pytest.raises(CaeError, match="people.max_width"):
+        PeopleParams(min_width=0.5, max_width=0.4)
+    with pytest.raises(CaeError, match="people.gate"):
+        PeopleParams(gate=0.0)
