@@ -4,7 +4,8 @@
 For each scene (env1, env2, the cafeteria, the car park) and laser (URG-04LX, UTM-30LX),
 the robot explores toward the scene's goal (the explorer with the go-to-point controller:
 the tracker must cope with a moving robot; a run that ends starts the scene again) while
-:mod:`cae_explore.perception.people` tracks from its scans. Ground truth: the people in line of sight within 8 m (the beam
+:mod:`cae_explore.perception.people` tracks from its scans. Ground truth: the people in
+line of sight within 8 m (the beam
 toward a person's centre reaches it). Per scene: recall and precision (a match within
 0.35 m), MOTA, MOTP and identity switches per person-minute (CLEAR-MOT by motmetrics),
 position and velocity RMSE of matched tracks older than 0.5 s, and the tracker's time per
