@@ -5,12 +5,11 @@ For each scene (env1, env2, the cafeteria, the car park) and laser (URG-04LX, UT
 the robot explores toward the scene's goal (the explorer with the go-to-point controller:
 the tracker must cope with a moving robot; a run that ends starts the scene again) while
 :mod:`cae_explore.perception.people` tracks from its scans. Ground truth: the people in
-line of sight within 8 m (the beam
-toward a person's centre reaches it). Per scene: recall and precision (a match within
-0.35 m), MOTA, MOTP and identity switches per person-minute (CLEAR-MOT by motmetrics),
-position and velocity RMSE of matched tracks older than 0.5 s, and the tracker's time per
-scan (detection and update), p99. Targets: recall and precision >= 0.90, velocity RMSE
-<= 0.20 m/s, p99 <= 1 ms per 1081-beam scan.
+line of sight within 8 m (the beam toward a person's centre reaches it). Per scene:
+recall and precision (a match within 0.35 m), MOTA, MOTP and identity switches per
+person-minute (CLEAR-MOT by motmetrics), position and velocity RMSE of matched tracks
+older than 0.5 s, and the tracker's time per scan (detection and update), p99. Targets:
+recall and precision >= 0.90, velocity RMSE <= 0.20 m/s, p99 <= 1 ms per 1081-beam scan.
 
 Run: tools/env.sh python bench/bench_people.py [--seconds 60] [--seeds 2]
 """
@@ -84,7 +83,8 @@ def run(scene, laser, seed, seconds):
         truth = to_parent(pose, to_local(gt_pose, people[seen, :2])) if seen else np.zeros((0, 2))
         hyp = np.array([t.position for t in tracks]).reshape(-1, 2)
         d2 = mm.distances.norm2squared_matrix(truth, hyp, max_d2=MATCH ** 2)
-        acc.update(list(seen), [t.id for t in tracks], d2)
+        # (ids of a new run are new people: a track of the last run is not a switch)
+        acc.update([1000 * runs + i for i in seen], [100000 * runs + t.id for t in tracks], d2)
         turn = gt_pose[2] - pose[2]  # world -> odom rotation of velocities
         for r, c in zip(*np.nonzero(np.isfinite(d2))):
             track = tracks[c]

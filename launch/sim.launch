@@ -12,6 +12,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
+    <remap from="decided" to="cae_explorer/decided"/>
     <!-- laser: a profile name (urg04lx, utm30lx) or a YAML mapping of overrides, e.g.
          "{profile: utm30lx, angle_min: 2.356, angle_max: -2.356}" (reversed order). -->
     <rosparam if="$(eval arg('laser') != '')" param="laser" subst_value="true">$(arg laser)</rosparam>

@@ -180,11 +180,12 @@ class SimNodeParams:
         odom_rate: Hz of odometry, TF and ground truth, at most update_rate.
         real_time_factor: simulated s per wall s; 0 runs as fast as possible.
         cmd_vel_timeout: s of sim time after which a command is replaced by zero.
-        lockstep: after each scan, wait for the next cmd_vel (at most ``lockstep_timeout``
-            s of wall time) before simulating on, once a controller has answered one: a
-            busy machine then slows the simulation down instead of making the nodes drop
-            scans, so a run at real_time_factor 4 drives as at 1 (Gazebo's lockstep
-            idea; our choice). Off: the simulator never waits (as stage_ros).
+        lockstep: after each scan, wait for the next cmd_vel and, once the explorer has
+            sent one, its ``decided`` of that scan (at most ``lockstep_timeout`` s of wall
+            time) before simulating on, once a controller has answered one: a busy machine
+            then slows the simulation down instead of making the nodes drop scans, so a run
+            at real_time_factor 4 drives as at 1 (Gazebo's lockstep idea; our choice).
+            Off: the simulator never waits (as stage_ros).
         lockstep_timeout: s of wall time waited for a command after a scan.
         odom_frame, base_frame, robot_frame, laser_frame, world_frame: frame ids.
     """

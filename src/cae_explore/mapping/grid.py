@@ -159,17 +159,22 @@ class OccupancyGrid:
         mark[touched] = 0  # the buffer is reused by the next scan
         self._data = None
 
-    def free_at(self, xy):
-        """``(N,)`` bool: whether the cell of each point ``xy`` ``(N, 2)`` (m) is free in the
-        map (log-odds at or below ``free_threshold_logodds``); False off the grid."""
+    def logodds_at(self, xy):
+        """``(N,)`` log-odds of the cells of the points ``xy`` ``(N, 2)`` (m); 0 (unknown)
+        off the grid."""
         xy = np.asarray(xy, np.float64).reshape(-1, 2)
         h, w = self.logodds.shape
         ix = np.floor((xy[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
         iy = np.floor((xy[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
         inside = (ix >= 0) & (ix < w) & (iy >= 0) & (iy < h)
-        out = np.zeros(len(xy), bool)
-        out[inside] = self.logodds[iy[inside], ix[inside]] <= self.params.free_threshold_logodds
+        out = np.zeros(len(xy))
+        out[inside] = self.logodds[iy[inside], ix[inside]]
         return out
+
+    def free_at(self, xy):
+        """``(N,)`` bool: whether the cell of each point ``xy`` ``(N, 2)`` (m) is free in the
+        map (log-odds at or below ``free_threshold_logodds``); False off the grid."""
+        return self.logodds_at(xy) <= self.params.free_threshold_logodds
 
     def _flat_index(self, x, y, clip=True):
         """Flat indices of the cells holding points ``x``, ``y`` ``(N,)`` m, clipped to the grid.

@@ -7,16 +7,17 @@ of at least ``min_points`` hits whose end-to-end width lies in ``[min_width, max
 (a leg, a body or a pair of legs) and whose mean range is within ``max_range`` is a
 candidate person. The laser sees the near side of a body: its centre is put half a radius
 behind the points' mean, along the ray, and its radius is half the width. With the
-explorer's map, a segment whose cells were seen free at some scan (``was_free``: something
-came where there was nothing) is marked ``dynamic``.
+explorer's map, a segment on cells hit scan after scan (``static_logodds``) is structure,
+not a person; with ``use_map``, one on cells the map holds free is marked ``dynamic``.
 
 **Tracking** (:class:`PeopleTracker`). One constant-velocity Kalman filter per track in
 the odom frame (state ``x, y, vx, vy``; white-noise acceleration ``accel_std``), detections
 assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``) on the
 distance to each track's prediction, gated at ``gate``. A detection left over starts a
 tentative track; a track is reported once it has ``confirm_hits`` detections and is a
-person: dynamic (seen where the map was free) or faster than ``moving_speed``, so that a
-table leg or a wall corner of person size is not one. A track without a detection for
+person: it has moved (``min_travel`` from where it was first seen, faster than
+``moving_speed``) or is dynamic, so that a table leg or a wall corner of person size is
+not one. A track without a detection for
 ``max_coast`` s dies.
 
 The filter is our own (twenty lines of numpy) rather than filterpy's: the nodes run on the
@@ -50,6 +51,9 @@ class PeopleParams:
         moving_speed, min_travel: m/s and m; a track this fast that has gone this far from
             where it was first seen is a person (segments of walls and furniture jitter,
             but stay).
+        static_logodds: with the map, a segment whose cells mostly hold at least this
+            log-odds (hit scan after scan: a wall, a table) is not a detection; a person
+            passing marks a cell once or twice before the next rays clear it.
         use_map: also count a track as a person when its detections lay where the map is
             free (a person standing still is then found once the map has seen the floor).
     """
@@ -67,6 +71,7 @@ class PeopleParams:
     max_coast: float = 0.6
     moving_speed: float = 0.25
     min_travel: float = 0.5
+    static_logodds: float = 3.0
     use_map: bool = False
 
     def __post_init__(self):
@@ -84,6 +89,7 @@ class PeopleParams:
         check_number("people.max_coast", self.max_coast, 0, 10, "s", low_open=True)
         check_number("people.moving_speed", self.moving_speed, 0, 10, "m/s")
         check_number("people.min_travel", self.min_travel, 0, 10, "m")
+        check_number("people.static_logodds", self.static_logodds, 0, 100)
 
 
 @dataclass
@@ -121,6 +127,11 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     mean_range = np.hypot(mean[:, 0], mean[:, 1])
     keep = ((count >= params.min_points) & (width >= params.min_width)
             & (width <= params.max_width) & (mean_range <= params.max_range))
+    seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
+    if grid is not None:
+        world = to_parent(pose, points)
+        static = grid.logodds_at(world) >= params.static_logodds
+        keep &= np.bincount(seg_of, weights=static, minlength=len(starts)) < 0.5 * count
     if not keep.any():
         return empty
     radius = 0.5 * width[keep]
@@ -130,10 +141,9 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     dynamic = np.zeros(len(xy), bool)
     if grid is not None and params.use_map:
         # Where the map says free (it was seen free more often than hit, this scan's hit
-        # included): something came where there was nothing. Walls and furniture build up
-        # occupied cells; a person standing since the first scan is found once it moves.
-        free = grid.free_at(to_parent(pose, points))
-        seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
+        # included): something came where there was nothing. A person standing since the
+        # first scan is found once it moves.
+        free = grid.free_at(world)
         free_share = np.bincount(seg_of, weights=free, minlength=len(starts)) / count
         dynamic = free_share[keep] >= 0.5
     return Detections(xy, radius, dynamic)

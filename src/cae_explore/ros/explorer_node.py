@@ -4,8 +4,9 @@ Subscribes ``scan`` (LaserScan) and ``odom`` (Odometry); the goal comes from ``~
 (``[x, y]`` in ``~odom_frame``) or ``/move_base_simple/goal`` (RViz's 2D Nav Goal; other
 frames are transformed with TF). Publishes ``~waypoint`` (PoseStamped), ``~candidates``
 (cae_explore/CandidateArray), ``~candidate_markers`` (MarkerArray), ``map``
-(OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus) and,
-with ``~controller: simple``, ``cmd_vel``. Every decision becomes a command through
+(OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus),
+``~decided`` (std_msgs/Header: the stamp of each scan taken, for the simulator's lockstep)
+and, with ``~controller: simple``, ``cmd_vel``. Every decision becomes a command through
 :func:`cae_explore.command.decision_command`, here or in the policy node (which reads the
 look-around turn from ``~status``). All parameters are private: the node's own
 (:class:`~cae_explore.node_params.ExplorerNodeParams`), the robot's (``~robot``,
@@ -27,7 +28,7 @@ import tf2_ros
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import String
+from std_msgs.msg import Header, String
 from visualization_msgs.msg import MarkerArray
 
 from cae_explore.command import decision_command
@@ -68,6 +69,7 @@ class ExplorerNode:
         self.pub_map = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
         self.pub_path = rospy.Publisher("~trajectory", Path, queue_size=1)
         self.pub_status = rospy.Publisher("~status", ExplorationStatus, queue_size=1)
+        self.pub_decided = rospy.Publisher("~decided", Header, queue_size=1)
         # Names the run in recorded bags (cae-explore analyze reads it), latched.
         self.pub_info = rospy.Publisher("/cae_explore/run_info", String, queue_size=1, latch=True)
         self.pub_info.publish(String(data=json.dumps(
@@ -178,6 +180,12 @@ class ExplorerNode:
             self.end(decision)
 
     def on_scan(self, msg):
+        try:
+            self.decide(msg)
+        finally:  # each scan taken, decided on or not: the simulator's lockstep waits for it
+            self.pub_decided.publish(Header(stamp=msg.header.stamp))
+
+    def decide(self, msg):
         with self.lock:
             self._check_clock(msg)
             beams = self.inputs.scan(msg)

@@ -6,6 +6,8 @@ base_laser_link, ``pedestrians`` (cae_explore/PedestrianArray), ``pedestrian_mar
 (MarkerArray) and ``contacts`` (cae_explore/Contact, once when each contact starts: the
 explorer ends the run on it, ``cae-explore analyze`` counts them). Subscribes
 ``cmd_vel``; a command older than ``~cmd_vel_timeout`` (sim time) is replaced by zero.
+With ``~lockstep`` it waits after each scan for the next ``cmd_vel`` and for the
+explorer's ``decided`` (std_msgs/Header) of that scan, once either has come.
 Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart the run.
 ``/use_sim_time`` must be true (sim.launch sets it).
 
@@ -22,6 +24,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Header
 from std_srvs.srv import Empty, EmptyResponse
 from visualization_msgs.msg import MarkerArray
 
@@ -58,9 +61,12 @@ class SimNode:
         self.scans_sent = 0      # (lockstep) scans published
         self.commands_seen = 0   # (lockstep) scans answered by a later cmd_vel
         self.answered = threading.Event()
+        self.scan_stamp = 0.0      # (lockstep) s: the last scan's stamp
+        self.decided_stamp = None  # (lockstep) s: the explorer's last decided scan, if any
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd_vel, queue_size=1)
+        rospy.Subscriber("decided", Header, self.on_decided, queue_size=5)
         rospy.Service("~reset", Empty, self.on_reset)
         rospy.Service("reset_positions", Empty, self.on_reset)
         self.reset()
@@ -99,6 +105,22 @@ class SimNode:
             self.commands_seen = self.scans_sent
         self.answered.set()
 
+    def on_decided(self, msg):
+        with self.lock:
+            self.decided_stamp = msg.stamp.to_sec()
+        self.answered.set()
+
+    def waiting(self):
+        """(lockstep) Whether the last scan still waits for its command or, once the
+        explorer has said it decides on scans, for its decision."""
+        with self.lock:
+            no_command = self.commands_seen < self.scans_sent
+            no_decision = (self.decided_stamp is not None
+                           and self.decided_stamp < self.scan_stamp - 1e-6)
+            if no_command or no_decision:
+                self.answered.clear()
+            return no_command or no_decision
+
     def step(self):
         with self.lock:
             v, w, received = self.command
@@ -114,6 +136,7 @@ class SimNode:
         if with_scan:
             with self.lock:
                 self.scans_sent += 1
+                self.scan_stamp = stamp.to_sec()
                 self.answered.clear()
             self.pub_scan.publish(convert.scan_to_msg(result.scan, p.laser_frame, stamp))
         if self.steps % self.odom_every == 0:
@@ -156,8 +179,10 @@ class SimNode:
                 # Wait for this scan's command (a controller is there: one came before);
                 # the time waited does not count against the pace.
                 waited_from = time.monotonic()
-                while self.commands_seen < self.scans_sent and not rospy.is_shutdown():
-                    if not self.answered.wait(self.params.lockstep_timeout):
+                deadline = waited_from + self.params.lockstep_timeout
+                while self.waiting() and not rospy.is_shutdown():
+                    left = deadline - time.monotonic()
+                    if left <= 0 or not self.answered.wait(left):
                         break  # no answer: go on at the normal pace
                 wall0 += time.monotonic() - waited_from
             if rtf > 0:
