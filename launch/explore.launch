@@ -11,6 +11,7 @@
   <!-- The simulator waits for the policy's command after each scan: a busy machine slows
        the run instead of changing it (off: the simulator never waits). -->
   <arg name="lockstep" default="true"/>
+  <arg name="pedestrians" default="true"/>  <!-- false: the world without its people -->
   <arg name="seed" default="0"/>
   <arg name="record" default="false"/>
   <arg name="bag" default="$(optenv ROS_HOME /tmp)/explore.bag"/>
@@ -31,6 +32,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="pedestrians" value="$(arg pedestrians)"/>
   </include>
 
   <node pkg="cae_explore" type="explorer_node" name="cae_explorer" output="screen"

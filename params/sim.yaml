@@ -18,3 +18,4 @@ world_frame: map
 # start: [0.0, 0.0, 0.0] # m, m, rad; default: the world's
 # goal: [5.0, 0.0]       # m; default: the world's
 # pedestrians_react: true  # override every pedestrian's; default: as the world says
+pedestrians: true        # false: the world without its pedestrians (its static version)

@@ -176,6 +176,7 @@ class SimNodeParams:
         seed: random seed of the run (noise, pedestrians, training layouts).
         pedestrians_react: override every pedestrian's reaction to the robot; None: as
             the world says.
+        pedestrians: false: the world without its pedestrians (its static version).
         update_rate: Hz of simulated time: physics steps per simulated second.
         odom_rate: Hz of odometry, TF and ground truth, at most update_rate.
         real_time_factor: simulated s per wall s; 0 runs as fast as possible.
@@ -185,7 +186,10 @@ class SimNodeParams:
             time) before simulating on, once a controller has answered one: a busy machine
             then slows the simulation down instead of making the nodes drop scans, so a run
             at real_time_factor 4 drives as at 1 (Gazebo's lockstep idea; our choice).
-            Off: the simulator never waits (as stage_ros).
+            Until the first cmd_vel and the first ``decided`` the world holds at its start
+            (time stands still), so nodes that start slowly find it as a headless run
+            starts: for the whole system (explore.launch), not the simulator alone. Off: the simulator
+            never waits (as stage_ros).
         lockstep_timeout: s of wall time waited for a command after a scan.
         odom_frame, base_frame, robot_frame, laser_frame, world_frame: frame ids.
     """
@@ -196,6 +200,7 @@ class SimNodeParams:
     laser: object = None
     seed: int = 0
     pedestrians_react: Optional[bool] = None
+    pedestrians: bool = True
     update_rate: float = 40.0
     odom_rate: float = 20.0
     real_time_factor: float = 1.0
@@ -213,6 +218,7 @@ class SimNodeParams:
         check_int("~seed", self.seed, 0, 2 ** 32 - 1)
         if self.pedestrians_react is not None:
             check_bool("~pedestrians_react", self.pedestrians_react)
+        check_bool("~pedestrians", self.pedestrians)
         check_number("~update_rate", self.update_rate, 0, 1000, "Hz", low_open=True)
         check_number("~odom_rate", self.odom_rate, 0, self.update_rate, "Hz", low_open=True)
         check_number("~real_time_factor", self.real_time_factor, 0, 1000)

@@ -4,7 +4,8 @@ run, the headless runner agrees, and nothing listens beyond loopback.
 
 Parameters: ``~world`` (the world file the launch runs), ``~expect`` (outcome, default
 ``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
-for the laser-profile tests), ``~compare_headless`` (the headless trial of the same world,
+for the laser-profile tests), ``~pedestrians`` (false: the world was run without its people),
+``~compare_headless`` (the headless trial of the same world,
 method and seed with the same model: ``outcome``, the same outcome and contacts; ``all``,
 also time and distance within 10 %; ``""``: none).
 
@@ -101,8 +102,12 @@ class ExploreCorridorTest(unittest.TestCase):
     def compare_headless(self, row, limit, numbers):
         from cae_explore.runner import run_trial
         model = os.path.join(rospkg.RosPack().get_path("cae_explore"), "models", "pretrained.npz")
-        headless, _, _ = run_trial(rospy.get_param("~world"), method="cae", seed=0,
-                                   policy=model, time_limit=limit)
+        import dataclasses
+        from cae_explore.sim import load_world
+        world = load_world(rospy.get_param("~world"))
+        if not rospy.get_param("~pedestrians", True):  # as the launch ran it
+            world = dataclasses.replace(world, pedestrians=[])
+        headless, _, _ = run_trial(world, method="cae", seed=0, policy=model, time_limit=limit)
         print("explore_corridor: headless %s" % (headless,))
         self.assertEqual(headless.outcome, row["outcome"], headless)
         self.assertEqual(headless.collisions, row["collisions"], headless)

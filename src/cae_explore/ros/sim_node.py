@@ -14,6 +14,7 @@ Services ``~reset`` and ``reset_positions`` (std_srvs/Empty) restart the run.
 Private parameters: :class:`~cae_explore.node_params.SimNodeParams` (defaults in
 params/sim.yaml); ``~world`` is required.
 """
+import dataclasses
 import math
 import threading
 import time
@@ -41,6 +42,8 @@ class SimNode:
     def __init__(self):
         p = self.params = read_params()
         world = load_world(p.world, start=p.start, goal=p.goal)
+        if not p.pedestrians:
+            world = dataclasses.replace(world, pedestrians=[])
         laser = laser_from_spec(p.laser) if p.laser else None  # "": the world's
         self.sim = Simulator(world, laser=laser, pedestrians_react=p.pedestrians_react)
         self.dt = 1.0 / p.update_rate
@@ -75,7 +78,7 @@ class SimNode:
         with self.lock:
             # ROS time never runs backwards: a reset restarts the run, not the clock.
             self.clock_offset += self.sim.time
-            self.sim.reset(seed=self.params.seed)
+            self.result = self.sim.reset(seed=self.params.seed)
             self.command = (0.0, 0.0, -math.inf)
             self.steps = 0  # (the clock keeps running across resets)
             self.touching = None
@@ -128,7 +131,12 @@ class SimNode:
                 v, w = 0.0, 0.0
             self.steps += 1
             with_scan = self.steps % self.scan_every == 0
-            result = self.sim.step(v, w, self.dt, scan=with_scan)
+            result = self.result = self.sim.step(v, w, self.dt, scan=with_scan)
+        self.publish(result, with_scan, self.steps % self.odom_every == 0,
+                     self.steps % (self.odom_every * 4) == 0)
+
+    def publish(self, result, with_scan, with_odom, with_markers):
+        """The clock and, as due, the scan, odometry, TF, ground truth and pedestrians."""
         stamp = rospy.Time.from_sec(self.clock_offset + result.time)
         self.pub_clock.publish(Clock(clock=stamp))
         p = self.params
@@ -139,7 +147,7 @@ class SimNode:
                 self.scan_stamp = stamp.to_sec()
                 self.answered.clear()
             self.pub_scan.publish(convert.scan_to_msg(result.scan, p.laser_frame, stamp))
-        if self.steps % self.odom_every == 0:
+        if with_odom:
             o = result.odom
             self.pub_odom.publish(convert.odometry_msg(o, p.odom_frame, p.base_frame, stamp))
             self.tf.sendTransform(convert.transform_msg(o.x, o.y, o.yaw, p.odom_frame,
@@ -147,9 +155,9 @@ class SimNode:
             self.pub_truth.publish(convert.odometry_msg(result.ground_truth, p.world_frame,
                                                         p.base_frame, stamp))
             self.pub_peds.publish(convert.pedestrians_msg(result.pedestrians, p.world_frame, stamp))
-            if self.steps % (self.odom_every * 4) == 0:
-                self.pub_markers.publish(convert.pedestrian_markers(result.pedestrians,
-                                                                    p.world_frame, stamp))
+        if with_markers:
+            self.pub_markers.publish(convert.pedestrian_markers(result.pedestrians,
+                                                                p.world_frame, stamp))
 
     def report_contact(self, result, stamp):
         """Publish (and log) a contact when it starts; a contact held over steps is one."""
@@ -174,6 +182,13 @@ class SimNode:
         rtf = self.params.real_time_factor
         wall0, sim0 = time.monotonic(), self.now()
         while not rospy.is_shutdown():
+            if self.params.lockstep and (self.commands_seen == 0 or self.decided_stamp is None):
+                # No controller and explorer yet: the world waits at its start (time stands still, the
+                # start is published once a scan period) so a slow start changes nothing.
+                self.publish(self.result, True, True, True)
+                time.sleep(1.0 / self.sim.laser.rate_hz)
+                wall0, sim0 = time.monotonic(), self.now()
+                continue
             self.step()
             if self.params.lockstep and self.commands_seen > 0:
                 # Wait for this scan's command (a controller is there: one came before);
