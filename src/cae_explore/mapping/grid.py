@@ -162,12 +162,8 @@ class OccupancyGrid:
     def logodds_at(self, xy):
         """``(N,)`` log-odds of the cells of the points ``xy`` ``(N, 2)`` (m); 0 (unknown)
         off the grid."""
-        xy = np.asarray(xy, np.float64).reshape(-1, 2)
-        h, w = self.logodds.shape
-        ix = np.floor((xy[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
-        iy = np.floor((xy[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
-        inside = (ix >= 0) & (ix < w) & (iy >= 0) & (iy < h)
-        out = np.zeros(len(xy))
+        iy, ix, inside = self._cells(xy)
+        out = np.zeros(len(inside))
         out[inside] = self.logodds[iy[inside], ix[inside]]
         return out
 
@@ -280,14 +276,19 @@ class OccupancyGrid:
 
     def value_at(self, xy):
         """OccupancyGrid values (-1, 0, 100) at world points ``(P, 2)``; -1 off the grid."""
+        iy, ix, inside = self._cells(xy)
+        out = np.full(len(inside), -1, np.int8)
+        out[inside] = self.to_msg_data()[iy[inside], ix[inside]]
+        return out
+
+    def _cells(self, xy):
+        """``(row, column, inside)`` of the cells of the points ``xy`` ``(N, 2)`` (m):
+        ``(N,)`` each; ``inside`` False for points off the grid."""
         xy = np.asarray(xy, np.float64).reshape(-1, 2)
         idx = np.floor((xy - self.origin) / self.resolution).astype(np.int64)
         h, w = self.logodds.shape
         inside = (idx[:, 0] >= 0) & (idx[:, 0] < w) & (idx[:, 1] >= 0) & (idx[:, 1] < h)
-        out = np.full(len(xy), -1, np.int8)
-        data = self.to_msg_data()
-        out[inside] = data[idx[inside, 1], idx[inside, 0]]
-        return out
+        return idx[:, 1], idx[:, 0], inside
 
     def save(self, yaml_path):
         """Write map_server's pair ``NAME.pgm`` + ``NAME.yaml`` (see :func:`save_map_files`)."""

@@ -54,7 +54,7 @@ class ExplorerNode:
         self.explorer = None
         self.turn = 0.0           # rad/s the last decision turns on the spot (no waypoint)
         # Each scan is mapped with the pose at its own stamp (no smeared walls).
-        self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
+        self.poses = self._pose_history()
         self.goal_time = None
         self.last_state = None    # the last decision's state (transitions are logged)
         self.lag_reported = False  # a scan skipped for want of odometry at its stamp was said
@@ -108,6 +108,11 @@ class ExplorerNode:
         rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
                       self.p.odom_frame, self.explorer_params.method)
 
+    def _pose_history(self):
+        """An empty history of odometry poses (at start, after a clock jump or a new
+        odometry stream)."""
+        return PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
+
     def _restart(self, goal_xy):
         """A new exploration toward ``goal_xy`` (under the lock)."""
         self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
@@ -123,7 +128,7 @@ class ExplorerNode:
         then = "" if goal is None else "; exploration restarted toward (%.2f, %.2f)" % tuple(goal)
         if not self.inputs.clock_moved_back(msg.header.stamp.to_sec(), then):
             return
-        self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
+        self.poses = self._pose_history()
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
         self.pub_cmd.publish(Twist())
         if goal is not None:
@@ -163,7 +168,7 @@ class ExplorerNode:
             pose = self.inputs.odometry(msg)
             if pose is not None:
                 if self.inputs.odom_gate.resettled is not None:  # a new stream: the old
-                    self.poses = PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
+                    self.poses = self._pose_history()
                 self.poses.add(self.inputs.odom_stamp, pose)
 
     def on_contact(self, msg):
@@ -240,12 +245,11 @@ class ExplorerNode:
             self.end(decision)
         elif self.p.controller == "simple":
             now = rospy.get_time()
-            age = self.inputs.odom_age()  # on the wall clock (see policy_node)
             v, w = decision_command(decision.waypoint, decision.turn,
                                     lambda waypoint: go_to_point(self.controller, pose,
                                                                  waypoint, beams))
             v, w = self.safety.filter(now, v, w, beams.points(), now,
-                                      None if age is None else now - age)
+                                      self.inputs.odom_time(now))
             cmd = Twist()
             cmd.linear.x, cmd.angular.z = v, w
             self.pub_cmd.publish(cmd)

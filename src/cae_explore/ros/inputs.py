@@ -146,6 +146,9 @@ class SensorInputs:
         return (self.scan_wall is None or wall - self.scan_wall > limit
                 or self.odom_wall is None or wall - self.odom_wall > limit)
 
-    def odom_age(self):
-        """s of wall time since the last accepted odometry (None: none yet)."""
-        return None if self.odom_wall is None else time.monotonic() - self.odom_wall
+    def odom_time(self, now):
+        """When the last accepted odometry arrived, on the clock of ``now`` (s, ROS time):
+        ``now`` less its age on the wall clock, so that the core's stale checks hold at
+        any real-time factor and a stopped ``/clock`` cannot make it look fresh (None:
+        none yet)."""
+        return None if self.odom_wall is None else now - (time.monotonic() - self.odom_wall)

@@ -105,14 +105,10 @@ class PolicyNode:
         self.publish(v, w)
 
     def _command(self, now, beams):
-        # Ages on the wall clock: at any real-time factor, and a stopped /clock cannot
-        # make old odometry look fresh. The core compares stamps with now: it gets
-        # now - age.
-        age = self.inputs.odom_age()
-        odom_time = None if age is None else now - age
+        odom_time = self.inputs.odom_time(now)  # its age on the wall clock
         pose = self.inputs.pose
         fresh = odom_time is not None and now - odom_time <= self.driver.params.stale_after
-        if self.idle or not fresh:  # the driver's own stop
+        if not fresh:  # the driver's own stop
             v, w = self.driver.command(now, beams, now, pose, odom_time, None)
         else:
             v, w = decision_command(

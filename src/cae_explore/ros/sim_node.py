@@ -177,29 +177,33 @@ class SimNode:
         """ROS time, s: keeps running across resets."""
         return self.clock_offset + self.sim.time
 
+    def wait_for_answers(self):
+        """(lockstep) Wait for the last scan's command and decision, at most
+        ``lockstep_timeout`` s; returns the wall time waited, s."""
+        start = time.monotonic()
+        deadline = start + self.params.lockstep_timeout
+        while self.waiting() and not rospy.is_shutdown():
+            left = deadline - time.monotonic()
+            if left <= 0 or not self.answered.wait(left):
+                break  # no answer: go on at the normal pace
+        return time.monotonic() - start
+
     def spin(self):
         """Step in sim time, paced against the wall clock by the real-time factor."""
         rtf = self.params.real_time_factor
         wall0, sim0 = time.monotonic(), self.now()
         while not rospy.is_shutdown():
             if self.params.lockstep and (self.commands_seen == 0 or self.decided_stamp is None):
-                # No controller and explorer yet: the world waits at its start (time stands still, the
-                # start is published once a scan period) so a slow start changes nothing.
+                # No controller and explorer yet: the world waits at its start (time
+                # stands still, the start is published once a scan period), so a slow
+                # start changes nothing.
                 self.publish(self.result, True, True, True)
                 time.sleep(1.0 / self.sim.laser.rate_hz)
                 wall0, sim0 = time.monotonic(), self.now()
                 continue
             self.step()
-            if self.params.lockstep and self.commands_seen > 0:
-                # Wait for this scan's command (a controller is there: one came before);
-                # the time waited does not count against the pace.
-                waited_from = time.monotonic()
-                deadline = waited_from + self.params.lockstep_timeout
-                while self.waiting() and not rospy.is_shutdown():
-                    left = deadline - time.monotonic()
-                    if left <= 0 or not self.answered.wait(left):
-                        break  # no answer: go on at the normal pace
-                wall0 += time.monotonic() - waited_from
+            if self.params.lockstep:
+                wall0 += self.wait_for_answers()  # the time waited does not count
             if rtf > 0:
                 ahead = (self.now() - sim0) / rtf - (time.monotonic() - wall0)
                 if ahead > 0:
