@@ -35,12 +35,13 @@ MATCH, SIGHT, OLD = 0.35, 8.0, 0.5  # m, m, s
 
 
 def visible(beams, gt_pose, people):
-    """Indices of the ``people`` ``(P, 5)`` (world frame) the laser sees within SIGHT."""
+    """Indices of the ``people`` ``(P, 5)`` (world frame) the laser sees: within SIGHT and
+    the laser's range, in its field of view, and not behind something nearer."""
     seen = []
     rel = to_local(gt_pose, people[:, :2]) - beams.origin if len(people) else np.zeros((0, 2))
     for i, (px, py) in enumerate(rel):
         dist = math.hypot(px, py)
-        if dist > SIGHT:
+        if dist > SIGHT or dist - people[i, 4] > beams.range_max:
             continue
         off = np.abs((beams.angle - math.atan2(py, px) + math.pi) % (2 * math.pi) - math.pi)
         j = int(np.argmin(off))

@@ -44,9 +44,10 @@ def test_too_wide_and_too_far_segments_are_not_people():
     assert len(detect_people(scan_of([(3.0, 0.0, 0.25)]), (0, 0, 0), far).xy) == 0
 
 
-def detections(*xy):
+def detections(*xy, static=False, dynamic=False):
     xy = np.array(xy, np.float64).reshape(-1, 2)
-    return Detections(xy, np.full(len(xy), 0.25), np.zeros(len(xy), bool))
+    return Detections(xy, np.full(len(xy), 0.25), np.full(len(xy), dynamic),
+                      np.full(len(xy), static))
 
 
 def test_a_walking_person_becomes_one_track_with_its_velocity():
@@ -64,6 +65,31 @@ def test_something_that_never_moves_is_not_a_person():
     for k in range(30):
         people = tracker.update(0.1 * k, detections((2.0, 0.0)))
     assert people == [] and len(tracker.tracks) == 1
+
+
+def test_a_segment_sliding_along_structure_is_not_a_person():
+    # An occlusion edge slides along a wall as the robot moves: it moves, but on cells the
+    # map has hit scan after scan.
+    tracker = PeopleTracker()
+    for k in range(21):
+        people = tracker.update(0.1 * k, detections((1.0 + 0.1 * k, 0.0), static=True))
+    assert people == [] and len(tracker.tracks) == 1
+
+
+def test_a_standing_person_on_free_floor_is_a_person():
+    tracker = PeopleTracker(PeopleParams(dynamic_hits=3))
+    people = [tracker.update(0.1 * k, detections((2.0, 0.0), dynamic=True)) for k in range(4)]
+    assert [len(p) for p in people] == [0, 0, 1, 1]  # reported at its third detection
+
+
+def test_a_person_who_stood_long_is_found_again_when_walking():
+    tracker = PeopleTracker()
+    for k in range(50):  # 5 s standing: the map holds its cells occupied
+        people = tracker.update(0.1 * k, detections((2.0, 0.0), static=True))
+    assert people == []
+    for k in range(50, 80):  # then walks off at 1 m/s over floor that is not yet static
+        people = tracker.update(0.1 * k, detections((2.0 + 0.1 * (k - 50), 0.0)))
+    assert len(people) == 1 and people[0].velocity[0] > 0.8
 
 
 def test_two_people_crossing_keep_their_ids():

@@ -5,20 +5,24 @@ into segments wherever two neighbouring hits lie more than ``segment_gap`` apart
 spacing of the beams at that range) or a beam without a hit lies between them. A segment
 of at least ``min_points`` hits whose end-to-end width lies in ``[min_width, max_width]``
 (a leg, a body or a pair of legs) and whose mean range is within ``max_range`` is a
-candidate person. The laser sees the near side of a body: its centre is put half a radius
-behind the points' mean, along the ray, and its radius is half the width. With the
-explorer's map, a segment on cells hit scan after scan (``static_logodds``) is structure,
-not a person; with ``use_map``, one on cells the map holds free is marked ``dynamic``.
+candidate person. The laser sees the near side of a body: its centre is put behind the
+points' mean, along the ray, by pi/4 of its radius (the mean depth of a disc's near half
+seen at an even lateral spacing), and its radius is half the width. With the explorer's
+map, a segment mostly on cells hit scan after scan (``static_logodds``) is marked
+``static``; one mostly on cells the map holds free is marked ``dynamic`` (something came
+where there was nothing).
 
 **Tracking** (:class:`PeopleTracker`). One constant-velocity Kalman filter per track in
 the odom frame (state ``x, y, vx, vy``; white-noise acceleration ``accel_std``), detections
 assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``) on the
 distance to each track's prediction, gated at ``gate``. A detection left over starts a
 tentative track; a track is reported once it has ``confirm_hits`` detections and is a
-person: it has moved (``min_travel`` from where it was first seen, faster than
-``moving_speed``) or is dynamic, so that a table leg or a wall corner of person size is
-not one. A track without a detection for
-``max_coast`` s dies.
+person: it is dynamic (one of its detections lay on free cells), or it has moved
+(``min_travel`` from where it was first seen, faster than ``moving_speed``) while most of
+its detections were not static. So a wall corner or a table edge whose segment slides as
+the robot moves (an occlusion boundary) is not a person, and a person standing still on
+cells the map has come to hold occupied is found again as soon as it walks. A track
+without a detection for ``max_coast`` s dies.
 
 The filter is our own (twenty lines of numpy) rather than filterpy's: the nodes run on the
 distribution's Python with its packages only, and filterpy is not among them. The values
@@ -52,10 +56,14 @@ class PeopleParams:
             where it was first seen is a person (segments of walls and furniture jitter,
             but stay).
         static_logodds: with the map, a segment whose cells mostly hold at least this
-            log-odds (hit scan after scan: a wall, a table) is not a detection; a person
-            passing marks a cell once or twice before the next rays clear it.
-        use_map: also count a track as a person when its detections lay where the map is
-            free (a person standing still is then found once the map has seen the floor).
+            log-odds (hit scan after scan: a wall, a table) is static; a track of mostly
+            static detections is structure unless it is dynamic.
+        dynamic_hits: detections on free cells that make a track dynamic (one can be a
+            cell a grazing ray cleared beside a wall).
+        static_window, max_static_share: s and share; a track whose recent detections
+            (an exponential average over this window) were more often static than this
+            is structure, and is not reported whatever else it shows (a person standing
+            long is then structure until they walk off).
     """
 
     segment_gap: float = 0.15
@@ -70,9 +78,11 @@ class PeopleParams:
     confirm_hits: int = 3
     max_coast: float = 0.6
     moving_speed: float = 0.25
-    min_travel: float = 0.5
+    min_travel: float = 0.3
     static_logodds: float = 3.0
-    use_map: bool = False
+    dynamic_hits: int = 3
+    static_window: float = 2.0
+    max_static_share: float = 0.8
 
     def __post_init__(self):
         check_number("people.segment_gap", self.segment_gap, 0, 2, "m", low_open=True)
@@ -90,16 +100,21 @@ class PeopleParams:
         check_number("people.moving_speed", self.moving_speed, 0, 10, "m/s")
         check_number("people.min_travel", self.min_travel, 0, 10, "m")
         check_number("people.static_logodds", self.static_logodds, 0, 100)
+        check_int("people.dynamic_hits", self.dynamic_hits, 1, 1000)
+        check_number("people.static_window", self.static_window, 0, 60, "s", low_open=True)
+        check_number("people.max_static_share", self.max_static_share, 0, 1)
 
 
 @dataclass
 class Detections:
     """People seen in one scan, odom frame: ``xy`` ``(K, 2)`` m, ``radius`` ``(K,)`` m,
-    ``dynamic`` ``(K,)`` bool (seen where the map was free)."""
+    ``dynamic`` ``(K,)`` bool (seen where the map was free), ``static`` ``(K,)`` bool (seen
+    on cells the map has hit scan after scan)."""
 
     xy: np.ndarray
     radius: np.ndarray
     dynamic: np.ndarray
+    static: np.ndarray
 
 
 def detect_people(beams, pose, params=PeopleParams(), grid=None):
@@ -107,7 +122,7 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     ``pose`` ``(x, y, yaw)`` (odom frame), as :class:`Detections`; ``grid``: the
     explorer's :class:`~cae_explore.mapping.OccupancyGrid` (None: nothing is dynamic)."""
     points = beams.points()
-    empty = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool))
+    empty = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool))
     if len(points) < params.min_points:
         return empty
     index = np.flatnonzero(beams.hit)
@@ -127,40 +142,42 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     mean_range = np.hypot(mean[:, 0], mean[:, 1])
     keep = ((count >= params.min_points) & (width >= params.min_width)
             & (width <= params.max_width) & (mean_range <= params.max_range))
-    seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
-    if grid is not None:
-        world = to_parent(pose, points)
-        static = grid.logodds_at(world) >= params.static_logodds
-        keep &= np.bincount(seg_of, weights=static, minlength=len(starts)) < 0.5 * count
     if not keep.any():
         return empty
     radius = 0.5 * width[keep]
     along = mean[keep] / np.maximum(mean_range[keep], 1e-9)[:, None]
-    centre = mean[keep] + 0.5 * radius[:, None] * along + beams.origin
+    centre = mean[keep] + (math.pi / 4) * radius[:, None] * along + beams.origin
     xy = to_parent(pose, centre)
-    dynamic = np.zeros(len(xy), bool)
-    if grid is not None and params.use_map:
-        # Where the map says free (it was seen free more often than hit, this scan's hit
-        # included): something came where there was nothing. A person standing since the
-        # first scan is found once it moves.
-        free = grid.free_at(world)
-        free_share = np.bincount(seg_of, weights=free, minlength=len(starts)) / count
-        dynamic = free_share[keep] >= 0.5
-    return Detections(xy, radius, dynamic)
+    dynamic = static = np.zeros(len(xy), bool)
+    if grid is not None:
+        seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
+        world = to_parent(pose, points)
+        logodds = grid.logodds_at(world)
+
+        def share(flags):
+            return (np.bincount(seg_of, weights=flags, minlength=len(starts)) / count)[keep]
+
+        static = share(logodds >= params.static_logodds) >= 0.5
+        # (this scan's hit is in the map already: free now means seen free several times;
+        # the map's was_free is not used, as grazing rays clear the edges of small obstacles)
+        dynamic = share(logodds <= grid.params.free_threshold_logodds) >= 0.5
+    return Detections(xy, radius, dynamic, static)
 
 
 class Track:
     """One person: ``id``; ``state`` ``(4,)`` ``x, y, vx, vy`` (m, m/s, odom frame);
-    ``covariance`` ``(4, 4)``; ``radius`` m; ``hits``; ``born`` and ``seen_at`` s;
-    ``dynamic``."""
+    ``covariance`` ``(4, 4)``; ``radius`` m; ``hits`` and ``static_hits`` (detections, and
+    those on static cells); ``born`` and ``seen_at`` s; ``dynamic``."""
 
-    def __init__(self, track_id, xy, radius, time, dynamic, params):
+    def __init__(self, track_id, xy, radius, time, dynamic, static, params):
         self.id = track_id
         self.state = np.array([xy[0], xy[1], 0.0, 0.0])
         r2, v2 = params.measurement_std ** 2, params.initial_speed_std ** 2
         self.covariance = np.diag([r2, r2, v2, v2])
         self.radius = float(radius)
         self.hits, self.seen_at, self.time, self.dynamic = 1, time, time, bool(dynamic)
+        self.static_hits, self.dynamic_hits = int(static), int(dynamic)
+        self.static_share = float(static)  # recent share of static detections
         self.born_at = np.array(xy, np.float64)  # where it was first seen, m
         self.born = time  # s
 
@@ -178,9 +195,10 @@ class Track:
         return float(np.hypot(*(self.state[:2] - self.born_at)))
 
     def predict(self, time, accel_std):
+        """Move the state on to ``time`` s; returns the step, s."""
         dt = time - self.time
         if dt <= 0.0:
-            return
+            return 0.0
         f = np.eye(4)
         f[0, 2] = f[1, 3] = dt
         # Discrete white-noise acceleration, per axis: G = [dt^2/2, dt], Q = q G G^T.
@@ -192,10 +210,11 @@ class Track:
         self.state = f @ self.state
         self.covariance = f @ self.covariance @ f.T + noise
         self.time = time
+        return dt
 
-    def correct(self, xy, radius, dynamic, measurement_std):
+    def correct(self, xy, radius, dynamic, static, params, dt):
         p = self.covariance
-        s = p[:2, :2] + measurement_std ** 2 * np.eye(2)  # H P H^T + R, H = [I 0]
+        s = p[:2, :2] + params.measurement_std ** 2 * np.eye(2)  # H P H^T + R, H = [I 0]
         gain = p[:, :2] @ np.linalg.inv(s)
         self.state = self.state + gain @ (np.asarray(xy) - self.state[:2])
         self.covariance = p - gain @ p[:2, :]
@@ -203,6 +222,10 @@ class Track:
         self.hits += 1
         self.seen_at = self.time
         self.dynamic |= bool(dynamic)
+        self.static_hits += int(static)
+        weight = 1.0 - math.exp(-dt / params.static_window)
+        self.static_share += weight * (float(static) - self.static_share)
+        self.dynamic_hits += int(dynamic)
 
 
 class PeopleTracker:
@@ -216,8 +239,7 @@ class PeopleTracker:
     def update(self, time, detections):
         """Take one scan's :class:`Detections` at ``time`` (s); returns :meth:`people`."""
         p = self.params
-        for track in self.tracks:
-            track.predict(time, p.accel_std)
+        steps = [track.predict(time, p.accel_std) for track in self.tracks]
         used = np.zeros(len(detections.xy), bool)
         if self.tracks and len(detections.xy):
             predicted = np.array([t.position for t in self.tracks])
@@ -227,21 +249,25 @@ class PeopleTracker:
             for r, c in zip(rows, cols):
                 if cost[r, c] <= p.gate:
                     self.tracks[r].correct(detections.xy[c], detections.radius[c],
-                                           detections.dynamic[c], p.measurement_std)
+                                           detections.dynamic[c], detections.static[c],
+                                           p, steps[r])
                     used[c] = True
         for k in np.flatnonzero(~used):
             self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
-                                     detections.dynamic[k], p))
+                                     detections.dynamic[k], detections.static[k], p))
             self.next_id += 1
         self.tracks = [t for t in self.tracks if time - t.seen_at <= p.max_coast]
         return self.people()
 
     def people(self):
-        """The confirmed tracks that are people (dynamic, or moving), oldest first."""
+        """The confirmed tracks that are people, oldest first: not recently static, and
+        dynamic or moving."""
         p = self.params
         return [t for t in self.tracks if t.hits >= p.confirm_hits
-                and (t.dynamic or (t.travelled >= p.min_travel
-                                   and math.hypot(*t.velocity) > p.moving_speed))]
+                and t.static_share <= p.max_static_share
+                and (t.dynamic_hits >= p.dynamic_hits
+                     or (t.travelled >= p.min_travel
+                         and math.hypot(*t.velocity) > p.moving_speed))]
 
     def reset(self):
         self.tracks = []
