@@ -86,6 +86,10 @@ def build_parser():
         parser_.add_argument("--safety", action="store_true",
                              help="pass the actions through the safety layer first, as the "
                                   "policy node does")
+        parser_.add_argument("--shield", choices=("on", "off"), default="off",
+                             help="on: track people from the laser and pass the actions "
+                                  "through the time-to-collision shield, then the safety "
+                                  "layer, as the policy node does (default off)")
     pt = _command(sub, "plot-training", cmd_plot_training,
                   "average-reward curves from training logs")
     pt.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
@@ -280,10 +284,12 @@ def cmd_eval(args):
     summaries = []
     for world in worlds:
         for model in args.models:
-            stem = Path(model).stem + ("_safety" if args.safety else "")
+            shield = args.shield == "on"
+            stem = Path(model).stem + ("_shield" if shield else "_safety" if args.safety else "")
             csv_path = out / f"{stem}_{Path(world).stem}.csv" if out else None
             summaries.append(evaluate(model, world, args.episodes, max_steps=args.max_steps,
-                                      per_episode_csv=csv_path, safety=args.safety))
+                                      per_episode_csv=csv_path, safety=args.safety,
+                                      shield=shield))
             print(jsonout.dumps(asdict(summaries[-1])), flush=True)
     table = summaries_table(summaries)
     print(table)

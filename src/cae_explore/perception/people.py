@@ -19,10 +19,11 @@ distance to each track's prediction, gated at ``gate``. A detection left over st
 tentative track; a track is reported once it has ``confirm_hits`` detections and is a
 person: it is dynamic (one of its detections lay on free cells), or it has moved
 (``min_travel`` from where it was first seen, faster than ``moving_speed``) while most of
-its detections were not static. So a wall corner or a table edge whose segment slides as
+its recent detections were not static; once a person, it stays one while it lives (people
+stop to let others pass, and turn round). So a wall corner or a table edge whose segment slides as
 the robot moves (an occlusion boundary) is not a person, and a person standing still on
 cells the map has come to hold occupied is found again as soon as it walks. A track
-without a detection for ``max_coast`` s dies.
+without a detection for ``max_coast`` s dies (``max_coast_unseen`` out of the laser's view).
 
 The filter is our own (twenty lines of numpy) rather than filterpy's: the nodes run on the
 distribution's Python with its packages only, and filterpy is not among them. The values
@@ -35,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ..frames import to_parent
+from ..frames import to_local, to_parent
 from ..params import check_int, check_number
 
 
@@ -51,7 +52,10 @@ class PeopleParams:
         measurement_std: m, the detections' position noise.
         initial_speed_std: m/s, a new track's velocity uncertainty.
         confirm_hits: detections before a track is reported.
-        max_coast: s a track lives on without a detection.
+        max_coast: s a track lives on without a detection where the laser looks.
+        max_coast_unseen: s a track lives on without a detection once its prediction lies
+            out of the laser's view (behind the robot, beyond its range): a person who
+            walked round the robot is still there, and the shield must still see them.
         moving_speed, min_travel: m/s and m; a track this fast that has gone this far from
             where it was first seen is a person (segments of walls and furniture jitter,
             but stay).
@@ -77,6 +81,7 @@ class PeopleParams:
     initial_speed_std: float = 1.0
     confirm_hits: int = 3
     max_coast: float = 0.6
+    max_coast_unseen: float = 2.0
     moving_speed: float = 0.25
     min_travel: float = 0.3
     static_logodds: float = 3.0
@@ -97,6 +102,7 @@ class PeopleParams:
                      low_open=True)
         check_int("people.confirm_hits", self.confirm_hits, 1, 100)
         check_number("people.max_coast", self.max_coast, 0, 10, "s", low_open=True)
+        check_number("people.max_coast_unseen", self.max_coast_unseen, self.max_coast, 30, "s")
         check_number("people.moving_speed", self.moving_speed, 0, 10, "m/s")
         check_number("people.min_travel", self.min_travel, 0, 10, "m")
         check_number("people.static_logodds", self.static_logodds, 0, 100)
@@ -109,12 +115,28 @@ class PeopleParams:
 class Detections:
     """People seen in one scan, odom frame: ``xy`` ``(K, 2)`` m, ``radius`` ``(K,)`` m,
     ``dynamic`` ``(K,)`` bool (seen where the map was free), ``static`` ``(K,)`` bool (seen
-    on cells the map has hit scan after scan)."""
+    on cells the map has hit scan after scan); ``beams`` and ``pose``: the scan and the
+    robot's odom pose they came from (None: everywhere is in view)."""
 
     xy: np.ndarray
     radius: np.ndarray
     dynamic: np.ndarray
     static: np.ndarray
+    beams: object = None
+    pose: tuple = None
+
+    def in_view(self, xy):
+        """``(N,)`` bool: whether the laser could have seen the odom-frame points ``xy``
+        ``(N, 2)``: within its range and between its beams (True without a scan)."""
+        xy = np.asarray(xy, np.float64).reshape(-1, 2)
+        if self.beams is None:
+            return np.ones(len(xy), bool)
+        rel = to_local(self.pose, xy) - self.beams.origin
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        off = np.abs((self.beams.angle[None, :] - bearing[:, None] + math.pi) % (2 * math.pi)
+                     - math.pi).min(axis=1)
+        step = np.abs(np.diff(self.beams.angle[:2])) if len(self.beams.angle) > 1 else [0.1]
+        return (np.hypot(rel[:, 0], rel[:, 1]) <= self.beams.range_max) & (off <= 2 * step[0])
 
 
 def detect_people(beams, pose, params=PeopleParams(), grid=None):
@@ -122,7 +144,8 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     ``pose`` ``(x, y, yaw)`` (odom frame), as :class:`Detections`; ``grid``: the
     explorer's :class:`~cae_explore.mapping.OccupancyGrid` (None: nothing is dynamic)."""
     points = beams.points()
-    empty = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool))
+    empty = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
+                       beams, pose)
     if len(points) < params.min_points:
         return empty
     index = np.flatnonzero(beams.hit)
@@ -161,7 +184,7 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
         # (this scan's hit is in the map already: free now means seen free several times;
         # the map's was_free is not used, as grazing rays clear the edges of small obstacles)
         dynamic = share(logodds <= grid.params.free_threshold_logodds) >= 0.5
-    return Detections(xy, radius, dynamic, static)
+    return Detections(xy, radius, dynamic, static, beams, pose)
 
 
 class Track:
@@ -178,6 +201,7 @@ class Track:
         self.hits, self.seen_at, self.time, self.dynamic = 1, time, time, bool(dynamic)
         self.static_hits, self.dynamic_hits = int(static), int(dynamic)
         self.static_share = float(static)  # recent share of static detections
+        self.reported = False  # found to be a person once
         self.born_at = np.array(xy, np.float64)  # where it was first seen, m
         self.born = time  # s
 
@@ -256,18 +280,24 @@ class PeopleTracker:
             self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
                                      detections.dynamic[k], detections.static[k], p))
             self.next_id += 1
-        self.tracks = [t for t in self.tracks if time - t.seen_at <= p.max_coast]
+        unseen = time - np.array([t.seen_at for t in self.tracks])
+        if len(unseen):
+            hidden = ~detections.in_view([t.position for t in self.tracks])
+            limit = np.where(hidden, p.max_coast_unseen, p.max_coast)
+            self.tracks = [t for t, u, lim in zip(self.tracks, unseen, limit) if u <= lim]
         return self.people()
 
     def people(self):
         """The confirmed tracks that are people, oldest first: not recently static, and
-        dynamic or moving."""
+        dynamic or moving, or reported before (a person who stops is still a person)."""
         p = self.params
-        return [t for t in self.tracks if t.hits >= p.confirm_hits
-                and t.static_share <= p.max_static_share
-                and (t.dynamic_hits >= p.dynamic_hits
-                     or (t.travelled >= p.min_travel
-                         and math.hypot(*t.velocity) > p.moving_speed))]
+        for t in self.tracks:
+            if t.reported or t.hits < p.confirm_hits or t.static_share > p.max_static_share:
+                continue
+            t.reported = (t.dynamic_hits >= p.dynamic_hits
+                          or (t.travelled >= p.min_travel
+                              and math.hypot(*t.velocity) > p.moving_speed))
+        return [t for t in self.tracks if t.reported and t.static_share <= p.max_static_share]
 
     def reset(self):
         self.tracks = []

@@ -15,6 +15,7 @@ import numpy as np
 from ..frames import to_local, to_parent
 from ..params import check_choice, check_int, check_number
 from ..perception import check_scan
+from ..perception.people import PeopleTracker, detect_people
 from ..sim import Simulator, load_world
 from .observation import MotionCue, ObservationParams, observe, scale_action
 from .rewards import (RewardParams, repulsive_potential, static_step_reward,
@@ -27,7 +28,8 @@ class NavigationEnv(gym.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, world_path, reward="static", dt=0.1, max_steps=300, goal_tolerance=0.3,
-                 observation=ObservationParams(), rewards=RewardParams(), start=None, goal=None):
+                 observation=ObservationParams(), rewards=RewardParams(), start=None, goal=None,
+                 people=None):
         check_choice("env.reward", reward, {"static", "transfer"})
         check_number("env.dt", dt, 0.01, 1.0, "s")
         check_int("env.max_steps", max_steps, 1, 10 ** 6)
@@ -47,6 +49,9 @@ class NavigationEnv(gym.Env):
         self.action_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
         lp = self.sim.laser
         self._mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
+        # The laser people tracker on every scan (PeopleParams; None: not run), as the nodes
+        # run it: from the scans and odometry, never the simulator's ground truth.
+        self.tracker = PeopleTracker(people) if people is not None else None
 
     def set_goal_range(self, low, high):
         """Curriculum: goals are drawn (re-drawn) until their distance is in [low, high] m."""
@@ -63,13 +68,19 @@ class NavigationEnv(gym.Env):
                 break
         self.steps, self.action_prev = 0, (0.0, 0.0)
         self.motion.reset()
+        if self.tracker is not None:
+            self.tracker.reset()
         self.result = result
         self.prev_goal_distance = self._goal_distance(result)
         self.prev_potential = repulsive_potential(self._nearest(result), self.reward_params)
         return self._observe(result), {"goal_distance": self.prev_goal_distance}
 
     def step(self, action):
-        v, w = scale_action(action, self.obs_params)
+        return self.drive(*scale_action(action, self.obs_params))
+
+    def drive(self, v, w):
+        """:meth:`step` with the command itself, ``v`` m/s (backwards too) and ``w`` rad/s:
+        for a shield or safety layer between the actor and the robot."""
         result = self.sim.step(v, w, self.dt)
         self.steps += 1
         d_goal = self._goal_distance(result)
@@ -104,6 +115,17 @@ class NavigationEnv(gym.Env):
         """:class:`~cae_explore.perception.Beams` of the scan behind the last observation."""
         return self._beams
 
+    @property
+    def odom_pose(self):
+        """The robot's ``(x, y, yaw)`` by odometry at the last observation, m and rad."""
+        odom = self.result.odom
+        return (odom.x, odom.y, odom.yaw)
+
+    @property
+    def people(self):
+        """The tracker's people after the last observation (``[]`` without a tracker)."""
+        return self.tracker.people() if self.tracker is not None else []
+
     # ---------------------------------------------------------------- internals
 
     def _observe(self, result):
@@ -111,6 +133,10 @@ class NavigationEnv(gym.Env):
         beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
                            scan.ranges, scan.angle_max, self._mount)
         self._beams = beams
+        if self.tracker is not None:
+            odom = result.odom
+            pose = (odom.x, odom.y, odom.yaw)
+            self.tracker.update(result.time, detect_people(beams, pose, self.tracker.params))
         return observe(beams, to_local((gt.x, gt.y, gt.yaw), self.sim.goal), self.action_prev,
                        self.obs_params, self.motion, result.time)
 

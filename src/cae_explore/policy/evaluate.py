@@ -16,11 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from ..params import check_int
-from ..safety import SafetyLayer, SafetyParams
+from ..perception.people import PeopleParams
+from ..safety import SafetyLayer, SafetyParams, Shield, ShieldParams, people_now
 from .actor import NumpyActor
 from .config import EVAL_MAX_STEPS
 from .env import NavigationEnv
-from .observation import scale_action, unscale_action
+from .observation import scale_action
 
 UNSEEN_SEED = 2 ** 31
 
@@ -38,13 +39,17 @@ class EvalSummary:
 
 
 def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=EVAL_MAX_STEPS,
-             goal_range=None, per_episode_csv=None, safety=False):
+             goal_range=None, per_episode_csv=None, safety=False, shield=False):
+    """``shield``: the tracker, the shield and the safety layer (``safety`` is then implied)."""
     check_int("eval.episodes", episodes, 1, 10 ** 6)
     actor = NumpyActor.load(model_path)
-    env = NavigationEnv(world_path, observation=actor.observation, max_steps=max_steps)
+    env = NavigationEnv(world_path, observation=actor.observation, max_steps=max_steps,
+                        people=PeopleParams() if shield else None)
     limits = actor.observation
-    if safety:  # the layer's defaults, within the model's own speed limits
+    safety = safety or shield
+    if safety:  # the layers' defaults, within the model's own speed limits
         safety_params = SafetyParams(v_max=limits.v_max, w_max=limits.w_max)
+        shield_params = ShieldParams(v_max=limits.v_max, w_max=limits.w_max)
     if goal_range is not None:
         env.set_goal_range(*goal_range)
     events, times, closest = [], [], math.inf
@@ -52,15 +57,21 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=E
     for k in range(episodes):
         obs, _ = env.reset(seed=seed + k)
         layer = SafetyLayer(safety_params) if safety else None
+        guard = Shield(shield_params) if shield else None
         ep_closest = math.inf
         while True:
             action = actor(obs)
             if layer is not None:  # the scan and odometry are this step's: never stale
                 now = env.steps * env.dt
-                v, w = layer.filter(now, *scale_action(action, limits), env.beams.points(),
-                                    now, now)
-                action = unscale_action(v, w, limits)
-            obs, _, terminated, truncated, info = env.step(action)
+                v, w = scale_action(action, limits)
+                points = env.beams.points()
+                if guard is not None:
+                    v, w = guard.command(v, w, env.odom_pose, points,
+                                         people_now(env.people, env.result.time))
+                v, w = layer.filter(now, v, w, points, now, now)
+                obs, _, terminated, truncated, info = env.drive(v, w)
+            else:
+                obs, _, terminated, truncated, info = env.step(action)
             if len(env.result.pedestrians):
                 ep_closest = min(ep_closest, float(pedestrian_gaps(env).min()))
             if terminated or truncated:
@@ -79,7 +90,8 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=E
             writer.writeheader()
             writer.writerows(rows)
     n = len(events)
-    name = Path(model_path).name + (" + safety layer" if safety else "")
+    name = Path(model_path).name + (" + shield" if shield else
+                                    " + safety layer" if safety else "")
     return EvalSummary(model=name, world=Path(world_path).stem, episodes=n,
                        success=events.count("goal") / n, collision=events.count("collision") / n,
                        timeout=events.count("timeout") / n,

@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import check_number
-from .robot import TURTLEBOT2
+from ..params import check_number
+from ..robot import TURTLEBOT2
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,220 @@
+"""A time-to-collision shield: the controller's command, unless people or obstacles make it
+unsafe, else the safe command nearest to it.
+
+:meth:`Shield.command` scores a fixed set of ``(v, w)`` commands around the controller's
+(its own, slower ones, a stop, a slow backing-off, turns either way) by rolling each out as
+a constant arc over ``horizon`` s, every ``time_step`` s, against
+
+* **people**: the tracks, predicted at constant velocity; a command is unsafe when the
+  gap between the robot and a person (discs of ``robot_radius`` and the track's radius,
+  plus ``person_margin``) falls below zero within ``horizon``;
+* **static points**: the scan's hits (people's included), held still; a command is unsafe
+  when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s (the
+  time it needs to react and stop, and some).
+
+A gap that is already below its margin and only grows along a command does not make it
+unsafe, so the robot can always leave a tight spot the way it came. The controller's
+command passes unchanged when it is safe; else the safe command nearest to it (speeds
+scaled by the limits) is sent; when none is safe, the one whose first contact comes latest
+(the nearest of those on a tie). So a standing robot that a person walks at steps aside or
+backs off, and a robot is never stopped while a safe move exists.
+
+The laser does not see behind the robot: backing off is limited to ``back_off_speed``, and
+checked only against what the scan shows (0 turns it off). Everything is in the robot
+frame (x forward, y left), m, s, rad. The values are our choice (the paper has none): a 3 s
+constant-velocity horizon, as in the crowd-navigation planners that do as well with it as
+with learned predictors, and 0.1-0.15 m margins, a few odometry errors' worth.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..frames import to_local
+from ..params import check_int, check_number
+from ..robot import TURTLEBOT2
+
+
+@dataclass(frozen=True)
+class ShieldParams:
+    """Attributes:
+        robot_radius: m.
+        horizon: s people are predicted ahead at constant velocity.
+        static_horizon: s of driving checked against the scan's static points.
+        time_step: s between the poses of a rolled-out command.
+        person_margin: m kept between the robot and a person, beyond both radii.
+        min_person_radius: m; a track's radius is taken at least this (the laser sees
+            a leg or the near side of a body).
+        static_margin: m kept between the robot and a scan hit.
+        back_off_speed: m/s of the backing-off commands (0: never back off).
+        speed_steps, turn_steps: how many forward speeds in ``(0, v_max]`` and turn rates
+            in ``(0, w_max]`` (each way) make the command set, besides the controller's
+            own, a stop and straight ahead.
+        v_max (m/s), w_max (rad/s): the fastest commands of the set.
+    """
+
+    robot_radius: float = TURTLEBOT2.radius
+    horizon: float = 3.0
+    static_horizon: float = 0.8
+    time_step: float = 0.1
+    person_margin: float = 0.15
+    min_person_radius: float = 0.15
+    static_margin: float = 0.10
+    back_off_speed: float = 0.1
+    speed_steps: int = 4
+    turn_steps: int = 3
+    v_max: float = TURTLEBOT2.v_max
+    w_max: float = TURTLEBOT2.w_max
+
+    def __post_init__(self):
+        check_number("shield.robot_radius", self.robot_radius, 0, 5, "m", low_open=True)
+        check_number("shield.horizon", self.horizon, 0, 20, "s", low_open=True)
+        check_number("shield.static_horizon", self.static_horizon, 0, 20, "s", low_open=True)
+        check_number("shield.time_step", self.time_step, 0.01,
+                     min(self.horizon, self.static_horizon), "s")
+        check_number("shield.person_margin", self.person_margin, 0, 2, "m")
+        check_number("shield.min_person_radius", self.min_person_radius, 0, 2, "m")
+        check_number("shield.static_margin", self.static_margin, 0, 2, "m")
+        check_number("shield.back_off_speed", self.back_off_speed, 0, self.v_max, "m/s")
+        check_int("shield.speed_steps", self.speed_steps, 1, 20)
+        check_int("shield.turn_steps", self.turn_steps, 1, 20)
+        check_number("shield.v_max", self.v_max, 0, 10, "m/s", low_open=True)
+        check_number("shield.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
+
+
+@dataclass
+class People:
+    """People in the odom frame at one time: ``xy`` and ``velocity`` ``(P, 2)`` m and m/s,
+    ``radius`` ``(P,)`` m."""
+
+    xy: np.ndarray
+    velocity: np.ndarray
+    radius: np.ndarray
+
+    @classmethod
+    def none(cls):
+        return cls(np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0))
+
+
+def people_now(tracks, time):
+    """:class:`People` from tracks (anything with ``position``, ``velocity``, ``radius`` and
+    ``time``, s, the time of its state), moved on at constant velocity to ``time`` s;
+    tracks with non-finite numbers are left out."""
+    if not tracks:
+        return People.none()
+    xy = np.array([t.position for t in tracks], np.float64).reshape(-1, 2)
+    vel = np.array([t.velocity for t in tracks], np.float64).reshape(-1, 2)
+    radius = np.array([t.radius for t in tracks], np.float64)
+    ahead = np.array([max(time - t.time, 0.0) for t in tracks])
+    xy = xy + vel * ahead[:, None]
+    ok = np.isfinite(xy).all(axis=1) & np.isfinite(vel).all(axis=1) & np.isfinite(radius)
+    return People(xy[ok], vel[ok], radius[ok])
+
+
+class Shield:
+    """``last_reason``: why the last command was changed: ``None``, ``"people"``,
+    ``"static"`` or ``"not finite"``."""
+
+    def __init__(self, params=ShieldParams()):
+        self.params = params
+        self.last_reason = None
+        p = params
+        self.times = np.arange(0.0, p.horizon + 1e-9, p.time_step)  # (T,)
+        self.static_steps = int(round(p.static_horizon / p.time_step)) + 1
+
+    def commands(self, v, w):
+        """``(C, 2)`` the command set: the controller's ``(v, w)`` first."""
+        p = self.params
+        speeds = [v, 0.0] + [p.v_max * (k + 1) / p.speed_steps for k in range(p.speed_steps)]
+        if p.back_off_speed > 0.0:
+            speeds.append(-p.back_off_speed)
+        turns = [w, 0.0]
+        for k in range(p.turn_steps):
+            turns += [p.w_max * (k + 1) / p.turn_steps, -p.w_max * (k + 1) / p.turn_steps]
+        grid = np.array([(a, b) for a in speeds for b in turns], np.float64)
+        return np.vstack([[v, w], grid[1:]])  # (the first pair of the grid is (v, w))
+
+    def rollout(self, commands):
+        """``(C, T, 2)`` robot positions along each command's arc at ``self.times``."""
+        v, w = commands[:, 0, None], commands[:, 1, None]
+        t = self.times[None, :]
+        turning = np.abs(w) > 1e-6
+        safe_w = np.where(turning, w, 1.0)
+        x = np.where(turning, v * np.sin(safe_w * t) / safe_w, v * t)
+        y = np.where(turning, v * (1.0 - np.cos(safe_w * t)) / safe_w, 0.0)
+        return np.stack([x, y], axis=-1)
+
+    @staticmethod
+    def first_intrusion(gap, times):
+        """``(C,)`` the first time each row of ``gap`` ``(C, T)`` (m) falls below zero while
+        below its start (an intrusion that only shrinks is none); inf for none."""
+        closing = (gap < 0.0) & (gap < gap[:, :1] - 1e-3)
+        first = np.argmax(closing, axis=1)
+        return np.where(closing.any(axis=1), times[first], np.inf)
+
+    def command(self, v, w, pose, points, people):
+        """The command to send: ``(v, w)`` m/s and rad/s, always finite.
+
+        Args:
+            v, w: the controller's command.
+            pose: the robot's ``(x, y, yaw)`` in the odom frame, m and rad.
+            points: ``(H, 2)`` the scan's hits in the robot frame, m.
+            people: :class:`People` in the odom frame, now.
+        """
+        p = self.params
+        self.last_reason = None
+        v, w = float(v), float(w)
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.last_reason = "not finite"
+            v, w = 0.0, 0.0
+        v = min(max(v, -p.v_max), p.v_max)
+        w = min(max(w, -p.w_max), p.w_max)
+        commands = self.commands(v, w)
+        path = self.rollout(commands)  # (C, T, 2)
+        person_hit = self._people_contact(path, pose, people)
+        static_hit = self._static_contact(path[:, :self.static_steps], points)
+        first = np.minimum(person_hit, static_hit)
+        safe = np.isinf(first)
+        if safe[0]:
+            return v, w
+        if self.last_reason is None:
+            self.last_reason = "people" if person_hit[0] <= static_hit[0] else "static"
+        distance = (np.abs(commands[:, 0] - v) / p.v_max + np.abs(commands[:, 1] - w) / p.w_max)
+        if safe.any():
+            best = np.flatnonzero(safe)[np.argmin(distance[safe])]
+        else:  # the latest first contact, then the nearest command
+            latest = np.flatnonzero(first == first.max())
+            best = latest[np.argmin(distance[latest])]
+        return float(commands[best, 0]), float(commands[best, 1])
+
+    def _people_contact(self, path, pose, people):
+        """``(C,)`` s to each command's first intrusion on a person (inf: none)."""
+        p = self.params
+        if len(people.xy) == 0:
+            return np.full(len(path), np.inf)
+        xy = to_local(pose, people.xy)
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        vel = people.velocity @ np.array([[c, -s], [s, c]])  # odom -> robot frame
+        ahead = xy[None, :, :] + self.times[:, None, None] * vel[None, :, :]  # (T, P, 2)
+        reach = p.robot_radius + np.maximum(people.radius, p.min_person_radius) + p.person_margin
+        d = np.hypot(path[:, :, None, 0] - ahead[None, :, :, 0],
+                     path[:, :, None, 1] - ahead[None, :, :, 1])  # (C, T, P)
+        gap = d - reach[None, None, :]
+        # each person on its own: a gap to one that grows does not excuse another
+        firsts = [self.first_intrusion(gap[:, :, k], self.times) for k in range(gap.shape[2])]
+        return np.min(firsts, axis=0)
+
+    def _static_contact(self, path, points):
+        """``(C,)`` s to each command's first intrusion within ``static_margin`` of a hit."""
+        p = self.params
+        times = self.times[:path.shape[1]]
+        points = np.asarray(points, np.float64).reshape(-1, 2)
+        reach = p.robot_radius + p.static_margin
+        # only hits the fastest command could come near matter
+        far = p.v_max * p.static_horizon + reach
+        points = points[np.hypot(points[:, 0], points[:, 1]) <= far]
+        if len(points) == 0:
+            return np.full(len(path), np.inf)
+        d = np.hypot(path[:, :, None, 0] - points[None, None, :, 0],
+                     path[:, :, None, 1] - points[None, None, :, 1])
+        return self.first_intrusion(d.min(axis=2) - reach, times)

@@ -1,0 +1,107 @@
+"""The time-to-collision shield: passes safe commands, keeps off people and walls, never
+freezes a robot that can move away, never sends a non-finite command."""
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from cae_explore.errors import ParameterError
+from cae_explore.frames import to_local
+from cae_explore.safety import Shield, ShieldParams, people_now
+from cae_explore.safety.shield import People
+
+DT = 0.1
+ROBOT = ShieldParams().robot_radius
+PERSON = 0.25
+
+
+def person(x, y, vx, vy):
+    return People(np.array([[x, y]], float), np.array([[vx, vy]], float), np.array([PERSON]))
+
+
+def drive(pose, v, w, dt=DT):
+    x, y, yaw = pose
+    return (x + v * math.cos(yaw) * dt, y + v * math.sin(yaw) * dt, yaw + w * dt)
+
+
+def closed_loop(shield, controller, start, walker, walls=np.zeros((0, 2)), steps=60):
+    """The smallest robot-person gap (m, beyond both radii) and robot-wall distance over
+    ``steps`` of the shield driving after ``controller(pose)``; ``walker``: ``(x, y, vx,
+    vy)`` walking straight; ``walls``: world points."""
+    pose, (px, py, vx, vy) = start, walker
+    gap, wall = np.inf, np.inf
+    for k in range(steps):
+        here = np.array([px + vx * k * DT, py + vy * k * DT])
+        v, w = shield.command(*controller(pose), pose, to_local(pose, walls),
+                              person(*here, vx, vy))
+        assert math.isfinite(v) and math.isfinite(w)
+        pose = drive(pose, v, w)
+        here = here + DT * np.array([vx, vy])
+        gap = min(gap, math.hypot(pose[0] - here[0], pose[1] - here[1]) - ROBOT - PERSON)
+        if len(walls):
+            wall = min(wall, np.hypot(*(walls - pose[:2]).T).min() - ROBOT)
+    return gap, wall, pose
+
+
+def test_a_safe_command_passes_unchanged():
+    shield = Shield()
+    far = person(6.0, 4.0, 0.0, 0.0)
+    assert shield.command(0.4, 0.3, (0.0, 0.0, 0.0), np.zeros((0, 2)), far) == (0.4, 0.3)
+    assert shield.last_reason is None
+
+
+def test_a_standing_robot_moves_away_from_a_person_walking_at_it():
+    shield = Shield()
+    gap, _, pose = closed_loop(shield, lambda pose: (0.0, 0.0), (0.0, 0.0, 0.0),
+                               (3.0, 0.0, -1.0, 0.0))
+    assert gap > 0.0  # never touched
+    assert math.hypot(pose[0], pose[1]) > 0.2  # it moved, it did not freeze
+
+
+def test_a_robot_driving_at_a_crossing_person_yields():
+    shield = Shield()
+    # The person crosses the robot's lane 2 m ahead, arriving as the robot would.
+    gap, _, _ = closed_loop(shield, lambda pose: (0.5, 0.0), (0.0, 0.0, 0.0),
+                            (2.0, -4.0, 0.0, 1.0))
+    assert gap > 0.0
+
+
+def test_it_keeps_its_margin_from_a_wall_and_can_leave_a_tight_spot():
+    params = ShieldParams()
+    wall = np.array([[2.0, y] for y in np.linspace(-2, 2, 81)])
+    shield = Shield(params)
+    _, clearance, _ = closed_loop(shield, lambda pose: (0.5, 0.0), (0.0, 0.0, 0.0),
+                                  (50.0, 50.0, 0.0, 0.0), walls=wall)
+    assert clearance >= params.static_margin - 0.02
+    # Too close already (0.05 m from the wall): backing or turning away is allowed.
+    tight = to_local((2.0 - ROBOT - 0.05, 0.0, 0.0), wall)
+    v, w = shield.command(0.0, 2.0, (0.0, 0.0, 0.0), tight, People.none())
+    assert (v, w) == (0.0, 2.0)
+    v, _ = shield.command(0.3, 0.0, (0.0, 0.0, 0.0), tight, People.none())
+    assert v <= 0.0
+
+
+def test_it_never_sends_a_non_finite_command():
+    shield = Shield()
+    v, w = shield.command(float("nan"), 0.2, (0.0, 0.0, 0.0), np.zeros((0, 2)), People.none())
+    assert (v, w) == (0.0, 0.0) and shield.last_reason == "not finite"
+    v, w = shield.command(float("inf"), -float("inf"), (0.0, 0.0, 0.0), np.zeros((0, 2)),
+                          People.none())
+    assert math.isfinite(v) and math.isfinite(w)
+
+
+def test_people_now_moves_tracks_on_and_drops_broken_ones():
+    tracks = [SimpleNamespace(position=np.array([1.0, 0.0]), velocity=np.array([1.0, 0.0]),
+                              radius=0.2, time=9.5),
+              SimpleNamespace(position=np.array([np.nan, 0.0]), velocity=np.array([0.0, 0.0]),
+                              radius=0.2, time=10.0)]
+    now = people_now(tracks, 10.0)
+    assert np.allclose(now.xy, [[1.5, 0.0]]) and len(now.radius) == 1
+
+
+def test_parameters_are_checked():
+    with pytest.raises(ParameterError, match="shield.horizon"):
+        ShieldParams(horizon=0.0)
+    with pytest.raises(ParameterError, match="shield.back_off_speed"):
+        ShieldParams(back_off_speed=5.0)
