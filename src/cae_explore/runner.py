@@ -17,7 +17,8 @@ from .perception import check_scan
 from .planning import Explorer, ExplorerParams, GoToPointParams, go_to_point
 from .planning.controller import pursue
 from .planning.dijkstra import DijkstraFollower
-from .safety import SafetyLayer, SafetyParams
+from .perception.people import PeopleTracker, detect_people
+from .safety import SafetyLayer, SafetyParams, Shield, ShieldParams, people_now
 from .sim import Simulator, load_world
 
 
@@ -41,7 +42,7 @@ class TrialResult:
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
               explorer_params=None, controller=GoToPointParams(), on_step=None, bag=None,
-              policy=None):
+              policy=None, shield=False):
     """Run one exploration trial to its outcome.
 
     Args:
@@ -60,6 +61,10 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             controller, Dijkstra's carrot is followed by the go-to-point controller, and
             by pure pursuit (:func:`~cae_explore.planning.controller.pursue`) where that
             finds no free heading.
+        shield: track people from the scans (:mod:`~cae_explore.perception.people`, on the
+            explorer's map) and pass every command through the time-to-collision
+            :class:`~cae_explore.safety.Shield` before the safety layer, as the policy
+            node does with ``~shield``.
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
         bag: optional path: write /odom (every step), /cae_explorer/status (2 Hz and at
             the end), and the final /map and /cae_explorer/candidates there, as
@@ -88,6 +93,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         driver = PolicyDriver(NumpyActor.load(policy), DriverParams.for_robot(sim.robot))
     drive_to = _local_controller(method, driver, controller)
     safety = SafetyLayer(SafetyParams.for_robot(sim.robot))
+    guard = Shield(ShieldParams.for_robot(sim.robot)) if shield else None
+    tracker = PeopleTracker() if shield else None
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf
@@ -126,6 +133,10 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             break
         v, w = decision_command(decision.waypoint, decision.turn,
                                 lambda waypoint: drive_to(waypoint, pose, beams, result.time))
+        if guard is not None:  # (after the explorer's update: its map has this scan)
+            people = tracker.update(result.time, detect_people(beams, pose, tracker.params,
+                                                               explorer.grid))
+            v, w = guard.command(v, w, pose, beams.points(), people_now(people, result.time))
         v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
         result = sim.step(v, w, dt)
         gt = result.ground_truth

@@ -3,7 +3,9 @@ unsafe, else the safe command nearest to it.
 
 :meth:`Shield.command` scores a fixed set of ``(v, w)`` commands around the controller's
 (its own, slower ones, a stop, a slow backing-off, turns either way) by rolling each out as
-a constant arc over ``horizon`` s, every ``time_step`` s, against
+an arc over ``horizon`` s, every ``time_step`` s (from the robot's current speeds, changed
+toward the command within the acceleration limits: a command the robot cannot reach at
+once is judged by what it would do), against
 
 * **people**: the tracks, predicted at constant velocity; a command is unsafe when the
   gap between the robot and a person (discs of ``robot_radius`` and the track's radius,
@@ -15,8 +17,8 @@ a constant arc over ``horizon`` s, every ``time_step`` s, against
 A gap that is already below its margin and only grows along a command does not make it
 unsafe, so the robot can always leave a tight spot the way it came. The controller's
 command passes unchanged when it is safe; else the safe command nearest to it (speeds
-scaled by the limits) is sent; when none is safe, the one whose first contact comes latest
-(the nearest of those on a tie). So a standing robot that a person walks at steps aside or
+scaled by the limits, nearness to the previous command counted too) is sent; when none is
+safe, one clear of the walls that comes least near a person, its contact latest. So a standing robot that a person walks at steps aside or
 backs off, and a robot is never stopped while a safe move exists.
 
 The laser does not see behind the robot: backing off is limited to ``back_off_speed``, and
@@ -51,6 +53,10 @@ class ShieldParams:
             in ``(0, w_max]`` (each way) make the command set, besides the controller's
             own, a stop and straight ahead.
         v_max (m/s), w_max (rad/s): the fastest commands of the set.
+        a_max (m/s^2), alpha_max (rad/s^2): the robot's acceleration limits.
+        keep_weight: how much nearness to the shield's previous command counts against
+            nearness to the controller's when a command must be changed (so that an
+            evasion is carried through, not dithered).
     """
 
     robot_radius: float = TURTLEBOT2.radius
@@ -65,6 +71,16 @@ class ShieldParams:
     turn_steps: int = 3
     v_max: float = TURTLEBOT2.v_max
     w_max: float = TURTLEBOT2.w_max
+    a_max: float = TURTLEBOT2.a_max
+    alpha_max: float = TURTLEBOT2.alpha_max
+    keep_weight: float = 0.5
+
+    @classmethod
+    def for_robot(cls, robot, **settings):
+        """The shield's parameters for ``robot`` (its radius and speed limits), the other
+        fields from ``settings``."""
+        return cls(robot_radius=robot.radius, v_max=robot.v_max, w_max=robot.w_max,
+                   a_max=robot.a_max, alpha_max=robot.alpha_max, **settings)
 
     def __post_init__(self):
         check_number("shield.robot_radius", self.robot_radius, 0, 5, "m", low_open=True)
@@ -80,6 +96,9 @@ class ShieldParams:
         check_int("shield.turn_steps", self.turn_steps, 1, 20)
         check_number("shield.v_max", self.v_max, 0, 10, "m/s", low_open=True)
         check_number("shield.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
+        check_number("shield.a_max", self.a_max, 0, 100, "m/s^2", low_open=True)
+        check_number("shield.alpha_max", self.alpha_max, 0, 100, "rad/s^2", low_open=True)
+        check_number("shield.keep_weight", self.keep_weight, 0, 10)
 
 
 @dataclass
@@ -113,11 +132,13 @@ def people_now(tracks, time):
 
 class Shield:
     """``last_reason``: why the last command was changed: ``None``, ``"people"``,
-    ``"static"`` or ``"not finite"``."""
+    ``"static"`` or ``"not finite"``; ``previous``: the last command sent, taken as the
+    robot's current speeds."""
 
     def __init__(self, params=ShieldParams()):
         self.params = params
         self.last_reason = None
+        self.previous = (0.0, 0.0)
         p = params
         self.times = np.arange(0.0, p.horizon + 1e-9, p.time_step)  # (T,)
         self.static_steps = int(round(p.static_horizon / p.time_step)) + 1
@@ -134,14 +155,24 @@ class Shield:
         grid = np.array([(a, b) for a in speeds for b in turns], np.float64)
         return np.vstack([[v, w], grid[1:]])  # (the first pair of the grid is (v, w))
 
-    def rollout(self, commands):
-        """``(C, T, 2)`` robot positions along each command's arc at ``self.times``."""
-        v, w = commands[:, 0, None], commands[:, 1, None]
+    def rollout(self, commands, current=(0.0, 0.0)):
+        """``(C, T, 2)`` robot positions at ``self.times`` for each command, the speeds
+        moving from ``current`` ``(v, w)`` toward it within the acceleration limits."""
+        p = self.params
         t = self.times[None, :]
-        turning = np.abs(w) > 1e-6
-        safe_w = np.where(turning, w, 1.0)
-        x = np.where(turning, v * np.sin(safe_w * t) / safe_w, v * t)
-        y = np.where(turning, v * (1.0 - np.cos(safe_w * t)) / safe_w, 0.0)
+        v0, w0 = current
+        dv = np.clip(commands[:, 0, None] - v0, -p.a_max * t, p.a_max * t)
+        dw = np.clip(commands[:, 1, None] - w0, -p.alpha_max * t, p.alpha_max * t)
+        v, w = v0 + dv, w0 + dw  # (C, T) speeds at each time
+        # heading and position by the trapezoid rule over the steps
+        step = np.diff(self.times)[None, :]
+        yaw = np.concatenate([np.zeros((len(commands), 1)),
+                              np.cumsum(0.5 * (w[:, 1:] + w[:, :-1]) * step, axis=1)], axis=1)
+        vx, vy = v * np.cos(yaw), v * np.sin(yaw)
+        x = np.concatenate([np.zeros((len(commands), 1)),
+                            np.cumsum(0.5 * (vx[:, 1:] + vx[:, :-1]) * step, axis=1)], axis=1)
+        y = np.concatenate([np.zeros((len(commands), 1)),
+                            np.cumsum(0.5 * (vy[:, 1:] + vy[:, :-1]) * step, axis=1)], axis=1)
         return np.stack([x, y], axis=-1)
 
     @staticmethod
@@ -152,11 +183,13 @@ class Shield:
         first = np.argmax(closing, axis=1)
         return np.where(closing.any(axis=1), times[first], np.inf)
 
-    def command(self, v, w, pose, points, people):
+    def command(self, v, w, pose, points, people, current=None):
         """The command to send: ``(v, w)`` m/s and rad/s, always finite.
 
         Args:
             v, w: the controller's command.
+            current: the robot's ``(v, w)`` now (None: the last command this sent; pass
+                what the robot was last sent when a later layer changed it).
             pose: the robot's ``(x, y, yaw)`` in the odom frame, m and rad.
             points: ``(H, 2)`` the scan's hits in the robot frame, m.
             people: :class:`People` in the odom frame, now.
@@ -166,32 +199,47 @@ class Shield:
         v, w = float(v), float(w)
         if not (math.isfinite(v) and math.isfinite(w)):
             self.last_reason = "not finite"
-            v, w = 0.0, 0.0
+            self.previous = (0.0, 0.0)
+            return self.previous
         v = min(max(v, -p.v_max), p.v_max)
         w = min(max(w, -p.w_max), p.w_max)
         commands = self.commands(v, w)
-        path = self.rollout(commands)  # (C, T, 2)
-        person_hit = self._people_contact(path, pose, people)
+        if current is not None and np.all(np.isfinite(current)):
+            self.previous = (float(current[0]), float(current[1]))
+        path = self.rollout(commands, self.previous)  # (C, T, 2)
+        person_hit, person_gap = self._people_contact(path, pose, people)
         static_hit = self._static_contact(path[:, :self.static_steps], points)
         first = np.minimum(person_hit, static_hit)
         safe = np.isinf(first)
         if safe[0]:
+            self.previous = (v, w)
             return v, w
         if self.last_reason is None:
             self.last_reason = "people" if person_hit[0] <= static_hit[0] else "static"
-        distance = (np.abs(commands[:, 0] - v) / p.v_max + np.abs(commands[:, 1] - w) / p.w_max)
+        def nearness(a, b):
+            return np.abs(commands[:, 0] - a) / p.v_max + np.abs(commands[:, 1] - b) / p.w_max
+        distance = nearness(v, w) + p.keep_weight * nearness(*self.previous)
         if safe.any():
             best = np.flatnonzero(safe)[np.argmin(distance[safe])]
-        else:  # the latest first contact, then the nearest command
-            latest = np.flatnonzero(first == first.max())
-            best = latest[np.argmin(distance[latest])]
-        return float(commands[best, 0]), float(commands[best, 1])
+        else:
+            # Clear of the walls if it can be; then the one that comes least near a person
+            # (a step out of their way, where driving on only delays the contact), then the
+            # latest contact, then the nearest command.
+            pool = np.flatnonzero(np.isinf(static_hit))
+            if len(pool) == 0:
+                pool = np.flatnonzero(static_hit == static_hit.max())
+            pool = pool[person_gap[pool] >= person_gap[pool].max() - 0.02]
+            pool = pool[first[pool] == first[pool].max()]
+            best = pool[np.argmin(distance[pool])]
+        self.previous = (float(commands[best, 0]), float(commands[best, 1]))
+        return self.previous
 
     def _people_contact(self, path, pose, people):
-        """``(C,)`` s to each command's first intrusion on a person (inf: none)."""
+        """``(C,)`` s to each command's first intrusion on a person (inf: none), and
+        ``(C,)`` m, the smallest gap to a person along it (inf: no people)."""
         p = self.params
         if len(people.xy) == 0:
-            return np.full(len(path), np.inf)
+            return np.full(len(path), np.inf), np.full(len(path), np.inf)
         xy = to_local(pose, people.xy)
         c, s = math.cos(pose[2]), math.sin(pose[2])
         vel = people.velocity @ np.array([[c, -s], [s, c]])  # odom -> robot frame
@@ -202,7 +250,7 @@ class Shield:
         gap = d - reach[None, None, :]
         # each person on its own: a gap to one that grows does not excuse another
         firsts = [self.first_intrusion(gap[:, :, k], self.times) for k in range(gap.shape[2])]
-        return np.min(firsts, axis=0)
+        return np.min(firsts, axis=0), gap.min(axis=(1, 2))
 
     def _static_contact(self, path, points):
         """``(C,)`` s to each command's first intrusion within ``static_margin`` of a hit."""
