@@ -20,6 +20,8 @@ add_message_files(
   ExplorationStatus.msg
   Pedestrian.msg
   PedestrianArray.msg
+  People.msg
+  TrackedPerson.msg
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

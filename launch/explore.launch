@@ -25,6 +25,8 @@
   <arg name="laser" default=""/>  <!-- the simulator's laser: "" = the world's (sim.launch) -->
   <!-- parameters (params/robot.yaml laser_x, ...) or tf (the simulator publishes the mount) -->
   <arg name="laser_mount" default="parameters"/>
+  <!-- true: the time-to-collision shield on the explorer's tracked people -->
+  <arg name="shield" default="false"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -53,6 +55,7 @@
   <include file="$(find cae_explore)/launch/policy.launch">
     <arg name="model" value="$(arg model)"/>
     <arg name="laser_mount" value="$(arg laser_mount)"/>
+    <arg name="shield" value="$(arg shield)"/>
   </include>
 
   <!-- cae_explore's recorder, not rosbag record: it stays on loopback (see ros/recorder.py) -->
@@ -60,7 +63,7 @@
     <param name="bag" value="$(arg bag)"/>
     <rosparam param="topics">[/odom, /scan, /base_pose_ground_truth, /pedestrians, /map,
       /cae_explorer/status, /cae_explorer/candidates, /cae_explorer/waypoint, /cmd_vel,
-      /cae_explore/run_info, /contacts]</rosparam>
+      /cae_explore/run_info, /contacts, /cae_explorer/people]</rosparam>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

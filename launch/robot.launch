@@ -9,6 +9,8 @@
   <arg name="profile" default="turtlebot2_urg04lx"/>
   <!-- parameters: the profile's robot.yaml laser_x/y/yaw/upside_down; tf: the robot's own TF tree -->
   <arg name="laser_mount" default="parameters"/>
+  <!-- true: the time-to-collision shield on the explorer's tracked people -->
+  <arg name="shield" default="false"/>
 
   <!-- Both required: either refusing to start (a bad parameter, a missing model) ends the
        launch with its message, instead of leaving the other one running alone. -->
@@ -34,8 +36,10 @@
               file="$(find cae_explore)/params/profiles/$(arg profile)/robot.yaml"/>
     <param name="model" value="$(arg model)"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>
+    <param name="shield" value="$(arg shield)"/>
     <remap from="waypoint" to="cae_explorer/waypoint"/>
     <remap from="status" to="cae_explorer/status"/>
+    <remap from="people" to="cae_explorer/people"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
   </node>
 </launch>

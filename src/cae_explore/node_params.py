@@ -16,7 +16,7 @@ from .params import check_bool, check_choice, check_int, check_number
 from .policy.driver import DriverParams
 from .robot import TURTLEBOT2, RobotDescription
 from .perception.scan_health import ScanHealthParams
-from .safety import SafetyParams
+from .safety import SafetyParams, ShieldParams
 
 LASER_MOUNTS = ("parameters", "tf")  # the mount from robot.laser_* or from TF
 
@@ -66,6 +66,8 @@ class ExplorerNodeParams:
         shutdown_on_done: end the node (and a launch that requires it) with the outcome.
         laser_mount: ``parameters`` (the robot description's laser_*) or ``tf``.
         world, seed: recorded on /cae_explore/run_info for bags (a run name and its seed).
+        shield: with ``controller: simple``, pass its commands through the time-to-collision
+            shield (:class:`~cae_explore.safety.Shield`) before the safety layer.
     """
 
     goal: Optional[list] = None
@@ -85,6 +87,7 @@ class ExplorerNodeParams:
     laser_mount: str = "parameters"
     world: str = ""
     seed: int = 0
+    shield: bool = False
 
     def __post_init__(self):
         if self.goal is not None:
@@ -107,6 +110,7 @@ class ExplorerNodeParams:
                                  f"{self.max_goal_distance:g} m")
         check_number("~scan_odom_tolerance", self.scan_odom_tolerance, 0, 1, "s")
         check_bool("~shutdown_on_done", self.shutdown_on_done)
+        check_bool("~shield", self.shield)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
         if isinstance(self.world, (int, float)) and not isinstance(self.world, bool):
             object.__setattr__(self, "world", str(self.world))  # roslaunch typed a name as a number
@@ -130,6 +134,14 @@ class PolicyNodeParams:
         safety_stale_after: s (wall clock); scan or odometry older than this zeroes cmd_vel within one
             20 ms watchdog tick; must exceed the laser's scan period.
         safety_escape_turn: rad/s turned toward the freer side when blocked.
+        shield: pass the policy's commands through the time-to-collision shield
+            (:class:`~cae_explore.safety.Shield`, on the explorer's ``people``) first.
+        shield_horizon: s people are predicted ahead at constant velocity.
+        shield_person_margin: m kept from a person beyond both radii.
+        shield_static_margin: m kept from any laser hit.
+        shield_back_off_speed: m/s of the shield's backing-off (0: never back).
+        shield_people_max_age: s (ROS time); people messages older than this are not used
+            (the tracker stopped: the shield then keeps only its static margin).
     """
 
     model: str = ""
@@ -143,14 +155,24 @@ class PolicyNodeParams:
     safety_reaction_time: float = SafetyParams.reaction_time
     safety_stale_after: float = SafetyParams.stale_after
     safety_escape_turn: float = SafetyParams.escape_turn
+    shield: bool = False
+    shield_horizon: float = ShieldParams.horizon
+    shield_person_margin: float = ShieldParams.person_margin
+    shield_static_margin: float = ShieldParams.static_margin
+    shield_back_off_speed: float = ShieldParams.back_off_speed
+    shield_people_max_age: float = 1.0
 
     def __post_init__(self):
         _check_text("~model", self.model)
         check_number("~max_odom_jump", self.max_odom_jump, 0, 1000, "m", low_open=True)
         _check_input_times(self)
         check_choice("~laser_mount", self.laser_mount, set(LASER_MOUNTS))
-        self.driver(TURTLEBOT2)  # the ranges are the driver's and the layer's
+        check_bool("~shield", self.shield)
+        check_number("~shield_people_max_age", self.shield_people_max_age, 0, 60, "s",
+                     low_open=True)
+        self.driver(TURTLEBOT2)  # the ranges are the driver's and the layers'
         self.safety(TURTLEBOT2)
+        self.shield_params(TURTLEBOT2)
 
     def driver(self, robot):
         """The :class:`DriverParams` for ``robot``."""
@@ -163,6 +185,13 @@ class PolicyNodeParams:
                                       reaction_time=self.safety_reaction_time,
                                       stale_after=self.safety_stale_after,
                                       escape_turn=self.safety_escape_turn)
+
+    def shield_params(self, robot):
+        """The :class:`ShieldParams` for ``robot``."""
+        return ShieldParams.for_robot(robot, horizon=self.shield_horizon,
+                                      person_margin=self.shield_person_margin,
+                                      static_margin=self.shield_static_margin,
+                                      back_off_speed=self.shield_back_off_speed)
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,8 @@ def test_every_rviz_topic_is_published_by_a_node():
     sim, explorer = _topics("sim_node.py"), _topics("explorer_node.py")
     shown = [d.get("Topic") or d.get("Marker Topic") for d in manager["Displays"]]
     shown = [t for t in shown if t]
-    assert len(shown) == 6
+    assert len(shown) == 7
+    assert "/cae_explorer/people_markers" in shown
     for topic in shown:
         name = topic.lstrip("/")
         if name.startswith("cae_explorer/"):

@@ -9,7 +9,8 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from cae_explore.msg import Candidate, CandidateArray, Pedestrian, PedestrianArray
+from cae_explore.msg import (Candidate, CandidateArray, Pedestrian, PedestrianArray, People,
+                             TrackedPerson)
 from cae_explore.perception import check_scan
 
 # RViz colours of candidate states: open green, visited blue, failed red, deleted grey.
@@ -94,6 +95,59 @@ def pedestrian_markers(states, frame_id, stamp):
         m.color.r, m.color.g, m.color.b, m.color.a = 0.1, 0.7, 0.3, 0.8
         m.lifetime = rospy.Duration(1.0)
         markers.markers.append(m)
+    return markers
+
+
+def people_msg(tracks, frame_id, stamp):
+    """Tracker tracks (:class:`~cae_explore.perception.people.Track`) -> cae_explore/People;
+    each person's age is counted to ``stamp``."""
+    msg = People()
+    msg.header.stamp, msg.header.frame_id = stamp, frame_id
+    now = stamp.to_sec()
+    for t in tracks:
+        person = TrackedPerson(id=int(t.id), radius=float(t.radius),
+                               covariance=[float(c) for c in t.covariance.reshape(-1)],
+                               age=max(now - t.born, 0.0))
+        person.position.x, person.position.y = float(t.position[0]), float(t.position[1])
+        person.velocity.x, person.velocity.y = float(t.velocity[0]), float(t.velocity[1])
+        msg.people.append(person)
+    return msg
+
+
+class TrackedFromMsg:
+    """One cae_explore/TrackedPerson as the shield reads tracks: ``position``,
+    ``velocity`` ``(2,)``, ``radius`` m, ``time`` s (the message's stamp)."""
+
+    def __init__(self, person, time):
+        self.position = np.array([person.position.x, person.position.y])
+        self.velocity = np.array([person.velocity.x, person.velocity.y])
+        self.radius, self.time = person.radius, time
+
+
+def people_markers(tracks, frame_id, stamp):
+    """Tracker tracks -> RViz markers: an orange cylinder per person, an arrow of its
+    velocity (the arrow's end: where it will be in 1 s) and its id."""
+    markers = MarkerArray()
+    for t in tracks:
+        x, y = float(t.position[0]), float(t.position[1])
+        body = _marker(frame_id, stamp, "people", 3 * t.id, Marker.CYLINDER, 1.0,
+                       (1.0, 0.5, 0.0))
+        body.pose.position.x, body.pose.position.y, body.pose.position.z = x, y, 0.85
+        body.scale.x = body.scale.y = 2 * float(t.radius)
+        body.scale.z = 1.7
+        body.color.a = 0.7
+        arrow = _marker(frame_id, stamp, "people_velocity", 3 * t.id + 1, Marker.ARROW, 0.08,
+                        (1.0, 0.2, 0.0))
+        arrow.points = [Point(x=x, y=y, z=0.1),
+                        Point(x=x + float(t.velocity[0]), y=y + float(t.velocity[1]), z=0.1)]
+        arrow.scale.y, arrow.scale.z = 0.16, 0.16  # shaft diameter, head width and length
+        label = _marker(frame_id, stamp, "people_id", 3 * t.id + 2, Marker.TEXT_VIEW_FACING,
+                        0.3, (1.0, 1.0, 1.0))
+        label.pose.position.x, label.pose.position.y, label.pose.position.z = x, y, 1.9
+        label.text = str(t.id)
+        for m in (body, arrow, label):
+            m.lifetime = rospy.Duration(0.5)  # a lost track's markers go with it
+            markers.markers.append(m)
     return markers
 
 

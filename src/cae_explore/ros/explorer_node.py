@@ -5,11 +5,13 @@ Subscribes ``scan`` (LaserScan) and ``odom`` (Odometry); the goal comes from ``~
 frames are transformed with TF). Publishes ``~waypoint`` (PoseStamped), ``~candidates``
 (cae_explore/CandidateArray), ``~candidate_markers`` (MarkerArray), ``map``
 (OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus),
-``~decided`` (std_msgs/Header: the stamp of each scan taken, for the simulator's lockstep)
-and, with ``~controller: simple``, ``cmd_vel``. Every decision becomes a command through
-:func:`cae_explore.command.decision_command`, here or in the policy node (which reads the
-look-around turn from ``~status``). All parameters are private: the node's own
-(:class:`~cae_explore.node_params.ExplorerNodeParams`), the robot's (``~robot``,
+``~decided`` (std_msgs/Header: the stamp of each scan taken, for the simulator's lockstep),
+``~people`` (cae_explore/People: the laser people tracker's people, on the explorer's map,
+for the policy node's shield) with ``~people_markers`` (MarkerArray) and, with
+``~controller: simple``, ``cmd_vel`` (through the shield, with ``~shield``). Every
+decision becomes a command through :func:`cae_explore.command.decision_command`, here or
+in the policy node (which reads the look-around turn from ``~status``). All parameters
+are private: the node's own (:class:`~cae_explore.node_params.ExplorerNodeParams`), the robot's (``~robot``,
 :class:`~cae_explore.robot.RobotDescription`) and the exploration's
 (:class:`~cae_explore.planning.ExplorerParams`); defaults in params/explorer.yaml and
 params/robot.yaml. Bad scans, NaN or jumping odometry and goals in unknown frames are
@@ -34,14 +36,15 @@ from visualization_msgs.msg import MarkerArray
 from cae_explore.command import decision_command
 from cae_explore.errors import CaeError
 from cae_explore.frames import to_parent, yaw_of_quaternion
-from cae_explore.msg import CandidateArray, Contact, ExplorationStatus
+from cae_explore.msg import CandidateArray, Contact, ExplorationStatus, People
 from cae_explore.node_params import explorer_node_params
+from cae_explore.perception.people import PeopleTracker, detect_people
 from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.ros import convert
 from cae_explore.ros.inputs import SensorInputs
 from cae_explore.ros.timers import RosTimer, WallTimer
-from cae_explore.safety import SafetyLayer, SafetyParams
+from cae_explore.safety import SafetyLayer, SafetyParams, Shield, ShieldParams, people_now
 
 
 class ExplorerNode:
@@ -50,6 +53,8 @@ class ExplorerNode:
         self.controller = GoToPointParams(robot_radius=self.robot.radius)
         # With ~controller simple this node commands the robot: through the safety layer.
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
+        self.shield = Shield(ShieldParams.for_robot(self.robot))
+        self.tracker = PeopleTracker()
         self.lock = threading.RLock()  # (act publishes the status, which reads under it)
         self.explorer = None
         self.turn = 0.0           # rad/s the last decision turns on the spot (no waypoint)
@@ -70,6 +75,8 @@ class ExplorerNode:
         self.pub_path = rospy.Publisher("~trajectory", Path, queue_size=1)
         self.pub_status = rospy.Publisher("~status", ExplorationStatus, queue_size=1)
         self.pub_decided = rospy.Publisher("~decided", Header, queue_size=1)
+        self.pub_people = rospy.Publisher("~people", People, queue_size=1)
+        self.pub_people_markers = rospy.Publisher("~people_markers", MarkerArray, queue_size=1)
         # Names the run in recorded bags (cae-explore analyze reads it), latched.
         self.pub_info = rospy.Publisher("/cae_explore/run_info", String, queue_size=1, latch=True)
         self.pub_info.publish(String(data=json.dumps(
@@ -116,6 +123,7 @@ class ExplorerNode:
     def _restart(self, goal_xy):
         """A new exploration toward ``goal_xy`` (under the lock)."""
         self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
+        self.tracker.reset()  # its map is new: tracks are judged on it
         self.goal_time = rospy.get_time()
         self.last_state = None
         self.ended_after = None
@@ -130,6 +138,8 @@ class ExplorerNode:
             return
         self.poses = self._pose_history()
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
+        self.shield = Shield(ShieldParams.for_robot(self.robot))
+        self.tracker.reset()
         self.pub_cmd.publish(Twist())
         if goal is not None:
             self._restart(goal)
@@ -219,6 +229,7 @@ class ExplorerNode:
                 decision = self.explorer.finish("timeout")
             else:
                 decision = self.explorer.update(now, pose, beams)
+            self.track_people(pose, beams, msg.header.stamp)
             # Under the lock: a goal refused or a clock jump meanwhile cannot be overtaken
             # by this (older) decision's waypoint.
             self.act(decision, pose, beams, msg.header.stamp)
@@ -248,11 +259,23 @@ class ExplorerNode:
             v, w = decision_command(decision.waypoint, decision.turn,
                                     lambda waypoint: go_to_point(self.controller, pose,
                                                                  waypoint, beams))
+            if self.p.shield:
+                v, w = self.shield.command(v, w, pose, beams.points(),
+                                           people_now(self.tracker.people(), stamp.to_sec()),
+                                           self.safety.previous)
             v, w = self.safety.filter(now, v, w, beams.points(), now,
                                       self.inputs.odom_time(now))
             cmd = Twist()
             cmd.linear.x, cmd.angular.z = v, w
             self.pub_cmd.publish(cmd)
+
+    def track_people(self, pose, beams, stamp):
+        """Update the people tracker with this scan (after the explorer's map took it)
+        and publish its people."""
+        people = self.tracker.update(stamp.to_sec(), detect_people(
+            beams, pose, self.tracker.params, self.explorer.grid))
+        self.pub_people.publish(convert.people_msg(people, self.p.odom_frame, stamp))
+        self.pub_people_markers.publish(convert.people_markers(people, self.p.odom_frame, stamp))
 
     def end(self, decision):
         """The run is over: zero the robot, publish the final status, log the outcome."""

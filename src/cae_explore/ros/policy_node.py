@@ -7,7 +7,9 @@ odometry stop). Stops when there is no goal, when scan or odometry is older than
 ``~stale_after`` on the wall clock, and when the explorer's run is over; a jump back of
 ROS time starts a new run (histories cleared). While the explorer
 has no waypoint it turns on the spot at the status's ``turn``, as the headless runner does
-(:func:`cae_explore.command.decision_command`). Every command passes the
+(:func:`cae_explore.command.decision_command`). Every command passes the time-to-collision
+:class:`~cae_explore.safety.Shield` (``~shield*``: the people on ``people``, the explorer's
+``~people``, and a margin from the scan's hits) and then the
 :class:`~cae_explore.safety.SafetyLayer` (``~safety_*``: stale sensors within
 ``~safety_stale_after``, obstacles in the driving direction, limits). Refuses to start on
 a missing or mismatched model, an unknown parameter or one out of range. Parameters: the
@@ -25,13 +27,14 @@ from sensor_msgs.msg import LaserScan
 
 from cae_explore.command import decision_command
 from cae_explore.errors import CaeError
-from cae_explore.msg import ExplorationStatus
+from cae_explore.msg import ExplorationStatus, People
 from cae_explore.node_params import PolicyNodeParams, split_params
 from cae_explore.policy import NumpyActor
 from cae_explore.policy.driver import PolicyDriver
+from cae_explore.ros import convert
 from cae_explore.ros.inputs import SensorInputs
 from cae_explore.ros.timers import WallTimer
-from cae_explore.safety import SafetyLayer
+from cae_explore.safety import SafetyLayer, Shield, people_now
 
 
 class PolicyNode:
@@ -48,6 +51,7 @@ class PolicyNode:
         rospy.Subscriber("waypoint", PoseStamped, self.on_goal, queue_size=1)
         rospy.Subscriber("status", ExplorationStatus, self.on_status, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
+        rospy.Subscriber("people", People, self.on_people, queue_size=1)
         self.watchdog_timer = WallTimer(0.02, self.watchdog, "cae_policy watchdog")
         rospy.loginfo("cae_policy: model %s (%s)", self.p.model,
                       self.actor.meta.get("layout", "")[:40])
@@ -56,6 +60,8 @@ class PolicyNode:
         """The state of a new run: at start, and when ROS time moves back."""
         self.driver = PolicyDriver(self.actor, self.p.driver(self.robot))
         self.safety = SafetyLayer(self.p.safety(self.robot))
+        self.shield = Shield(self.p.shield_params(self.robot))
+        self.people, self.people_time = [], None  # the explorer's newest, and its stamp (s)
         self.goal = None
         self.cleared_at = None  # s, ROS time: the explorer's last status with no waypoint
         self.turn = 0.0  # rad/s the explorer turns on the spot while it has no waypoint
@@ -80,6 +86,12 @@ class PolicyNode:
                 if self.cleared_at is None or msg.header.stamp.to_sec() >= self.cleared_at:
                     self.goal = (x, y)
 
+    def on_people(self, msg):
+        time = msg.header.stamp.to_sec()
+        with self.lock:
+            self.people = [convert.TrackedFromMsg(person, time) for person in msg.people]
+            self.people_time = time
+
     def on_status(self, msg):
         with self.lock:
             # Over, or no exploration at all (no goal, or one refused): stand still now.
@@ -94,14 +106,18 @@ class PolicyNode:
             self._check_clock(msg)
             beams = self.inputs.scan(msg)
             now = rospy.get_time()  # ROS time: the limits on acceleration are in it
+            self.shield.last_reason = None
             if beams is None or self.idle:  # refused (logged) or no run: stop now (not
                 self._stop(now)                  # at the watchdog's tick, nor braking)
                 v, w = 0.0, 0.0
             else:
                 v, w = self._command(now, beams)
             reason = self.safety.last_reason
+            shielded = self.shield.last_reason
         if reason in ("blocked", "not finite"):  # (stale is the watchdog's to report)
             rospy.logwarn_throttle(5.0, "cae_policy: safety layer: %s" % reason)
+        if shielded is not None:
+            rospy.loginfo_throttle(5.0, "cae_policy: shield: command changed (%s)" % shielded)
         self.publish(v, w)
 
     def _command(self, now, beams):
@@ -114,6 +130,12 @@ class PolicyNode:
             v, w = decision_command(
                 self.goal, self.turn,
                 lambda waypoint: self.driver.command(now, beams, now, pose, odom_time, waypoint))
+        if self.p.shield and pose is not None:
+            recent = (self.people_time is not None
+                      and 0.0 <= now - self.people_time <= self.p.shield_people_max_age)
+            v, w = self.shield.command(v, w, pose, beams.points(),
+                                       people_now(self.people if recent else [], now),
+                                       self.safety.previous)
         return self.safety.filter(now, v, w, beams.points(), now, odom_time)
 
     def _stop(self, now):

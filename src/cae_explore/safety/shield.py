@@ -18,8 +18,9 @@ A gap that is already below its margin and only grows along a command does not m
 unsafe, so the robot can always leave a tight spot the way it came. The controller's
 command passes unchanged when it is safe; else the safe command nearest to it (speeds
 scaled by the limits, nearness to the previous command counted too) is sent; when none is
-safe, one clear of the walls that comes least near a person, its contact latest. So a standing robot that a person walks at steps aside or
-backs off, and a robot is never stopped while a safe move exists.
+safe, one clear of the walls that comes least near a person, its contact latest. So a
+standing robot that a person walks at steps aside or backs off, and a robot is never
+stopped while a safe move exists.
 
 The laser does not see behind the robot: backing off is limited to ``back_off_speed``, and
 checked only against what the scan shows (0 turns it off). Everything is in the robot
