@@ -59,6 +59,34 @@ def test_pedestrians_react_to_the_robot_or_ignore_it():
     assert hit is not None and hit.kind == "pedestrian"
 
 
+def _corridor_meeting(seed, offset, speed, robot_y):
+    """A reacting walker meets the standing robot head-on in a 2 m corridor: ``passed``,
+    ``hit`` (a contact) or ``stuck`` (not past the robot within 30 s)."""
+    doc = {"start": [0, robot_y, 0], "walls": [[[-8, -1], [8, -1], [8, 1], [-8, 1], [-8, -1]]],
+           "pedestrians": [{"start": [6, offset], "waypoints": [[-6, offset]], "speed": speed,
+                            "reacts_to_robot": True}],
+           "pedestrian_jitter": {"speed": 0.2, "start": 0.5}}
+    sim = Simulator(build_world(doc, "t.yaml", "."))
+    sim.reset(seed=seed)
+    for _ in range(300):
+        result = sim.step(0, 0, 0.1, scan=False)
+        if result.collision is not None:
+            return "hit"
+        if result.pedestrians[0, 0] < -1.5:
+            return "passed"
+    return "stuck"
+
+
+def test_a_reacting_walker_passes_a_standing_robot_in_a_corridor():
+    # 100 seeds: the walker's start, lateral offset and speed (0.7-1.5 m/s, jittered) vary,
+    # and the robot stands in the middle or off to one side.
+    rng = np.random.default_rng(0)
+    outcomes = [_corridor_meeting(seed, float(rng.uniform(-0.3, 0.3)),
+                                  float(rng.uniform(0.7, 1.5)), float(rng.choice([-0.4, 0, 0.4])))
+                for seed in range(100)]
+    assert outcomes.count("passed") == 100, {k: outcomes.count(k) for k in set(outcomes)}
+
+
 def test_jitter_varies_a_fixed_scene_by_seed_within_its_bounds():
     world = load_world(REPO / "worlds" / "env1.yaml")
     walker = world.pedestrians[0]

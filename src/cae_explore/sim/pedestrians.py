@@ -2,7 +2,12 @@
 
 Each pedestrian is pulled toward its current target at its preferred speed and pushed away
 from the other pedestrians, from walls and obstacles and (if it reacts) from the robot,
-with exponential forces in the style of Helbing and Molnar's social force model. After
+with exponential forces in the style of Helbing and Molnar's social force model. Those who
+react to the robot also step aside from it in time: the plain model brakes head-on rather
+than sidestepping, so, as in the collision-predicting social force of Zanlungo et al.
+(2011), each predicts the closest approach to the robot at the present velocities and, if
+it would come within ``evade_margin``, accelerates sideways to the side it already leans
+to (its ``passing_side`` when head-on), enough to clear by the time of that approach. After
 every sub-step hard constraints take out any overlap left between pedestrians or with
 walls, so pedestrians never stand inside each other or inside an obstacle.
 
@@ -15,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import WorldError
-from ..params import check_number
+from ..params import check_choice, check_number
 from .geometry import nearest_on_segments
 
 
@@ -28,9 +33,17 @@ class SocialForceParams:
         ped_strength, ped_range: pedestrian-pedestrian repulsion A (m/s^2) and B (m).
         wall_strength, wall_range: wall repulsion, m/s^2 and m.
         robot_strength, robot_range: repulsion from the robot (reacting pedestrians), m/s^2, m.
+        robot_anisotropy: the share of that repulsion felt from a robot right behind (1:
+            the same from every side; Helbing and Molnar's lambda).
         max_speed_factor: speed cap as a multiple of the preferred speed (never over 1.5 m/s).
         target_tolerance: a waypoint is reached within this distance, m.
         max_substep: longest integration step, s.
+        evade_horizon: s ahead a reacting pedestrian predicts its closest approach to the
+            robot.
+        evade_margin: m it wants between its body and the robot's at that approach.
+        evade_max: m/s^2, the strongest sideways acceleration it takes.
+        passing_side: ``right`` or ``left``: the side it steps to when meeting the robot
+            head-on (people keep to one side).
     """
 
     relax_time: float = 0.5
@@ -40,9 +53,14 @@ class SocialForceParams:
     wall_range: float = 0.15
     robot_strength: float = 3.0
     robot_range: float = 0.4
+    robot_anisotropy: float = 0.3
     max_speed_factor: float = 1.3
     target_tolerance: float = 0.3
     max_substep: float = 0.1
+    evade_horizon: float = 3.0
+    evade_margin: float = 0.3
+    evade_max: float = 3.0
+    passing_side: str = "right"
 
     def __post_init__(self):
         for name in ("relax_time", "ped_range", "wall_range", "robot_range",
@@ -51,6 +69,11 @@ class SocialForceParams:
         for name in ("ped_strength", "wall_strength", "robot_strength"):
             check_number(f"social_force.{name}", getattr(self, name), 0, 100)
         check_number("social_force.max_speed_factor", self.max_speed_factor, 1, 3)
+        check_number("social_force.robot_anisotropy", self.robot_anisotropy, 0, 1)
+        check_number("social_force.evade_horizon", self.evade_horizon, 0, 20, "s")
+        check_number("social_force.evade_margin", self.evade_margin, 0, 5, "m")
+        check_number("social_force.evade_max", self.evade_max, 0, 50, "m/s^2")
+        check_choice("social_force.passing_side", self.passing_side, {"right", "left"})
 
 
 MAX_SPEED = 1.5  # m/s: the fastest a simulated person walks
@@ -122,17 +145,18 @@ class Crowd:
         """``(N, 5)`` array of ``x, y, vx, vy, radius``."""
         return np.concatenate([self.pos, self.vel, self.radius[:, None]], axis=1)
 
-    def step(self, dt, robot_xy=None, robot_radius=0.0):
-        """Advance every pedestrian by ``dt`` seconds (sub-stepped)."""
+    def step(self, dt, robot_xy=None, robot_radius=0.0, robot_velocity=(0.0, 0.0)):
+        """Advance every pedestrian by ``dt`` seconds (sub-stepped); ``robot_velocity``:
+        m/s, world frame (for the reacting pedestrians' prediction)."""
         if len(self.specs) == 0 or dt <= 0:
             return
         n_sub = max(1, int(math.ceil(dt / self.params.max_substep - 1e-9)))
         for _ in range(n_sub):
-            self._substep(dt / n_sub, robot_xy, robot_radius)
+            self._substep(dt / n_sub, robot_xy, robot_radius, robot_velocity)
 
     # ------------------------------------------------------------------ internals
 
-    def _substep(self, dt, robot_xy, robot_radius):
+    def _substep(self, dt, robot_xy, robot_radius, robot_velocity=(0.0, 0.0)):
         """One explicit Euler step of the social forces, then the hard constraints.
 
         Uses the pair geometry and wall distances measured at the end of the previous
@@ -158,7 +182,12 @@ class Crowd:
             d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
             # _robot_gain: robot_strength for those who react, 0 for the others.
             mag = self._robot_gain * np.exp((self.radius + robot_radius - d) / p.robot_range)
+            # Helbing's anisotropy: a robot beside or behind pushes less than one ahead
+            # (without it a slow walker passing a standing robot stalls at its side).
+            ahead = -np.sum(to_target * away, axis=1) / (np.maximum(dist, 1e-9) * d)
+            mag = mag * (p.robot_anisotropy + (1.0 - p.robot_anisotropy) * 0.5 * (1.0 + ahead))
             force += away * (mag / d)[:, None]
+            force += self._evasion(away, robot_velocity, robot_radius, to_target, dist)
         self.vel += force * dt
         speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
         self.vel *= np.minimum(1.0, self._cap / np.maximum(speed, 1e-9))[:, None]
@@ -168,6 +197,32 @@ class Crowd:
         self._measure()
         if self._separate_pedestrians() | self._push_out_of_walls():
             self._measure()
+
+    def _evasion(self, away, robot_velocity, robot_radius, to_target, dist):
+        """``(N, 2)`` m/s^2: the sideways step of the reacting pedestrians from a predicted
+        close approach to the robot (see the module docstring); ``away``: ``(N, 2)`` m from
+        the robot to each, ``to_target``/``dist``: toward each one's target."""
+        p = self.params
+        rel = self.vel - np.asarray(robot_velocity, np.float64)  # m/s, relative to the robot
+        closing = -np.sum(away * rel, axis=1)
+        speed2 = np.sum(rel * rel, axis=1)
+        when = np.clip(closing / np.maximum(speed2, 1e-9), 0.0, p.evade_horizon)  # s
+        miss = away + rel * when[:, None]  # where each is at its closest approach
+        miss_dist = np.hypot(miss[:, 0], miss[:, 1])
+        reach = self.radius + robot_radius + p.evade_margin
+        evading = self.reacts & (closing > 0.0) & (miss_dist < reach) & (when > 0.0)
+        if not evading.any():
+            return np.zeros_like(self.pos)
+        heading = to_target / np.maximum(dist, 1e-9)[:, None]
+        left = np.stack([-heading[:, 1], heading[:, 0]], axis=1)  # left of the heading
+        lean = np.sum(miss * left, axis=1)
+        # head-on (leaning less than 5 cm): the pedestrian's own side
+        side = np.where(np.abs(lean) < 0.05, 1.0 if p.passing_side == "left" else -1.0,
+                        np.sign(lean))
+        # enough to move the rest of the way to reach by the time of the approach
+        need = 2.0 * (reach - miss_dist) / np.maximum(when, 0.5) ** 2
+        mag = np.where(evading, np.minimum(need, p.evade_max), 0.0)
+        return left * (side * mag)[:, None]
 
     def _measure(self):
         """Pair vectors and distances, and the field's wall distances, at the current pose."""

@@ -164,7 +164,10 @@ class Simulator:
         h = dt / n_sub
         collision = None
         for _ in range(n_sub):
-            self.crowd.step(h, robot_xy=self.pose[:2], robot_radius=r.radius)
+            heading = self.pose[2]
+            self.crowd.step(h, robot_xy=self.pose[:2], robot_radius=r.radius,
+                            robot_velocity=(self.twist[0] * math.cos(heading),
+                                            self.twist[0] * math.sin(heading)))
             clearance, nearest = self._pedestrian_clearance(*self.pose[:2])
             if clearance <= r.radius:  # a person walked into the robot
                 collision = Collision("pedestrian", nearest, max(clearance, 0.0))
