@@ -153,3 +153,14 @@ def test_pedestrian_jitter_is_checked(tmp_path):
     path = write(tmp_path, "start: [0, 0, 0]\npedestrian_jitter: {phase: 1}\n")
     with pytest.raises(WorldError, match=r"pedestrian_jitter\.phase: unknown key"):
         load_world(path)
+
+
+def test_a_generated_arena_may_be_wider_than_high(tmp_path):
+    path = write(tmp_path, "generator: {size: [14.0, 8.0], boxes: [1, 2]}\n")
+    sim = Simulator(load_world(path))
+    result = sim.reset(seed=3)
+    xs = [x for seg in sim.world.segments for x in (seg[0], seg[2])]
+    assert max(xs) - min(xs) == pytest.approx(14.0) and np.isfinite(result.ground_truth.x)
+    path = write(tmp_path, "generator: {size: [14.0]}\n")
+    with pytest.raises(WorldError, match=r"generator\.size: expected \[width, height\]"):
+        load_world(path)

@@ -472,6 +472,11 @@ class _Checker:
             if k == "head_on_probability":
                 out[k] = self.number(v, f"generator.{k}", 0, 1)
                 continue
+            if k == "size":  # the arena's width and height, not a range
+                if not isinstance(v, list) or len(v) != 2:
+                    self.fail("generator.size", f"expected [width, height], got {v!r}")
+                out[k] = [self.number(x, "generator.size", 1, 1e4) for x in v]
+                continue
             if not isinstance(v, list) or len(v) != 2:
                 self.fail(f"generator.{k}", f"expected [low, high], got {v!r}")
             lo, hi = (self.number(x, f"generator.{k}", 0, 1e4) for x in v)
