@@ -25,8 +25,8 @@
   <arg name="laser" default=""/>  <!-- the simulator's laser: "" = the world's (sim.launch) -->
   <!-- parameters (params/robot.yaml laser_x, ...) or tf (the simulator publishes the mount) -->
   <arg name="laser_mount" default="parameters"/>
-  <!-- true: the time-to-collision shield on the explorer's tracked people -->
-  <arg name="shield" default="false"/>
+  <!-- false: no time-to-collision shield on the explorer's tracked people -->
+  <arg name="shield" default="true"/>
 
   <include file="$(find cae_explore)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>

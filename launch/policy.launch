@@ -2,8 +2,8 @@
   <!-- The TD3 policy driving to the explorer's local goal (explorer with controller external). -->
   <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
   <arg name="laser_mount" default="parameters"/>  <!-- or tf -->
-  <!-- true: the time-to-collision shield on the explorer's tracked people -->
-  <arg name="shield" default="false"/>
+  <!-- false: no time-to-collision shield on the explorer's tracked people -->
+  <arg name="shield" default="true"/>
   <!-- required: a policy that cannot start (missing or mismatched model) ends the launch
        instead of leaving the robot without commands. -->
   <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen" required="true">

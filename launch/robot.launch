@@ -9,8 +9,8 @@
   <arg name="profile" default="turtlebot2_urg04lx"/>
   <!-- parameters: the profile's robot.yaml laser_x/y/yaw/upside_down; tf: the robot's own TF tree -->
   <arg name="laser_mount" default="parameters"/>
-  <!-- true: the time-to-collision shield on the explorer's tracked people -->
-  <arg name="shield" default="false"/>
+  <!-- false: no time-to-collision shield on the explorer's tracked people -->
+  <arg name="shield" default="true"/>
 
   <!-- Both required: either refusing to start (a bad parameter, a missing model) ends the
        launch with its message, instead of leaving the other one running alone. -->

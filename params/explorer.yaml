@@ -26,7 +26,7 @@ laser_mount: parameters     # parameters: ~robot/laser_* | tf: from the odometry
                             # frame to the scan's frame_id
 world: ""                   # run name published on /cae_explore/run_info (latched, for bags)
 seed: 0                     # recorded in /cae_explore/run_info
-shield: false               # controller simple: its commands pass the time-to-collision shield
+shield: true                # controller simple: its commands pass the time-to-collision shield
 # goal: [x, y]              # in odom_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)
 # --- the exploration (cae_explore.planning.ExplorerParams)
 method: cae                 # cae (cluster points + CAE heuristic) | gdae (POIs + GDAE heuristic)

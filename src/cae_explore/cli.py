@@ -179,6 +179,9 @@ def _trial_args(sub):
                           "go-to-point controller; Dijkstra always follows its path")
     sub.add_argument("--model", help="numpy actor for --controller policy (default: the "
                                      "shipped models/pretrained.npz)")
+    sub.add_argument("--shield", choices=("on", "off"), default="on",
+                     help="the people tracker and time-to-collision shield before the safety "
+                          "layer, as the nodes run by default (default on)")
 
 
 # ---------------------------------------------------------------- the commands
@@ -213,7 +216,7 @@ def cmd_run(args):
     result, explorer, sim = run_trial(args.world, method=args.method, seed=args.seed,
                                       time_limit=args.time_limit,
                                       bag=out / "run.bag" if out else None,
-                                      policy=_policy(args))
+                                      policy=_policy(args), shield=args.shield == "on")
     if out:
         _save_run_files(out, result, explorer, sim)
     print(jsonout.dumps(asdict(result)))
@@ -224,7 +227,8 @@ def cmd_bench(args):
     from .analysis.benchmark import run_benchmark
     _output_dir(args.out)
     run_benchmark(args.worlds, args.methods, args.trials, args.workers, args.out,
-                  time_limit=args.time_limit, policy=_policy(args), bags=args.bags)
+                  time_limit=args.time_limit, policy=_policy(args), bags=args.bags,
+                  shield=args.shield == "on")
     print((Path(args.out) / "table.md").read_text())
     return 0
 

@@ -87,7 +87,7 @@ class ExplorerNodeParams:
     laser_mount: str = "parameters"
     world: str = ""
     seed: int = 0
-    shield: bool = False
+    shield: bool = True
 
     def __post_init__(self):
         if self.goal is not None:
@@ -155,7 +155,7 @@ class PolicyNodeParams:
     safety_reaction_time: float = SafetyParams.reaction_time
     safety_stale_after: float = SafetyParams.stale_after
     safety_escape_turn: float = SafetyParams.escape_turn
-    shield: bool = False
+    shield: bool = True
     shield_horizon: float = ShieldParams.horizon
     shield_person_margin: float = ShieldParams.person_margin
     shield_static_margin: float = ShieldParams.static_margin

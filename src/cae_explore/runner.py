@@ -42,7 +42,7 @@ class TrialResult:
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
               explorer_params=None, controller=GoToPointParams(), on_step=None, bag=None,
-              policy=None, shield=False):
+              policy=None, shield=True):
     """Run one exploration trial to its outcome.
 
     Args:
@@ -64,7 +64,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         shield: track people from the scans (:mod:`~cae_explore.perception.people`, on the
             explorer's map) and pass every command through the time-to-collision
             :class:`~cae_explore.safety.Shield` before the safety layer, as the policy
-            node does with ``~shield``.
+            node does with ``~shield`` (both on by default).
         on_step: optional ``f(sim, explorer, decision)`` called after every step.
         bag: optional path: write /odom (every step), /cae_explorer/status (2 Hz and at
             the end), and the final /map and /cae_explorer/candidates there, as

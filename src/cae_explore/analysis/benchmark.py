@@ -12,21 +12,22 @@ from .tables import world_tables, write_results
 def _one(job):
     os.environ["OMP_NUM_THREADS"] = "1"
     from ..runner import run_trial
-    world, method, seed, time_limit, policy, bag = job
+    world, method, seed, time_limit, policy, bag, shield = job
     if bag is not None:
         Path(bag).unlink(missing_ok=True)  # a rerun replaces the trial's bag
     result, _, _ = run_trial(world, method=method, seed=seed, time_limit=time_limit,
-                             policy=policy, bag=bag)
+                             policy=policy, bag=bag, shield=shield)
     return asdict(result)
 
 
 def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progress=True,
-                  policy=None, bags=False):
+                  policy=None, bags=False, shield=True):
     """Run the trials, write ``out/results.csv`` and ``out/table.md``; returns the rows.
 
     ``policy``: numpy actor path the explorers drive with (None: the simple controller).
     ``bags``: also write every trial's bag to ``out/bags/WORLD_METHOD_SEED.bag`` (for
-    ``cae-explore analyze``).
+    ``cae-explore analyze``). ``shield``: the time-to-collision shield on (the default, as
+    the nodes run) or off.
     """
     check_int("bench.trials", trials, 1, 10 ** 6)
     check_int("bench.workers", workers, 1, 1024)
@@ -42,7 +43,7 @@ def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progr
 
     def bag(world, method, seed):
         return str(out / "bags" / f"{Path(world).stem}_{method}_{seed}.bag") if bags else None
-    jobs = [(str(w), m, s, time_limit, policy, bag(w, m, s))
+    jobs = [(str(w), m, s, time_limit, policy, bag(w, m, s), shield)
             for w in worlds for m in methods for s in range(trials)]
     rows = []
     bar = None

@@ -26,7 +26,8 @@ The laser does not see behind the robot: backing off is limited to ``back_off_sp
 checked only against what the scan shows (0 turns it off). Everything is in the robot
 frame (x forward, y left), m, s, rad. The values are our choice (the paper has none): a 3 s
 constant-velocity horizon, as in the crowd-navigation planners that do as well with it as
-with learned predictors, and 0.1-0.15 m margins, a few odometry errors' worth.
+with learned predictors; 0.15 m from people, and 0.05 m from static points, where the
+safety layer's own braking margin lies (a wider one stalled the robot between parked cars).
 """
 import math
 from dataclasses import dataclass
@@ -66,7 +67,7 @@ class ShieldParams:
     time_step: float = 0.1
     person_margin: float = 0.15
     min_person_radius: float = 0.15
-    static_margin: float = 0.10
+    static_margin: float = 0.05
     back_off_speed: float = 0.1
     speed_steps: int = 4
     turn_steps: int = 3
