@@ -186,9 +186,10 @@ class PolicyNodeParams:
                                       stale_after=self.safety_stale_after,
                                       escape_turn=self.safety_escape_turn)
 
-    def shield_params(self, robot):
-        """The :class:`ShieldParams` for ``robot``."""
-        return ShieldParams.for_robot(robot, horizon=self.shield_horizon,
+    def shield_params(self, robot, v_max=math.inf, w_max=math.inf):
+        """The :class:`ShieldParams` for ``robot`` and a controller of these limits (m/s,
+        rad/s)."""
+        return ShieldParams.for_controller(robot, v_max, w_max, horizon=self.shield_horizon,
                                       person_margin=self.shield_person_margin,
                                       static_margin=self.shield_static_margin,
                                       back_off_speed=self.shield_back_off_speed)

@@ -93,7 +93,9 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         driver = PolicyDriver(NumpyActor.load(policy), DriverParams.for_robot(sim.robot))
     drive_to = _local_controller(method, driver, controller)
     safety = SafetyLayer(SafetyParams.for_robot(sim.robot))
-    guard = Shield(ShieldParams.for_robot(sim.robot)) if shield else None
+    limits = controller if driver is None else driver.actor.observation  # its v_max, w_max
+    guard = (Shield(ShieldParams.for_controller(sim.robot, limits.v_max, limits.w_max))
+             if shield else None)
     tracker = PeopleTracker() if shield else None
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)

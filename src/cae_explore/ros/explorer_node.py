@@ -53,7 +53,7 @@ class ExplorerNode:
         self.controller = GoToPointParams(robot_radius=self.robot.radius)
         # With ~controller simple this node commands the robot: through the safety layer.
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
-        self.shield = Shield(ShieldParams.for_robot(self.robot))
+        self.shield = self._shield()
         self.tracker = PeopleTracker()
         self.lock = threading.RLock()  # (act publishes the status, which reads under it)
         self.explorer = None
@@ -115,6 +115,11 @@ class ExplorerNode:
         rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
                       self.p.odom_frame, self.explorer_params.method)
 
+    def _shield(self):
+        """A new shield for the simple controller (its speed limits, the robot's body)."""
+        return Shield(ShieldParams.for_controller(self.robot, self.controller.v_max,
+                                                  self.controller.w_max))
+
     def _pose_history(self):
         """An empty history of odometry poses (at start, after a clock jump or a new
         odometry stream)."""
@@ -138,7 +143,7 @@ class ExplorerNode:
             return
         self.poses = self._pose_history()
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
-        self.shield = Shield(ShieldParams.for_robot(self.robot))
+        self.shield = self._shield()
         self.tracker.reset()
         self.pub_cmd.publish(Twist())
         if goal is not None:

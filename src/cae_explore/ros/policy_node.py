@@ -60,7 +60,8 @@ class PolicyNode:
         """The state of a new run: at start, and when ROS time moves back."""
         self.driver = PolicyDriver(self.actor, self.p.driver(self.robot))
         self.safety = SafetyLayer(self.p.safety(self.robot))
-        self.shield = Shield(self.p.shield_params(self.robot))
+        limits = self.actor.observation  # the policy's own speed limits
+        self.shield = Shield(self.p.shield_params(self.robot, limits.v_max, limits.w_max))
         self.people, self.people_time = [], None  # the explorer's newest, and its stamp (s)
         self.goal = None
         self.cleared_at = None  # s, ROS time: the explorer's last status with no waypoint

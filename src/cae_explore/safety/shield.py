@@ -84,6 +84,16 @@ class ShieldParams:
         return cls(robot_radius=robot.radius, v_max=robot.v_max, w_max=robot.w_max,
                    a_max=robot.a_max, alpha_max=robot.alpha_max, **settings)
 
+    @classmethod
+    def for_controller(cls, robot, v_max, w_max, **settings):
+        """:meth:`for_robot` with speeds no faster than the controller's own ``v_max`` (m/s)
+        and ``w_max`` (rad/s): the shield does not escape faster than the controller it
+        guards ever drives (a fast escape past a person who was stepping aside too ran
+        into them)."""
+        return cls(robot_radius=robot.radius, v_max=min(robot.v_max, v_max),
+                   w_max=min(robot.w_max, w_max), a_max=robot.a_max,
+                   alpha_max=robot.alpha_max, **settings)
+
     def __post_init__(self):
         check_number("shield.robot_radius", self.robot_radius, 0, 5, "m", low_open=True)
         check_number("shield.horizon", self.horizon, 0, 20, "s", low_open=True)

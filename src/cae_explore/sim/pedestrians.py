@@ -7,7 +7,10 @@ react to the robot also step aside from it in time: the plain model brakes head-
 than sidestepping, so, as in the collision-predicting social force of Zanlungo et al.
 (2011), each predicts the closest approach to the robot at the present velocities and, if
 it would come within ``evade_margin``, accelerates sideways to the side it already leans
-to (its ``passing_side`` when head-on), enough to clear by the time of that approach. After
+to (its ``passing_side`` when head-on), enough to clear by the time of that approach; and
+within ``brake_gap`` of the robot it takes out the part of its velocity toward it (all of
+it at contact), so that it never walks into the robot: only the robot can drive into a
+person who reacts. After
 every sub-step hard constraints take out any overlap left between pedestrians or with
 walls, so pedestrians never stand inside each other or inside an obstacle.
 
@@ -44,6 +47,8 @@ class SocialForceParams:
         evade_max: m/s^2, the strongest sideways acceleration it takes.
         passing_side: ``right`` or ``left``: the side it steps to when meeting the robot
             head-on (people keep to one side).
+        brake_gap: m between its body and the robot's within which it stops walking
+            toward the robot.
     """
 
     relax_time: float = 0.5
@@ -61,6 +66,7 @@ class SocialForceParams:
     evade_margin: float = 0.3
     evade_max: float = 3.0
     passing_side: str = "right"
+    brake_gap: float = 0.2
 
     def __post_init__(self):
         for name in ("relax_time", "ped_range", "wall_range", "robot_range",
@@ -74,6 +80,7 @@ class SocialForceParams:
         check_number("social_force.evade_margin", self.evade_margin, 0, 5, "m")
         check_number("social_force.evade_max", self.evade_max, 0, 50, "m/s^2")
         check_choice("social_force.passing_side", self.passing_side, {"right", "left"})
+        check_number("social_force.brake_gap", self.brake_gap, 0, 5, "m")
 
 
 MAX_SPEED = 1.5  # m/s: the fastest a simulated person walks
@@ -189,6 +196,8 @@ class Crowd:
             force += away * (mag / d)[:, None]
             force += self._evasion(away, robot_velocity, robot_radius, to_target, dist)
         self.vel += force * dt
+        if robot_xy is not None and self._any_reacts and p.brake_gap > 0.0:
+            self._brake_before_robot(robot_xy, robot_radius)
         speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
         self.vel *= np.minimum(1.0, self._cap / np.maximum(speed, 1e-9))[:, None]
         self._speed = np.minimum(speed, self._cap)
@@ -197,6 +206,19 @@ class Crowd:
         self._measure()
         if self._separate_pedestrians() | self._push_out_of_walls():
             self._measure()
+
+    def _brake_before_robot(self, robot_xy, robot_radius):
+        """Reacting pedestrians within ``brake_gap`` of the robot lose the part of their
+        velocity toward it in proportion to how near they are (all of it at contact)."""
+        away = self.pos - robot_xy
+        d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
+        unit = away / d[:, None]
+        gap = d - self.radius - robot_radius
+        toward = -np.sum(self.vel * unit, axis=1)  # m/s toward the robot
+        cut = self.reacts & (toward > 0.0) & (gap < self.params.brake_gap)
+        if cut.any():
+            share = 1.0 - np.clip(gap / self.params.brake_gap, 0.0, 1.0)
+            self.vel += unit * np.where(cut, toward * share, 0.0)[:, None]
 
     def _evasion(self, away, robot_velocity, robot_radius, to_target, dist):
         """``(N, 2)`` m/s^2: the sideways step of the reacting pedestrians from a predicted
