@@ -5,7 +5,8 @@ For each scene (env1, env2, the cafeteria, the car park) and laser (URG-04LX, UT
 the robot explores toward the scene's goal (the explorer with the go-to-point controller:
 the tracker must cope with a moving robot; a run that ends starts the scene again) while
 :mod:`cae_explore.perception.people` tracks from its scans. Ground truth: the people in
-line of sight within 8 m (the beam toward a person's centre reaches it). Per scene:
+line of sight within 8 m (the beam toward a person's centre reaches it), against the
+tracks where the laser looks within 8 m. Per scene:
 recall and precision (a match within 0.35 m), MOTA, MOTP and identity switches per
 person-minute (CLEAR-MOT by motmetrics), position and velocity RMSE of matched tracks
 older than 0.5 s, and the tracker's time per scan (detection and update), p99. Targets:
@@ -74,14 +75,19 @@ def run(scene, laser, seed, seconds):
         gt_pose = (result.ground_truth.x, result.ground_truth.y, result.ground_truth.yaw)
         decision = explorer.update(result.time, pose, beams)
         t0 = time.perf_counter()
-        tracks = tracker.update(result.time, detect_people(beams, pose, tracker.params,
-                                                           explorer.grid))
+        detections = detect_people(beams, pose, tracker.params, explorer.grid)
+        tracks = tracker.update(result.time, detections)
         times.append(time.perf_counter() - t0)
         people = result.pedestrians
         seen = visible(beams, gt_pose, people)
         person_s += len(seen) * dt
         # Ground truth in the odom frame (odometry and truth agree up to the start pose).
         truth = to_parent(pose, to_local(gt_pose, people[seen, :2])) if seen else np.zeros((0, 2))
+        # Scored: the tracks where the laser looks, within SIGHT (a person the tracker
+        # keeps behind the robot is for the shield, not a detection).
+        hyp_xy = np.array([t.position for t in tracks]).reshape(-1, 2)
+        near = np.hypot(*(hyp_xy - np.asarray(pose[:2])).T) <= SIGHT
+        tracks = [t for t, ok in zip(tracks, near & detections.in_view(hyp_xy)) if ok]
         hyp = np.array([t.position for t in tracks]).reshape(-1, 2)
         d2 = mm.distances.norm2squared_matrix(truth, hyp, max_d2=MATCH ** 2)
         # (ids of a new run are new people: a track of the last run is not a switch)

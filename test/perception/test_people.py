@@ -117,3 +117,24 @@ def test_parameters_are_checked():
         PeopleParams(min_width=0.5, max_width=0.4)
     with pytest.raises(CaeError, match="people.gate"):
         PeopleParams(gate=0.0)
+
+
+def test_a_person_out_of_the_lasers_view_is_kept_longer():
+    view = scan_of([])  # 270 degrees: nothing seen right behind the robot
+    tracker = PeopleTracker(PeopleParams(max_coast=0.5, max_coast_unseen=2.0))
+    for k in range(10):  # walks away behind the robot at 1 m/s, seen
+        tracker.update(0.1 * k, detections((-1.0 - 0.1 * k, 0.0)))
+    assert len(tracker.people()) == 1
+
+    def unseen():  # an empty scan of the same view
+        return Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
+                          view, (0.0, 0.0, 0.0))
+    tracker.update(2.0, unseen())  # 1.1 s unseen, predicted behind the robot: kept
+    assert len(tracker.people()) == 1
+    tracker.update(3.0, unseen())  # 2.1 s
+    assert tracker.tracks == []
+    ahead = PeopleTracker(PeopleParams(max_coast=0.5, max_coast_unseen=2.0))
+    for k in range(10):  # the same ahead of the robot, where the laser looks
+        ahead.update(0.1 * k, detections((1.0 + 0.1 * k, 0.0)))
+    ahead.update(1.6, unseen())
+    assert ahead.tracks == []

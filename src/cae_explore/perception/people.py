@@ -53,9 +53,10 @@ class PeopleParams:
         initial_speed_std: m/s, a new track's velocity uncertainty.
         confirm_hits: detections before a track is reported.
         max_coast: s a track lives on without a detection where the laser looks.
-        max_coast_unseen: s a track lives on without a detection once its prediction lies
-            out of the laser's view (behind the robot, beyond its range): a person who
-            walked round the robot is still there, and the shield must still see them.
+        max_coast_unseen: s a person's track lives on without a detection once its
+            prediction lies out of the laser's view (behind the robot, beyond its range):
+            a person who walked round the robot is still there, and the shield must still
+            see them.
         moving_speed, min_travel: m/s and m; a track this fast that has gone this far from
             where it was first seen is a person (segments of walls and furniture jitter,
             but stay).
@@ -280,11 +281,13 @@ class PeopleTracker:
             self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
                                      detections.dynamic[k], detections.static[k], p))
             self.next_id += 1
-        unseen = time - np.array([t.seen_at for t in self.tracks])
-        if len(unseen):
-            hidden = ~detections.in_view([t.position for t in self.tracks])
-            limit = np.where(hidden, p.max_coast_unseen, p.max_coast)
-            self.tracks = [t for t, u, lim in zip(self.tracks, unseen, limit) if u <= lim]
+        # Past max_coast only a person out of the laser's view lives on (to max_coast_unseen).
+        overdue = [t for t in self.tracks if time - t.seen_at > p.max_coast]
+        keep = {id(t) for t, hidden in zip(
+            overdue, ~detections.in_view([t.position for t in overdue]))
+            if t.reported and hidden and time - t.seen_at <= p.max_coast_unseen}
+        self.tracks = [t for t in self.tracks
+                       if time - t.seen_at <= p.max_coast or id(t) in keep]
         return self.people()
 
     def people(self):
