@@ -5,10 +5,10 @@ Each world x seed runs twice with the shipped driver (the policy ``models/pretra
 through the safety layer, as explore.launch drives): with ``shield=False`` and with
 ``shield=True`` (the laser people tracker and the shield before the safety layer). Per
 world and setting: goals reached, collisions (walls or people: a trial ends at its first),
-the mean time and distance of the reached trials. Two worker processes.
+the mean time and distance of the reached trials.
 
 Run: tools/env.sh python bench/bench_shield_explore.py [--worlds corridor cafeteria car_park]
-     [--seeds 0-4] [--out results/shield/explore.csv]
+     [--seeds 0-4] [--out results/shield/explore.csv] [--workers 2]
 """
 import argparse
 import csv
@@ -40,9 +40,10 @@ def main():
     parser.add_argument("--worlds", nargs="+", default=["corridor", "cafeteria", "car_park"])
     parser.add_argument("--seeds", type=seeds, default=seeds("0-4"), help="e.g. 0-4")
     parser.add_argument("--out", help="CSV of every trial")
+    parser.add_argument("--workers", type=int, default=2, help="processes (default 2)")
     args = parser.parse_args()
     jobs = [(w, s, shield) for w in args.worlds for s in args.seeds for shield in (False, True)]
-    with get_context("spawn").Pool(2) as pool:
+    with get_context("spawn").Pool(args.workers) as pool:
         rows = list(pool.imap(one, jobs))
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)

@@ -219,30 +219,9 @@ class Track:
         """m from where it was first seen."""
         return float(np.hypot(*(self.state[:2] - self.born_at)))
 
-    def predict(self, time, accel_std):
-        """Move the state on to ``time`` s; returns the step, s."""
-        dt = time - self.time
-        if dt <= 0.0:
-            return 0.0
-        f = np.eye(4)
-        f[0, 2] = f[1, 3] = dt
-        # Discrete white-noise acceleration, per axis: G = [dt^2/2, dt], Q = q G G^T.
-        g = np.array([0.5 * dt * dt, dt])
-        q = accel_std ** 2 * np.outer(g, g)
-        noise = np.zeros((4, 4))
-        noise[np.ix_([0, 2], [0, 2])] = q
-        noise[np.ix_([1, 3], [1, 3])] = q
-        self.state = f @ self.state
-        self.covariance = f @ self.covariance @ f.T + noise
-        self.time = time
-        return dt
-
-    def correct(self, xy, radius, dynamic, static, params, dt):
-        p = self.covariance
-        s = p[:2, :2] + params.measurement_std ** 2 * np.eye(2)  # H P H^T + R, H = [I 0]
-        gain = p[:, :2] @ np.linalg.inv(s)
-        self.state = self.state + gain @ (np.asarray(xy) - self.state[:2])
-        self.covariance = p - gain @ p[:2, :]
+    def observed(self, radius, dynamic, static, params, dt):
+        """Book one more detection (after the filter took its position), ``dt`` s after
+        the last update."""
         self.radius = 0.8 * self.radius + 0.2 * float(radius)  # steadier than one scan's
         self.hits += 1
         self.seen_at = self.time
@@ -251,6 +230,34 @@ class Track:
         weight = 1.0 - math.exp(-dt / params.static_window)
         self.static_share += weight * (float(static) - self.static_share)
         self.dynamic_hits += int(dynamic)
+
+
+def predict(states, covariances, dt, accel_std):
+    """Constant-velocity prediction of ``states`` ``(N, 4)`` and ``covariances``
+    ``(N, 4, 4)`` by ``dt`` ``(N,)`` s, with white-noise acceleration ``accel_std`` m/s^2
+    (per axis ``G = [dt^2/2, dt]``, ``Q = accel_std^2 G G^T``); returns both, batched
+    because a scan has tens of tracks."""
+    n = len(states)
+    f = np.tile(np.eye(4), (n, 1, 1))
+    f[:, 0, 2] = f[:, 1, 3] = dt
+    g0, g1, q = 0.5 * dt * dt, dt, accel_std ** 2
+    noise = np.zeros((n, 4, 4))
+    noise[:, 0, 0] = noise[:, 1, 1] = q * g0 * g0
+    noise[:, 0, 2] = noise[:, 2, 0] = noise[:, 1, 3] = noise[:, 3, 1] = q * g0 * g1
+    noise[:, 2, 2] = noise[:, 3, 3] = q * g1 * g1
+    states = np.einsum("nij,nj->ni", f, states)
+    covariances = f @ covariances @ f.transpose(0, 2, 1) + noise
+    return states, covariances
+
+
+def correct(states, covariances, xy, measurement_std):
+    """Kalman update of ``states`` ``(M, 4)`` and ``covariances`` ``(M, 4, 4)`` with
+    position measurements ``xy`` ``(M, 2)`` m of noise ``measurement_std`` m (``H = [I 0]``)."""
+    s = covariances[:, :2, :2] + measurement_std ** 2 * np.eye(2)  # H P H^T + R
+    gain = covariances[:, :, :2] @ np.linalg.inv(s)  # (M, 4, 2)
+    states = states + np.einsum("nij,nj->ni", gain, xy - states[:, :2])
+    covariances = covariances - gain @ covariances[:, :2, :]
+    return states, covariances
 
 
 class PeopleTracker:
@@ -264,28 +271,38 @@ class PeopleTracker:
     def update(self, time, detections):
         """Take one scan's :class:`Detections` at ``time`` (s); returns :meth:`people`."""
         p = self.params
-        steps = [track.predict(time, p.accel_std) for track in self.tracks]
+        steps = np.array([max(time - t.time, 0.0) for t in self.tracks])
+        if self.tracks:
+            states, covs = predict(np.array([t.state for t in self.tracks]),
+                                   np.array([t.covariance for t in self.tracks]), steps,
+                                   p.accel_std)
+            for t, state, cov in zip(self.tracks, states, covs):
+                t.state, t.covariance, t.time = state, cov, time
         used = np.zeros(len(detections.xy), bool)
         if self.tracks and len(detections.xy):
-            predicted = np.array([t.position for t in self.tracks])
-            cost = np.hypot(predicted[:, None, 0] - detections.xy[None, :, 0],
-                            predicted[:, None, 1] - detections.xy[None, :, 1])
+            cost = np.hypot(states[:, None, 0] - detections.xy[None, :, 0],
+                            states[:, None, 1] - detections.xy[None, :, 1])
             rows, cols = linear_sum_assignment(np.where(cost <= p.gate, cost, 1e6))
-            for r, c in zip(rows, cols):
-                if cost[r, c] <= p.gate:
-                    self.tracks[r].correct(detections.xy[c], detections.radius[c],
-                                           detections.dynamic[c], detections.static[c],
-                                           p, steps[r])
-                    used[c] = True
-        for k in np.flatnonzero(~used):
+            ok = cost[rows, cols] <= p.gate
+            rows, cols = rows[ok], cols[ok]
+            if len(rows):
+                new_states, new_covs = correct(states[rows], covs[rows], detections.xy[cols],
+                                               p.measurement_std)
+                for r, c, state, cov in zip(rows, cols, new_states, new_covs):
+                    track = self.tracks[r]
+                    track.state, track.covariance = state, cov
+                    track.observed(detections.radius[c], detections.dynamic[c],
+                                   detections.static[c], p, steps[r])
+                used[cols] = True
+        for k in np.flatnonzero(~used):  # a detection left over starts a track
             self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
                                      detections.dynamic[k], detections.static[k], p))
             self.next_id += 1
         # Past max_coast only a person out of the laser's view lives on (to max_coast_unseen).
-        overdue = [t for t in self.tracks if time - t.seen_at > p.max_coast]
+        overdue = [t for t in self.tracks if t.reported
+                   and p.max_coast < time - t.seen_at <= p.max_coast_unseen]
         keep = {id(t) for t, hidden in zip(
-            overdue, ~detections.in_view([t.position for t in overdue]))
-            if t.reported and hidden and time - t.seen_at <= p.max_coast_unseen}
+            overdue, ~detections.in_view([t.position for t in overdue])) if hidden}
         self.tracks = [t for t in self.tracks
                        if time - t.seen_at <= p.max_coast or id(t) in keep]
         return self.people()
