@@ -2,7 +2,8 @@
 """Load test through ROS: the explorer and policy nodes fed 1081-beam scans at 40 Hz.
 
 A real master (roscore on a free port, loopback only) and the shipped nodes
-(explorer.launch with ``controller: external`` and policy.launch, the default model)
+(explorer.launch with ``controller: external``, which tracks people on every scan, and
+policy.launch, the default model through the time-to-collision shield, as shipped)
 run as separate processes. This process is the robot: the core simulator in the cafeteria
 (ten people) with a UTM-30LX, stepped every 25 ms of wall time with the newest
 ``cmd_vel``, publishing ``odom`` and then ``scan`` (stamped with the wall-clock ROS time;
