@@ -190,8 +190,8 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
 
 class Track:
     """One person: ``id``; ``state`` ``(4,)`` ``x, y, vx, vy`` (m, m/s, odom frame);
-    ``covariance`` ``(4, 4)``; ``radius`` m; ``hits`` and ``static_hits`` (detections, and
-    those on static cells); ``born`` and ``seen_at`` s; ``dynamic``."""
+    ``covariance`` ``(4, 4)``; ``radius`` m; ``hits`` and ``dynamic_hits`` (detections, and
+    those on free cells); ``static_share``; ``born`` and ``seen_at`` s; ``reported``."""
 
     def __init__(self, track_id, xy, radius, time, dynamic, static, params):
         self.id = track_id
@@ -199,8 +199,8 @@ class Track:
         r2, v2 = params.measurement_std ** 2, params.initial_speed_std ** 2
         self.covariance = np.diag([r2, r2, v2, v2])
         self.radius = float(radius)
-        self.hits, self.seen_at, self.time, self.dynamic = 1, time, time, bool(dynamic)
-        self.static_hits, self.dynamic_hits = int(static), int(dynamic)
+        self.hits, self.seen_at, self.time = 1, time, time
+        self.dynamic_hits = int(dynamic)
         self.static_share = float(static)  # recent share of static detections
         self.reported = False  # found to be a person once
         self.born_at = np.array(xy, np.float64)  # where it was first seen, m
@@ -225,8 +225,6 @@ class Track:
         self.radius = 0.8 * self.radius + 0.2 * float(radius)  # steadier than one scan's
         self.hits += 1
         self.seen_at = self.time
-        self.dynamic |= bool(dynamic)
-        self.static_hits += int(static)
         weight = 1.0 - math.exp(-dt / params.static_window)
         self.static_share += weight * (float(static) - self.static_share)
         self.dynamic_hits += int(dynamic)

@@ -78,18 +78,12 @@ class ShieldParams:
     keep_weight: float = 0.5
 
     @classmethod
-    def for_robot(cls, robot, **settings):
-        """The shield's parameters for ``robot`` (its radius and speed limits), the other
-        fields from ``settings``."""
-        return cls(robot_radius=robot.radius, v_max=robot.v_max, w_max=robot.w_max,
-                   a_max=robot.a_max, alpha_max=robot.alpha_max, **settings)
-
-    @classmethod
     def for_controller(cls, robot, v_max, w_max, **settings):
-        """:meth:`for_robot` with speeds no faster than the controller's own ``v_max`` (m/s)
-        and ``w_max`` (rad/s): the shield does not escape faster than the controller it
-        guards ever drives (a fast escape past a person who was stepping aside too ran
-        into them)."""
+        """The shield's parameters for ``robot`` (its radius and limits) guarding a
+        controller of ``v_max`` (m/s) and ``w_max`` (rad/s), the other fields from
+        ``settings``. Its speeds are no faster than the controller's: the shield does not
+        escape faster than the controller it guards ever drives (a fast escape past a
+        person who was stepping aside too ran into them)."""
         return cls(robot_radius=robot.radius, v_max=min(robot.v_max, v_max),
                    w_max=min(robot.w_max, w_max), a_max=robot.a_max,
                    alpha_max=robot.alpha_max, **settings)
@@ -189,8 +183,8 @@ class Shield:
 
     @staticmethod
     def first_intrusion(gap, times):
-        """``(C,)`` the first time each row of ``gap`` ``(C, T)`` (m) falls below zero while
-        below its start (an intrusion that only shrinks is none); inf for none."""
+        """``(C, ...)`` the first time each row of ``gap`` ``(C, T, ...)`` (m) falls below
+        zero while below its start (an intrusion that only shrinks is none); inf for none."""
         closing = (gap < 0.0) & (gap < gap[:, :1] - 1e-3)
         first = np.argmax(closing, axis=1)
         return np.where(closing.any(axis=1), times[first], np.inf)
@@ -261,8 +255,7 @@ class Shield:
                      path[:, :, None, 1] - ahead[None, :, :, 1])  # (C, T, P)
         gap = d - reach[None, None, :]
         # each person on its own: a gap to one that grows does not excuse another
-        firsts = [self.first_intrusion(gap[:, :, k], self.times) for k in range(gap.shape[2])]
-        return np.min(firsts, axis=0), gap.min(axis=(1, 2))
+        return self.first_intrusion(gap, self.times).min(axis=1), gap.min(axis=(1, 2))
 
     def _static_contact(self, path, points):
         """``(C,)`` s to each command's first intrusion within ``static_margin`` of a hit."""

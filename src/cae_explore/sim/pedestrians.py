@@ -197,7 +197,7 @@ class Crowd:
             force += self._evasion(away, robot_velocity, robot_radius, to_target, dist)
         self.vel += force * dt
         if robot_xy is not None and self._any_reacts and p.brake_gap > 0.0:
-            self._brake_before_robot(robot_xy, robot_radius)
+            self._brake_before_robot(away, d, robot_radius)  # (positions not yet moved)
         speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
         self.vel *= np.minimum(1.0, self._cap / np.maximum(speed, 1e-9))[:, None]
         self._speed = np.minimum(speed, self._cap)
@@ -207,11 +207,10 @@ class Crowd:
         if self._separate_pedestrians() | self._push_out_of_walls():
             self._measure()
 
-    def _brake_before_robot(self, robot_xy, robot_radius):
+    def _brake_before_robot(self, away, d, robot_radius):
         """Reacting pedestrians within ``brake_gap`` of the robot lose the part of their
-        velocity toward it in proportion to how near they are (all of it at contact)."""
-        away = self.pos - robot_xy
-        d = np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-9)
+        velocity toward it in proportion to how near they are (all of it at contact);
+        ``away`` ``(N, 2)`` and ``d`` ``(N,)``: m from the robot to each."""
         unit = away / d[:, None]
         gap = d - self.radius - robot_radius
         toward = -np.sum(self.vel * unit, axis=1)  # m/s toward the robot
