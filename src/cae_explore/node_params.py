@@ -138,7 +138,7 @@ class PolicyNodeParams:
             (:class:`~cae_explore.safety.Shield`, on the explorer's ``people``) first.
         shield_horizon: s people are predicted ahead at constant velocity.
         shield_person_margin: m kept from a person beyond both radii.
-        shield_static_margin: m kept from any laser hit.
+        shield_static_margin: m an evasion from a person keeps from any laser hit.
         shield_back_off_speed: m/s of the shield's backing-off (0: never back).
         shield_people_max_age: s (ROS time); people messages older than this are not used
             (the tracker stopped: the shield then keeps only its static margin).

@@ -67,18 +67,32 @@ def test_a_robot_driving_at_a_crossing_person_yields():
     assert gap > 0.0
 
 
-def test_it_keeps_its_margin_from_a_wall_and_can_leave_a_tight_spot():
+def test_walls_alone_never_change_a_command():
+    # Between parked cars, 0.03 m from one: the safety layer's concern, not the shield's.
+    wall = np.array([[x, 0.21] for x in np.linspace(-1, 3, 81)])
+    shield = Shield()
+    assert shield.command(0.5, 0.0, (0.0, 0.0, 0.0), wall, People.none()) == (0.5, 0.0)
+    assert shield.command(0.5, 0.8, (0.0, 0.0, 0.0), wall, person(6.0, 6.0, 0.0, 0.0)) \
+        == (0.5, 0.8)
+    assert shield.last_reason is None
+
+
+def test_an_evasion_keeps_off_the_walls():
     params = ShieldParams()
-    wall = np.array([[2.0, y] for y in np.linspace(-2, 2, 81)])
+    wall = np.array([[x, -0.6] for x in np.linspace(-3, 3, 121)])  # a wall on the right
     shield = Shield(params)
-    _, clearance, _ = closed_loop(shield, lambda pose: (0.5, 0.0), (0.0, 0.0, 0.0),
-                                  (50.0, 50.0, 0.0, 0.0), walls=wall)
+    # A person walking at the standing robot from ahead, a little to its left: the
+    # evasion must not be the turn to the right, into the wall.
+    gap, clearance, _ = closed_loop(shield, lambda pose: (0.0, 0.0), (0.0, 0.0, 0.0),
+                                    (3.0, 0.3, -1.0, 0.0), walls=wall)
+    assert gap > 0.0
     assert clearance >= params.static_margin - 0.02
-    # Too close already (0.05 m from the wall): backing or turning away is allowed.
-    tight = to_local((2.0 - ROBOT - 0.05, 0.0, 0.0), wall)
-    v, w = shield.command(0.0, 2.0, (0.0, 0.0, 0.0), tight, People.none())
-    assert (v, w) == (0.0, 2.0)
-    v, _ = shield.command(0.3, 0.0, (0.0, 0.0, 0.0), tight, People.none())
+    # Too close already (0.05 m from the wall ahead), a person coming: backing or turning
+    # away is allowed, driving on is not.
+    ahead = np.array([[2.0, y] for y in np.linspace(-2, 2, 81)])
+    tight = to_local((2.0 - ROBOT - 0.05, 0.0, 0.0), ahead)
+    coming = person(0.5, 1.5, 0.0, -1.0)  # crossing 0.5 m ahead in 1.5 s
+    v, _ = Shield(params).command(0.3, 0.0, (0.0, 0.0, 0.0), tight, coming)
     assert v <= 0.0
 
 

@@ -1,5 +1,5 @@
-"""A time-to-collision shield: the controller's command, unless people or obstacles make it
-unsafe, else the safe command nearest to it.
+"""A time-to-collision shield: the controller's command, unless it comes near a person, else
+the safe command nearest to it.
 
 :meth:`Shield.command` scores a fixed set of ``(v, w)`` commands around the controller's
 (its own, slower ones, a stop, a slow backing-off, turns either way) by rolling each out as
@@ -10,24 +10,26 @@ once is judged by what it would do), against
 * **people**: the tracks, predicted at constant velocity; a command is unsafe when the
   gap between the robot and a person (discs of ``robot_radius`` and the track's radius,
   plus ``person_margin``) falls below zero within ``horizon``;
-* **static points**: the scan's hits (people's included), held still; a command is unsafe
-  when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s (the
-  time it needs to react and stop, and some).
+* **static points**: the scan's hits (people's included), held still; a replacement is
+  unsafe when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s.
 
-A gap that is already below its margin and only grows along a command does not make it
-unsafe, so the robot can always leave a tight spot the way it came. The controller's
-command passes unchanged when it is safe; else the safe command nearest to it (speeds
-scaled by the limits, nearness to the previous command counted too) is sent; when none is
-safe, one clear of the walls that comes least near a person, its contact latest. So a
-standing robot that a person walks at steps aside or backs off, and a robot is never
-stopped while a safe move exists.
+Walls are the safety layer's concern, not the shield's: the controller's command passes
+unchanged unless it comes near a person (a shield that also vetoed commands for passing
+near a wall stalled the robot between parked cars and in narrow corridors, where the safety
+layer lets it drive). When it does come near one, the command is replaced by the safe one
+nearest to it (clear of people and of the walls; speeds scaled by the limits, nearness to
+the previous command counted too); when none is safe, by one clear of the walls that comes
+least near a person, its contact latest. A gap that is already below its margin and only
+grows along a command does not make it unsafe, so the robot can always leave a tight spot
+the way it came. So a standing robot that a person walks at steps aside or backs off, and a
+robot is never stopped while a safe move exists.
 
 The laser does not see behind the robot: backing off is limited to ``back_off_speed``, and
 checked only against what the scan shows (0 turns it off). Everything is in the robot
 frame (x forward, y left), m, s, rad. The values are our choice (the paper has none): a 3 s
 constant-velocity horizon, as in the crowd-navigation planners that do as well with it as
 with learned predictors; 0.15 m from people, and 0.05 m from static points, where the
-safety layer's own braking margin lies (a wider one stalled the robot between parked cars).
+safety layer's own braking margin lies.
 """
 import math
 from dataclasses import dataclass
@@ -49,7 +51,7 @@ class ShieldParams:
         person_margin: m kept between the robot and a person, beyond both radii.
         min_person_radius: m; a track's radius is taken at least this (the laser sees
             a leg or the near side of a body).
-        static_margin: m kept between the robot and a scan hit.
+        static_margin: m an evasion keeps between the robot and a scan hit.
         back_off_speed: m/s of the backing-off commands (0: never back off).
         speed_steps, turn_steps: how many forward speeds in ``(0, v_max]`` and turn rates
             in ``(0, w_max]`` (each way) make the command set, besides the controller's
@@ -137,8 +139,8 @@ def people_now(tracks, time):
 
 
 class Shield:
-    """``last_reason``: why the last command was changed: ``None``, ``"people"``,
-    ``"static"`` or ``"not finite"``; ``previous``: the last command sent, taken as the
+    """``last_reason``: why the last command was changed: ``None``, ``"people"`` or
+    ``"not finite"``; ``previous``: the last command sent, taken as the
     robot's current speeds."""
 
     def __init__(self, params=ShieldParams()):
@@ -214,14 +216,13 @@ class Shield:
             self.previous = (float(current[0]), float(current[1]))
         path = self.rollout(commands, self.previous)  # (C, T, 2)
         person_hit, person_gap = self._people_contact(path, pose, people)
+        if np.isinf(person_hit[0]):  # clear of people: walls are the safety layer's
+            self.previous = (v, w)
+            return v, w
+        self.last_reason = "people"
         static_hit = self._static_contact(path[:, :self.static_steps], points)
         first = np.minimum(person_hit, static_hit)
         safe = np.isinf(first)
-        if safe[0]:
-            self.previous = (v, w)
-            return v, w
-        if self.last_reason is None:
-            self.last_reason = "people" if person_hit[0] <= static_hit[0] else "static"
         def nearness(a, b):
             return np.abs(commands[:, 0] - a) / p.v_max + np.abs(commands[:, 1] - b) / p.w_max
         distance = nearness(v, w) + p.keep_weight * nearness(*self.previous)
