@@ -22,5 +22,7 @@ shield: true              # pass the policy's commands through the shield first
 shield_horizon: 3.0       # s people are predicted ahead at constant velocity, (0, 20]
 shield_person_margin: 0.15  # m kept from a person beyond both radii, [0, 2]
 shield_static_margin: 0.05  # m an evasion from a person keeps from any laser hit, [0, 2]
+shield_turn_at_walls: true  # also predict that a person walking into a wall turns back
+shield_wall_clearance: 0.2  # m before a laser hit at which such a person turns, [0, 2]
 shield_back_off_speed: 0.1  # m/s of the shield's backing-off (0: never back), [0, v_max]
 shield_people_max_age: 1.0  # s: people messages older than this are not used, (0, 60]

@@ -139,9 +139,11 @@ class PolicyNodeParams:
         shield_horizon: s people are predicted ahead at constant velocity.
         shield_person_margin: m kept from a person beyond both radii.
         shield_static_margin: m an evasion from a person keeps from any laser hit.
+        shield_turn_at_walls: also predict that a person walking into a wall turns back.
+        shield_wall_clearance: m before a laser hit at which such a person turns.
         shield_back_off_speed: m/s of the shield's backing-off (0: never back).
         shield_people_max_age: s (ROS time); people messages older than this are not used
-            (the tracker stopped: the shield then keeps only its static margin).
+            (the tracker stopped: the shield then passes commands unchanged).
     """
 
     model: str = ""
@@ -159,6 +161,8 @@ class PolicyNodeParams:
     shield_horizon: float = ShieldParams.horizon
     shield_person_margin: float = ShieldParams.person_margin
     shield_static_margin: float = ShieldParams.static_margin
+    shield_turn_at_walls: bool = ShieldParams.turn_at_walls
+    shield_wall_clearance: float = ShieldParams.wall_clearance
     shield_back_off_speed: float = ShieldParams.back_off_speed
     shield_people_max_age: float = 1.0
 
@@ -192,6 +196,8 @@ class PolicyNodeParams:
         return ShieldParams.for_controller(robot, v_max, w_max, horizon=self.shield_horizon,
                                       person_margin=self.shield_person_margin,
                                       static_margin=self.shield_static_margin,
+                                      turn_at_walls=self.shield_turn_at_walls,
+                                      wall_clearance=self.shield_wall_clearance,
                                       back_off_speed=self.shield_back_off_speed)
 
 

@@ -96,6 +96,37 @@ def test_an_evasion_keeps_off_the_walls():
     assert v <= 0.0
 
 
+def test_a_person_walking_at_a_wall_may_turn_back_into_the_robot():
+    # The person walks away from the standing robot, 1 m ahead of it, towards a wall 2 m
+    # ahead: straight on they never come near, but they must turn back before the wall.
+    wall = np.array([[2.0, y] for y in np.linspace(-2, 2, 81)])
+    away = person(1.0, 0.0, 1.0, 0.0)
+    assert Shield(ShieldParams(turn_at_walls=False)).command(
+        0.0, 0.0, (0.0, 0.0, 0.0), wall, away) == (0.0, 0.0)
+    shield = Shield()
+    assert shield.command(0.0, 0.0, (0.0, 0.0, 0.0), wall, away) != (0.0, 0.0)
+    assert shield.last_reason == "people"
+    # A wall they walk beside does not turn them.
+    beside = np.array([[x, 0.6] for x in np.linspace(-1, 6, 141)])
+    assert shield.command(0.0, 0.0, (0.0, 0.0, 0.0), beside, away) == (0.0, 0.0)
+    assert shield.last_reason is None
+
+
+def test_a_standing_robot_keeps_clear_of_a_person_turning_at_a_wall():
+    wall_x, speed = 2.5, 1.0  # m, m/s
+    walls = np.array([[wall_x, y] for y in np.linspace(-2, 2, 81)])
+    shield, pose, px, vx = Shield(), (0.0, 0.0, 0.0), 1.0, speed
+    gap = np.inf
+    for _ in range(60):
+        v, w = shield.command(0.0, 0.0, pose, to_local(pose, walls), person(px, 0.0, vx, 0.0))
+        pose = drive(pose, v, w)
+        px += vx * DT
+        if px > wall_x - PERSON - 0.3:  # the person turns back 0.3 m before the wall
+            vx = -speed
+        gap = min(gap, math.hypot(pose[0] - px, pose[1]) - ROBOT - PERSON)
+    assert gap > 0.0
+
+
 def test_it_never_sends_a_non_finite_command():
     shield = Shield()
     v, w = shield.command(float("nan"), 0.2, (0.0, 0.0, 0.0), np.zeros((0, 2)), People.none())

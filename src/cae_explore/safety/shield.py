@@ -9,7 +9,10 @@ once is judged by what it would do), against
 
 * **people**: the tracks, predicted at constant velocity; a command is unsafe when the
   gap between the robot and a person (discs of ``robot_radius`` and the track's radius,
-  plus ``person_margin``) falls below zero within ``horizon``;
+  plus ``person_margin``) falls below zero within ``horizon``. People do not walk through
+  walls: when a scan hit lies on a person's way ahead, they may also turn back
+  ``wall_clearance`` before it, and that path is checked too (walkers who turned at the end
+  of a hall walked into robots that the straight prediction had let stand in their way);
 * **static points**: the scan's hits (people's included), held still; a replacement is
   unsafe when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s.
 
@@ -37,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..frames import to_local
-from ..params import check_int, check_number
+from ..params import check_bool, check_int, check_number
 from ..robot import TURTLEBOT2
 
 
@@ -52,6 +55,11 @@ class ShieldParams:
         min_person_radius: m; a track's radius is taken at least this (the laser sees
             a leg or the near side of a body).
         static_margin: m an evasion keeps between the robot and a scan hit.
+        turn_at_walls: also predict that a person whose straight path runs into a wall
+            turns back there.
+        wall_clearance: m between a person's edge and a scan hit at which they turn back
+            (our choice, as the paper has no shield: the best of 0-0.3 m on env2's
+            validation seeds, experiments/shield_contacts).
         back_off_speed: m/s of the backing-off commands (0: never back off).
         speed_steps, turn_steps: how many forward speeds in ``(0, v_max]`` and turn rates
             in ``(0, w_max]`` (each way) make the command set, besides the controller's
@@ -70,6 +78,8 @@ class ShieldParams:
     person_margin: float = 0.15
     min_person_radius: float = 0.15
     static_margin: float = 0.05
+    turn_at_walls: bool = True
+    wall_clearance: float = 0.2
     back_off_speed: float = 0.1
     speed_steps: int = 4
     turn_steps: int = 3
@@ -99,6 +109,8 @@ class ShieldParams:
         check_number("shield.person_margin", self.person_margin, 0, 2, "m")
         check_number("shield.min_person_radius", self.min_person_radius, 0, 2, "m")
         check_number("shield.static_margin", self.static_margin, 0, 2, "m")
+        check_bool("shield.turn_at_walls", self.turn_at_walls)
+        check_number("shield.wall_clearance", self.wall_clearance, 0, 2, "m")
         check_number("shield.back_off_speed", self.back_off_speed, 0, self.v_max, "m/s")
         check_int("shield.speed_steps", self.speed_steps, 1, 20)
         check_int("shield.turn_steps", self.turn_steps, 1, 20)
@@ -215,7 +227,7 @@ class Shield:
         if current is not None and np.all(np.isfinite(current)):
             self.previous = (float(current[0]), float(current[1]))
         path = self.rollout(commands, self.previous)  # (C, T, 2)
-        person_hit, person_gap = self._people_contact(path, pose, people)
+        person_hit, person_gap = self._people_contact(path, pose, people, points)
         if np.isinf(person_hit[0]):  # clear of people: walls are the safety layer's
             self.previous = (v, w)
             return v, w
@@ -241,7 +253,7 @@ class Shield:
         self.previous = (float(commands[best, 0]), float(commands[best, 1]))
         return self.previous
 
-    def _people_contact(self, path, pose, people):
+    def _people_contact(self, path, pose, people, points):
         """``(C,)`` s to each command's first intrusion on a person (inf: none), and
         ``(C,)`` m, the smallest gap to a person along it (inf: no people)."""
         p = self.params
@@ -251,12 +263,45 @@ class Shield:
         c, s = math.cos(pose[2]), math.sin(pose[2])
         vel = people.velocity @ np.array([[c, -s], [s, c]])  # odom -> robot frame
         ahead = xy[None, :, :] + self.times[:, None, None] * vel[None, :, :]  # (T, P, 2)
-        reach = p.robot_radius + np.maximum(people.radius, p.min_person_radius) + p.person_margin
+        radius = np.maximum(people.radius, p.min_person_radius)
+        if p.turn_at_walls:
+            turned, who = self._turned_back(xy, vel, radius, points)
+            ahead = np.concatenate([ahead, turned], axis=1)
+            radius = np.concatenate([radius, radius[who]])
+        reach = p.robot_radius + radius + p.person_margin
         d = np.hypot(path[:, :, None, 0] - ahead[None, :, :, 0],
                      path[:, :, None, 1] - ahead[None, :, :, 1])  # (C, T, P)
         gap = d - reach[None, None, :]
         # each person on its own: a gap to one that grows does not excuse another
         return self.first_intrusion(gap, self.times).min(axis=1), gap.min(axis=(1, 2))
+
+    def _turned_back(self, xy, vel, radius, points):
+        """``(T, Q, 2)`` the paths of the ``Q`` people (at ``xy``, walking at ``vel``, both
+        ``(P, 2)`` in the robot frame) whose straight path runs into a scan hit within the
+        horizon, turned back ``wall_clearance`` before it, and ``(Q,)`` which people they
+        are. A hit blocks a person when it lies ahead of them, less than their radius off
+        their line (a wall they walk beside does not)."""
+        p = self.params
+        points = np.asarray(points, np.float64).reshape(-1, 2)
+        speed = np.hypot(vel[:, 0], vel[:, 1])
+        moving = np.flatnonzero(speed > 0.1)  # m/s; standing people do not turn
+        if len(points) == 0 or len(moving) == 0:
+            return np.zeros((len(self.times), 0, 2)), np.zeros(0, int)
+        heading = vel[moving] / speed[moving, None]
+        rel = points[None, :, :] - xy[moving, None, :]  # (M, H, 2)
+        along = rel[..., 0] * heading[:, None, 0] + rel[..., 1] * heading[:, None, 1]
+        across = np.abs(rel[..., 1] * heading[:, None, 0] - rel[..., 0] * heading[:, None, 1])
+        r = radius[moving, None]
+        blocks = (across < r) & (along > r)
+        walk = np.where(blocks, along - r - p.wall_clearance, np.inf).min(axis=1)  # (M,) m
+        turn_time = np.maximum(walk, 0.0) / speed[moving]
+        turns = turn_time < self.times[-1]
+        who, turn_time = moving[turns], turn_time[turns]
+        # where they walk: on to the turn, then back the way they came
+        out = np.minimum(self.times[:, None], turn_time[None, :])  # (T, Q)
+        back = self.times[:, None] - out
+        turned = xy[None, who] + (out - back)[:, :, None] * vel[None, who]
+        return turned, who
 
     def _static_contact(self, path, points):
         """``(C,)`` s to each command's first intrusion within ``static_margin`` of a hit."""

@@ -1,0 +1,115 @@
+"""Where the shielded contacts of env1 and env2 come from: the tracker's people against the
+simulator's true people, and what each contact looked like.
+
+Runs a model through the shield and the safety layer, as ``eval-avoid --shield on`` does,
+with the shield fed either the laser tracker's people (``--people tracker``, what ships) or
+the simulator's people moved into the odom frame (``--people truth``, evaluation only).
+Each contact is put in one class, from the walker who made it:
+
+* ``behind``: the walker was more than 120 deg off the robot's heading (the URG-04LX sees
+  240 deg) for the whole last second: the laser could not see them come;
+* ``turned``: the walker's velocity changed by more than 0.5 m/s within the last 2 s (a
+  turn at the end of its beat, or a start from standing): a constant-velocity prediction
+  made before it was wrong;
+* ``other``.
+
+    tools/env.sh python experiments/shield_contacts/shield_contacts.py \
+        models/pretrained.npz worlds/env2.yaml --episodes 100 --people truth \
+        [--first-seed 2147484648] [--set turn_at_walls=false]
+"""
+import argparse
+import math
+from collections import Counter
+
+import numpy as np
+import yaml
+
+from cae_explore.perception.people import PeopleParams
+from cae_explore.policy.actor import NumpyActor
+from cae_explore.policy.env import NavigationEnv
+from cae_explore.policy.evaluate import UNSEEN_SEED, pedestrian_gaps
+from cae_explore.policy.observation import scale_action
+from cae_explore.safety import SafetyLayer, SafetyParams, Shield, ShieldParams, people_now
+from cae_explore.safety.shield import People
+
+
+def true_people(env):
+    """The simulator's people in the odom frame (exact odometry differs from the world
+    frame by the start pose)."""
+    peds, gt, odom = env.result.pedestrians, env.result.ground_truth, env.result.odom
+    turn = odom.yaw - gt.yaw
+    rot = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
+    xy = (peds[:, :2] - [gt.x, gt.y]) @ rot.T + [odom.x, odom.y]
+    return People(xy, peds[:, 2:4] @ rot.T, peds[:, 4].copy())
+
+
+def classify(history):
+    """The class of a contact from ``history``: per step ``(bearing, velocity)`` of the
+    walker who made it, bearing in rad off the robot's heading, the last step last."""
+    last_second = history[-10:]
+    if all(abs(b) > math.radians(120) for b, _ in last_second):
+        return "behind"
+    velocities = np.array([v for _, v in history[-20:]])
+    if np.hypot(*(velocities - velocities[-1]).T).max() > 0.5:
+        return "turned"
+    return "other"
+
+
+def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300):
+    actor = NumpyActor.load(model)
+    limits = actor.observation
+    env = NavigationEnv(world, observation=actor.observation, people=PeopleParams(),
+                        max_steps=max_steps)
+    events, classes = Counter(), Counter()
+    for k in range(episodes):
+        obs, _ = env.reset(seed=first_seed + k)
+        layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
+        shield = Shield(ShieldParams(**{"v_max": limits.v_max, "w_max": limits.w_max, **settings}))
+        history = []
+        while True:
+            now = env.steps * env.dt
+            v, w = scale_action(actor(obs), limits)
+            points = env.beams.points()
+            people = true_people(env) if source == "truth" else people_now(env.people,
+                                                                           env.result.time)
+            v, w = shield.command(v, w, env.odom_pose, points, people, layer.previous)
+            v, w = layer.filter(now, v, w, points, now, now)
+            obs, _, terminated, truncated, info = env.drive(v, w)
+            peds, gt = env.result.pedestrians, env.result.ground_truth
+            nearest = int(np.argmin(pedestrian_gaps(env)))
+            bearing = math.atan2(peds[nearest, 1] - gt.y, peds[nearest, 0] - gt.x) - gt.yaw
+            history.append((nearest, math.remainder(bearing, math.tau),
+                            peds[nearest, 2:4].copy()))
+            if terminated or truncated:
+                break
+        events[info["event"]] += 1
+        if info["event"] == "collision":
+            who = history[-1][0]
+            classes[classify([(b, v) for n, b, v in history if n == who])] += 1
+    return events, classes
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("model")
+    parser.add_argument("world")
+    parser.add_argument("--episodes", type=int, default=100)
+    parser.add_argument("--first-seed", type=int, default=UNSEEN_SEED,
+                        help="episode k runs seed FIRST_SEED + k (default: eval-avoid's test "
+                             "seeds; choose parameters on others)")
+    parser.add_argument("--max-steps", type=int, default=300, help="0.1 s steps per episode")
+    parser.add_argument("--people", choices=("tracker", "truth"), default="tracker")
+    parser.add_argument("--set", nargs="*", default=[], metavar="FIELD=VALUE",
+                        help="ShieldParams fields, as YAML values (turn_at_walls=false)")
+    args = parser.parse_args()
+    settings = {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in args.set)}
+    events, classes = run(args.model, args.world, args.episodes, args.people, settings,
+                          args.first_seed, args.max_steps)
+    n = sum(events.values())
+    print(f"{args.model} {args.world} people={args.people} {' '.join(args.set)} episodes={n} "
+          + " ".join(f"{e}={events[e] / n:.2f}" for e in ("goal", "collision", "timeout"))
+          + " contacts: " + " ".join(f"{c}={classes[c]}" for c in ("behind", "turned", "other")))
+
+
+if __name__ == "__main__":
+    main()
