@@ -21,9 +21,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
-from cae_explore.policy.evaluate import UNSEEN_SEED, evaluate  # noqa: E402
-
-VALIDATION_SEED = UNSEEN_SEED + 10 ** 6
+from cae_explore.policy.evaluate import VALIDATION_SEED, evaluate  # noqa: E402
 
 
 def steps_of(snapshot):

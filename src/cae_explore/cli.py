@@ -7,6 +7,10 @@ Commands:
         [--controller policy|simple] [--model NPZ]
         (headless trial: one JSON line; with --out: the bag, the map, a picture, summary.json)
     bench WORLD... --methods cae gdae dijkstra --trials N --workers K --out DIR [--bags]
+        [--address HOST:PORT]     (trials as Ray tasks, here or on a cluster; rerun to resume)
+    sweep RECIPE --out DIR [--workers K] [--address HOST:PORT]
+                                  (a grid of train options x seeds, each trained, then scored
+                                   on validation seeds; rerun to resume)
     analyze BAG... --out DIR      (results.csv, table.md and figures/WORLD.png from bags;
                                    bad bags are named, the others still analysed)
     report BAG --out DIR          (one run: map.pgm/.yaml, trajectory.png, summary.json)
@@ -43,8 +47,8 @@ def main(argv=None):
         return 1
 
 
-def build_parser():
-    parser = argparse.ArgumentParser(prog="cae-explore", description=__doc__.splitlines()[0])
+def build_parser(parser_class=argparse.ArgumentParser):
+    parser = parser_class(prog="cae-explore", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     _train_parser(sub)
     rn = _command(sub, "run", cmd_run, "one headless exploration trial")
@@ -57,11 +61,22 @@ def build_parser():
     bn.add_argument("worlds", nargs="+")
     bn.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
     bn.add_argument("--trials", type=int, default=5)
-    bn.add_argument("--workers", type=int, default=2)
+    bn.add_argument("--workers", type=int, default=2,
+                    help="trials at once (default 2; on this computer, Ray's CPUs)")
+    bn.add_argument("--address", metavar="HOST:PORT",
+                    help="run the trials on this Ray cluster (default: Ray on this computer)")
     _trial_args(bn)
     bn.add_argument("--out", required=True)
     bn.add_argument("--bags", action="store_true",
                     help="also write each trial's bag to OUT/bags/ (for analyze)")
+    sw = _command(sub, "sweep", cmd_sweep,
+                  "a recipe's grid of train options x seeds, trained and scored on Ray")
+    sw.add_argument("recipe", help="a recipe YAML file (recipes/)")
+    sw.add_argument("--out", required=True)
+    sw.add_argument("--workers", type=int, default=2,
+                    help="jobs at once (default 2; on this computer, Ray's CPUs)")
+    sw.add_argument("--address", metavar="HOST:PORT",
+                    help="run the jobs on this Ray cluster (default: Ray on this computer)")
     an = _command(sub, "analyze", cmd_analyze, "results rows and tables from bags")
     an.add_argument("bags", nargs="+")
     an.add_argument("--out", required=True)
@@ -186,13 +201,41 @@ def _trial_args(sub):
 
 # ---------------------------------------------------------------- the commands
 
+class _RaisingParser(argparse.ArgumentParser):
+    """A parser whose errors are CaeErrors, for options that come from a file."""
+
+    def error(self, message):
+        raise CaeError(message)
+
+
+def train_config(stage, options, out):
+    """The :class:`TrainConfig` that ``cae-explore train STAGE --out OUT`` with
+    ``options`` (a mapping of its option names, dashes or underscores, to values; True
+    for a flag, a list for an option of several values) would train; a CaeError naming a
+    bad option."""
+    argv = ["train", str(stage), "--out", str(out)]
+    for name, value in options.items():
+        flag = "--" + str(name).replace("_", "-")
+        if value is True:
+            argv.append(flag)
+        elif value is not False and value is not None:
+            argv += [flag, *map(str, value if isinstance(value, (list, tuple)) else [value])]
+    args = build_parser(_RaisingParser).parse_args(argv)
+    return _train_config(args)
+
+
 def cmd_train(args):
-    from .policy.config import TD3Config, TrainConfig
     from .policy.train import train
+    print(train(_train_config(args), progress=not args.no_progress))
+    return 0
+
+
+def _train_config(args):
+    from .policy.config import TD3Config, TrainConfig
     if args.stage == "transfer" and not args.init:
         raise CaeError("train transfer needs --init CHECKPOINT")
     reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
-    config = TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
+    return TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                          seed=args.seed, init=args.init, motion_cue=args.motion_cue,
                          motion_lag=args.motion_lag, max_minutes=args.max_minutes,
                          time_penalty=args.time_penalty, snapshot_every=args.snapshot_every,
@@ -200,7 +243,13 @@ def cmd_train(args):
                          c_warning=args.ttc_costs[1], k_att=args.k_att,
                          td3=TD3Config(exploration_noise=args.exploration_noise,
                                        batch_size=args.batch_size))
-    print(train(config, progress=not args.no_progress))
+
+
+def cmd_sweep(args):
+    from .sweep import run_sweep
+    _output_dir(args.out)
+    run_sweep(args.recipe, args.out, workers=args.workers, address=args.address)
+    print((Path(args.out) / "table.md").read_text())
     return 0
 
 
@@ -228,7 +277,7 @@ def cmd_bench(args):
     _output_dir(args.out)
     run_benchmark(args.worlds, args.methods, args.trials, args.workers, args.out,
                   time_limit=args.time_limit, policy=_policy(args), bags=args.bags,
-                  shield=args.shield == "on")
+                  shield=args.shield == "on", address=args.address)
     print((Path(args.out) / "table.md").read_text())
     return 0
 

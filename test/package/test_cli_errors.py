@@ -91,6 +91,7 @@ def test_world_errors_survive_the_trip_to_another_process():
 
 
 def test_bench_writes_a_row_per_trial(repo, tmp_path):
+    pytest.importorskip("ray")  # bench runs its trials on Ray
     world = str(repo / "test" / "data" / "u_trap.yaml")
     assert cli.main(["bench", world, "--methods", "cae", "--trials", "1", "--workers", "1",
                      "--controller", "simple", "--out", str(tmp_path)]) == 0
@@ -109,6 +110,17 @@ def test_without_rosbags_the_bag_commands_say_so(capsys, tmp_path):
         pass
     err = error_of(capsys, "report", str(tmp_path / "a.bag"), "--out", str(tmp_path))
     assert "report reads bags with rosbags, and rosbags is not installed here" in err
+
+
+def test_without_ray_bench_says_so(capsys, repo, tmp_path):
+    try:
+        import ray  # noqa: F401
+        pytest.skip("ray is installed here (the check is for the Python 3.8 runtime)")
+    except ImportError:
+        pass
+    err = error_of(capsys, "bench", str(repo / "test" / "data" / "u_trap.yaml"), "--out",
+                   str(tmp_path))
+    assert "bench runs its jobs on Ray, and Ray is not installed here" in err
 
 
 def test_an_out_that_is_a_file_is_named(capsys, repo, tmp_path):

@@ -6,7 +6,9 @@ commands pass the :class:`~cae_explore.safety.SafetyLayer` first, as in the poli
 the headless runner, so the figures are the whole local controller's rather than the
 model's alone. Seeds start at
 ``UNSEEN_SEED`` = 2^31, above every seed the trainer draws (it draws below 2^31 - 1), so
-training worlds evaluated here are layouts the policy never saw.
+training worlds evaluated here are layouts the policy never saw. Models are chosen on
+``VALIDATION_SEED`` onwards (``UNSEEN_SEED + 10**6``), disjoint from those test seeds for
+up to 10^6 test episodes.
 """
 import csv
 import math
@@ -24,6 +26,7 @@ from .env import NavigationEnv
 from .observation import scale_action
 
 UNSEEN_SEED = 2 ** 31
+VALIDATION_SEED = UNSEEN_SEED + 10 ** 6
 
 
 @dataclass

@@ -4,7 +4,7 @@ Writes into ``out``: ``episodes.csv`` (one row per episode), ``checkpoint.pt`` (
 optimisers, counters, every ``checkpoint_every`` steps and at the end) and ``actor.npz``
 (the numpy actor); with ``snapshot_every`` also ``snapshots/actor_STEPS.npz``, the numpy
 actor every that many steps, so that a run can be judged over its course (transfers here
-lose training success as they go on; see tools/train_snapshots.sh). Started again with
+lose training success as they go on; recipes/c_katt10.yaml). Started again with
 the same ``out``, it resumes from the checkpoint (the replay buffer is not saved: it
 refills; said in the log). One thread per process.
 The goal-distance curriculum grows the goal range from ``curriculum_start`` to
