@@ -1,0 +1,83 @@
+"""The exploration suite's table: benchmark rows scored against each pair's truth.
+
+``suite.csv`` (``tools/build_suite.py``) says for each world whether its goal can be
+reached and the shortest way's length; ``results.csv`` (``cae-explore bench``) holds the
+trials. Per method: the share of reachable trials reached, of unreachable ones declared
+``unreachable`` (and how many of the reachable ones were declared so: wrongly), time-outs,
+collisions, and the distance driven over the Dijkstra baseline's on the same world (its
+mean over its reached trials; the shortest way's length where the baseline did not run or
+reach), median and worst over the reached trials; then the same per kind of world.
+"""
+import csv
+import statistics
+from collections import defaultdict
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def score(results, manifest):
+    """Per ``(method, kind)`` (kind ``all`` too): a dict of counts and ratios.
+
+    ``results``: bench rows; ``manifest``: suite rows. A result whose world is not in the
+    manifest is an error (a table of the wrong suite would mislead)."""
+    truth = {m["world"]: m for m in manifest}
+    unknown = sorted({r["world"] for r in results} - set(truth))
+    if unknown:
+        raise ValueError(f"worlds not in the suite's manifest: {', '.join(unknown)}")
+    baseline = defaultdict(list)
+    for r in results:
+        if r["method"] == "dijkstra" and r["outcome"] == "reached":
+            baseline[r["world"]].append(float(r["distance_m"]))
+
+    def reference(world):
+        if baseline[world]:
+            return statistics.fmean(baseline[world])
+        return float(truth[world]["shortest_m"])
+    groups = defaultdict(list)
+    for r in results:
+        kind = truth[r["world"]]["kind"]
+        groups[(r["method"], "all")].append(r)
+        groups[(r["method"], kind)].append(r)
+    table = {}
+    for key, trials in groups.items():
+        reachable = [t for t in trials if int(truth[t["world"]]["reachable"])]
+        sealed = [t for t in trials if not int(truth[t["world"]]["reachable"])]
+        ratios = [float(t["distance_m"]) / reference(t["world"])
+                  for t in reachable if t["outcome"] == "reached"]
+        table[key] = {
+            "trials": len(trials),
+            "reachable": len(reachable),
+            "reached": sum(t["outcome"] == "reached" for t in reachable),
+            "unreachable": len(sealed),
+            "declared": sum(t["outcome"] == "unreachable" for t in sealed),
+            "wrongly_declared": sum(t["outcome"] == "unreachable" for t in reachable),
+            "timeouts": sum(t["outcome"] == "timeout" for t in trials),
+            "collisions": sum(int(t["collisions"]) > 0 for t in trials),
+            "median_ratio": statistics.median(ratios) if ratios else float("nan"),
+            "worst_ratio": max(ratios) if ratios else float("nan"),
+        }
+    return table
+
+
+def suite_table(results, manifest):
+    """Markdown of :func:`score`: one row per method over the suite, then per kind."""
+    table = score(results, manifest)
+    head = ("| method | kind | trials | reachable reached | unreachable declared | "
+            "wrongly unreachable | time-outs | collisions | distance / Dijkstra's, median | "
+            "worst |")
+    lines = [head, "|" + "---|" * 10]
+    kinds = sorted({k for _, k in table} - {"all"})
+    for method in sorted({m for m, _ in table}):
+        for kind in ["all"] + kinds:
+            s = table.get((method, kind))
+            if s is None:
+                continue
+            reached = f"{s['reached']}/{s['reachable']}" if s["reachable"] else "-"
+            declared = f"{s['declared']}/{s['unreachable']}" if s["unreachable"] else "-"
+            lines.append(f"| {method} | {kind} | {s['trials']} | {reached} | {declared} | "
+                         f"{s['wrongly_declared']} | {s['timeouts']} | {s['collisions']} | "
+                         f"{s['median_ratio']:.2f} | {s['worst_ratio']:.2f} |")
+    return "\n".join(lines) + "\n"

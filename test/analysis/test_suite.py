@@ -1,0 +1,78 @@
+"""The suite's table: trials scored against each pair's truth."""
+import pytest
+
+from cae_explore.analysis.suite import score, suite_table
+
+MANIFEST = [{"world": "u_trap_0", "kind": "u_trap", "reachable": "1", "shortest_m": "10.0"},
+            {"world": "sealed_room_0", "kind": "sealed_room", "reachable": "0",
+             "shortest_m": "inf"}]
+
+
+def trial(world, method, outcome, distance, collisions=0):
+    return {"world": world, "method": method, "outcome": outcome, "distance_m": str(distance),
+            "collisions": str(collisions)}
+
+
+def test_trials_are_scored_against_the_truth_and_the_baseline():
+    results = [trial("u_trap_0", "dijkstra", "reached", 10.0),
+               trial("u_trap_0", "dijkstra", "reached", 12.0),
+               trial("u_trap_0", "cae", "reached", 22.0),
+               trial("u_trap_0", "cae", "unreachable", 5.0),
+               trial("sealed_room_0", "cae", "unreachable", 40.0),
+               trial("sealed_room_0", "cae", "timeout", 300.0, collisions=1)]
+    cae = score(results, MANIFEST)[("cae", "all")]
+    assert (cae["reached"], cae["reachable"], cae["declared"], cae["unreachable"]) == (1, 2, 1, 2)
+    assert cae["wrongly_declared"] == 1 and cae["timeouts"] == 1 and cae["collisions"] == 1
+    assert cae["median_ratio"] == pytest.approx(2.0)  # 22 m against the baseline's 11 m
+    assert score(results, MANIFEST)[("cae", "sealed_room")]["declared"] == 1
+    assert "| cae | all | 4 | 1/2 | 1/2 | 1 | 1 | 1 | 2.00 | 2.00 |" in suite_table(results,
+                                                                                  MANIFEST)
+
+
+def test_a_world_outside_the_suite_is_named():
+    with pytest.raises(ValueError, match="not in the suite's manifest: office"):
+        score([trial("office", "cae", "reached", 3.0)], MANIFEST)
+
+
+def test_the_shipped_suite_is_what_the_generator_and_the_check_give(repo):
+    import csv
+    import math
+
+    import yaml
+
+    from cae_explore.planning.dijkstra import shortest_path
+    from cae_explore.sim import load_world
+    from cae_explore.sim.traps import trap_world
+    suite = repo / "worlds" / "suite"
+    with open(suite / "suite.csv", newline="") as f:
+        manifest = list(csv.DictReader(f))
+    assert len(manifest) >= 30
+    for row in manifest:
+        world = load_world(suite / f"{row['world']}.yaml")
+        _, length = shortest_path(world, world.start[:2], world.goal)
+        assert int(row["reachable"]) == math.isfinite(length), row["world"]
+        if row["source"] == "traps":
+            kind, seed = row["world"].rsplit("_", 1)
+            shipped = yaml.safe_load((suite / f"{row['world']}.yaml").read_text())
+            assert shipped == yaml.safe_load(yaml.safe_dump(trap_world(kind, int(seed))))
+
+
+def test_a_small_part_of_the_suite_runs_through_bench(repo, tmp_path):
+    pytest.importorskip("ray")
+    import csv
+
+    from cae_explore import cli
+    suite = repo / "worlds" / "suite"
+    worlds = [str(suite / "u_trap_0.yaml"), str(suite / "sealed_room_0.yaml")]
+    assert cli.main(["bench", *worlds, "--methods", "cae", "--trials", "1", "--controller",
+                     "simple", "--time-limit", "60", "--workers", "2",
+                     "--out", str(tmp_path)]) == 0
+    with open(tmp_path / "results.csv", newline="") as f:
+        results = list(csv.DictReader(f))
+    with open(suite / "suite.csv", newline="") as f:
+        manifest = list(csv.DictReader(f))
+    cae = score(results, manifest)[("cae", "all")]
+    assert (cae["reached"], cae["reachable"], cae["unreachable"]) == (1, 1, 1)
+    sealed = next(r for r in results if r["world"] == "sealed_room_0")
+    assert cae["declared"] == (sealed["outcome"] == "unreachable")
+    assert cae["timeouts"] == (sealed["outcome"] == "timeout")
