@@ -5,7 +5,7 @@ pair checked over the inflated map.
 Writes into ``--out`` (default ``worlds/suite``) one world file per pair and ``suite.csv``:
 ``world, kind, source, reachable, shortest_m`` (``reachable``: 1 when Dijkstra on the map
 inflated by the robot's radius and 0.1 m finds a way, as the Dijkstra baseline plans;
-``shortest_m`` its length). Trap worlds (``cae_explore.sim.traps``): ``--layouts`` seeds of
+``shortest_m`` the shortest way's length). Trap worlds (``cae_explore.sim.traps``): ``--layouts`` seeds of
 each kind. Real maps (the workplace's shared maps, copied beside the worlds with their
 source in each world's header): ``--pairs`` start/goal pairs each, drawn at random from
 cells at least 0.4 m from any wall, far apart along the way (``REAL_MAPS``).
@@ -26,7 +26,7 @@ import yaml
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
-from cae_explore.planning.dijkstra import shortest_path  # noqa: E402
+from cae_explore.planning.dijkstra import DijkstraParams, shortest_path  # noqa: E402
 from cae_explore.errors import WorldError  # noqa: E402
 from cae_explore.sim import load_world  # noqa: E402
 from cae_explore.sim.world import build_world  # noqa: E402
@@ -44,6 +44,7 @@ REAL_MAPS = [
      "the Stage simulator's six rooms off a corridor (rtv/Stage)"),
 ]
 CLEARANCE = 0.4  # m from any wall for a drawn start or goal (our choice)
+SHORTEST = DijkstraParams(clearance_weight=0.0)  # the shortest way, not the baseline's
 
 
 def write_world(path, world, header):
@@ -53,7 +54,7 @@ def write_world(path, world, header):
 
 def check_pair(path):
     world = load_world(path)
-    _, length = shortest_path(world, world.start[:2], world.goal)
+    _, length = shortest_path(world, world.start[:2], world.goal, SHORTEST)
     return math.isfinite(length), length
 
 
@@ -82,7 +83,7 @@ def real_map_pairs(world, pairs, min_path, rng):
         if len(found) == pairs or len(clear) < 2:
             break
         a, b = clear[rng.choice(len(clear), 2, replace=False)]
-        _, length = shortest_path(world, a, b)
+        _, length = shortest_path(world, a, b, SHORTEST)
         if math.isfinite(length) and length >= min_path:
             yaw = float(rng.uniform(-math.pi, math.pi))
             found.append(([round(float(a[0]), 2), round(float(a[1]), 2), round(yaw, 3)],

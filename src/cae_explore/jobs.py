@@ -151,6 +151,8 @@ def run_jobs(function, jobs, key, path, fields, workers=1, address=None, progres
                 while waiting and len(running) < workers:
                     job = waiting.pop()
                     running[remote.remote(function, job)] = job
+                if bar is not None:
+                    bar.set_postfix(failed=len(failures), running=len(running))
                 ready, _ = ray.wait(list(running), num_returns=1)
                 job = running.pop(ready[0])
                 try:
@@ -169,7 +171,6 @@ def run_jobs(function, jobs, key, path, fields, workers=1, address=None, progres
                     rows.append({k: str(row[k]) for k in fields})
                 if bar is not None:
                     bar.update(1)
-                    bar.set_postfix(failed=len(failures), running=len(running))
     finally:
         if bar is not None:
             bar.close()

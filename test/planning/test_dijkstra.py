@@ -47,3 +47,22 @@ def test_the_car_park_goal_is_reachable_only_through_the_plant_room_door():
     # In through the door (x 42.4-43.6 at y = 30): the path passes north of the room.
     assert path[:, 1].max() > 30.0
     assert np.hypot(*(world.goal - np.array(world.start[:2]))) < length < 60.0
+
+
+def test_the_path_swings_wide_round_wall_tips_where_there_is_room():
+    world = load_world(REPO / "worlds" / "suite" / "maze_0.yaml")
+    start, goal = np.array(world.start[:2]), np.array(world.goal)
+    shortest, short_length = shortest_path(world, start, goal, DijkstraParams(clearance_weight=0))
+    wide, wide_length = shortest_path(world, start, goal)
+    assert short_length < wide_length < 1.2 * short_length
+    # the shortest way grazes each wall tip at the inflation edge; the baseline's keeps off
+    assert np.percentile(world.clearance(wide), 10) > np.percentile(world.clearance(shortest),
+                                                                   10) + 0.1
+
+
+def test_the_follower_drives_a_maze_with_the_shipped_policy():
+    # (Following the shortest way, which grazes the wall tips, the policy and the safety
+    # layer stopped 0.23 m from the second wall's tip and sat there.)
+    result, _, _ = run_trial(REPO / "worlds" / "suite" / "maze_0.yaml", method="dijkstra",
+                             policy=str(REPO / "models" / "pretrained.npz"), time_limit=200)
+    assert result.outcome == "reached" and result.collisions == 0

@@ -2,9 +2,15 @@
 
 The world's static geometry is rasterised (through its distance field) into a grid whose
 cells closer than ``robot_radius + inflation`` to an obstacle are blocked; Dijkstra's
-algorithm (scipy's csgraph, 8-connected, Euclidean step costs) gives the shortest path from
-start to goal, whose length is the reference for the shortest way. A follower then feeds
-the local controller a carrot ``lookahead`` metres along the path. It knows the map in
+algorithm (scipy's csgraph, 8-connected) gives the path from start to goal. Steps closer
+than ``preferred_clearance`` to an obstacle cost more (``clearance_weight``), so that the
+path keeps to the middle of passages and swings wide round wall tips where there is room:
+a path hugging the inflation edge led the robot to within 0.23 m of a maze's wall tip,
+where the safety layer held it for good. With ``clearance_weight`` 0 it is the shortest
+way. A follower then feeds the local controller a carrot ``lookahead`` metres along the
+path. (A carrot pulled back to the farthest point in a clear straight line was tried and
+not kept: among the TurtleBot3 world's pillars it came within the driver's goal tolerance
+and the robot stopped.) It knows the map in
 advance, so it is an upper bound on what mapless exploration can do, not a competitor.
 The interface matches :class:`~cae_explore.planning.explorer.Explorer` (``update``,
 ``finish``, ``distance``, ``store``, ``grid``), so the same runner drives it.
@@ -27,24 +33,34 @@ from .store import CandidateStore
 @dataclass(frozen=True)
 class DijkstraParams:
     """Attributes (m): resolution of the planning grid, inflation beyond the robot radius,
-    robot_radius, lookahead of the carrot, goal_tolerance (as the explorer's)."""
+    robot_radius, lookahead of the carrot, goal_tolerance (as the explorer's);
+    preferred_clearance: m from an obstacle below which a step costs more, by up to
+    ``1 + clearance_weight`` times at the inflation edge (both our choice: the middle of a
+    1.2 m door, and a detour of a few cells to get there)."""
 
     resolution: float = 0.1
     inflation: float = 0.1
     robot_radius: float = TURTLEBOT2.radius
     lookahead: float = 0.8
     goal_tolerance: float = 1.0
+    preferred_clearance: float = 0.6
+    clearance_weight: float = 3.0
 
     def __post_init__(self):
         for name in ("resolution", "robot_radius", "lookahead", "goal_tolerance"):
             check_number(f"dijkstra.{name}", getattr(self, name), 0, 100, "m", low_open=True)
         check_number("dijkstra.inflation", self.inflation, 0, 10, "m")
+        check_number("dijkstra.preferred_clearance", self.preferred_clearance, 0, 10, "m")
+        check_number("dijkstra.clearance_weight", self.clearance_weight, 0, 100)
 
 
 def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
-    """Shortest collision-free path on the inflated map, ``(K, 2)`` world points, or None.
+    """The collision-free path on the inflated map, ``(K, 2)`` world points, or None: the
+    shortest one with ``params.clearance_weight`` 0, else one that keeps its preferred
+    clearance where it can.
 
-    Returns ``(path, length_m)``; ``(None, inf)`` when the goal cannot be reached.
+    Returns ``(path, length_m)`` (the path's own length); ``(None, inf)`` when the goal
+    cannot be reached.
     """
     res = params.resolution
     x0, y0, x1, y1 = world.bounds
@@ -52,8 +68,14 @@ def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
     gx, gy = np.meshgrid(x0 + (np.arange(nx) + 0.5) * res, y0 + (np.arange(ny) + 0.5) * res)
     centres = np.stack([gx.ravel(), gy.ravel()], axis=1)
     dist, _ = world.field.lookup(centres)
-    free = dist > params.robot_radius + params.inflation + world.field.error
-    graph = grid_graph(free.reshape(ny, nx), res)
+    edge = params.robot_radius + params.inflation + world.field.error
+    free = dist > edge
+    cost = None
+    if params.clearance_weight > 0 and params.preferred_clearance > edge:
+        short = np.clip((params.preferred_clearance - dist) / (params.preferred_clearance - edge),
+                        0.0, 1.0)
+        cost = (1.0 + params.clearance_weight * short).reshape(ny, nx)
+    graph = grid_graph(free.reshape(ny, nx), res, cost)
 
     def cell(p):
         ix = int(np.clip((p[0] - x0) / res, 0, nx - 1))
@@ -68,7 +90,8 @@ def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
     lengths, pred = dijkstra(graph, directed=False, indices=s, return_predecessors=True)
     if not math.isfinite(lengths[g]):
         return None, math.inf
-    return centres[trace_path(pred, s, g)], float(lengths[g])
+    path = centres[trace_path(pred, s, g)]
+    return path, float(np.hypot(*np.diff(path, axis=0).T).sum())
 
 
 class DijkstraFollower:

@@ -5,9 +5,10 @@ import numpy as np
 from scipy.sparse import coo_matrix
 
 
-def grid_graph(free, res):
+def grid_graph(free, res, cell_cost=None):
     """8-connected graph (CSR, Euclidean step costs in m) over the True cells of ``free``
-    ``(NY, NX)``; node ``iy * NX + ix``."""
+    ``(NY, NX)``; node ``iy * NX + ix``. ``cell_cost`` ``(NY, NX)``: each step's length is
+    multiplied by the mean of its two cells' costs (None: 1 everywhere)."""
     ny, nx = free.shape
     flat = free.ravel()
     idx = np.arange(nx * ny).reshape(ny, nx)
@@ -19,7 +20,11 @@ def grid_graph(free, res):
         ok = flat[a] & flat[b]
         rows.append(a[ok])
         cols.append(b[ok])
-        costs.append(np.full(ok.sum(), res * math.hypot(dx, dy)))
+        step = np.full(ok.sum(), res * math.hypot(dx, dy))
+        if cell_cost is not None:
+            weight = cell_cost.ravel()
+            step = step * 0.5 * (weight[a[ok]] + weight[b[ok]])
+        costs.append(step)
     rows, cols, costs = np.concatenate(rows), np.concatenate(cols), np.concatenate(costs)
     return coo_matrix((costs, (rows, cols)), shape=(nx * ny, nx * ny)).tocsr()
 
