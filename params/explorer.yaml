@@ -94,6 +94,7 @@ frontier:                   # last resort before "unreachable": a path over the 
   stall_time: 10.0          # s ... in this long: the frontier is given up on
   give_up_after: 20.0       # s of plans finding no frontier (turning between) before "unreachable"
   through_vacated: true     # nothing reachable: plan again through occupied cells once seen free
+  vacated_give_up: 60.0     # s of plans finding frontiers only through those before "unreachable"
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8,
 #             distance: map, map_cell: 0.2, map_clearance: 0.257, unreachable_cost: 100.0}

@@ -35,6 +35,20 @@ def test_repeated_scans_decide_cells_and_open_beams_clear_without_marking():
     assert grid.value_at([[0.01, 3.5]])[0] == -1      # beyond max_clear_range
 
 
+def test_an_open_beam_clears_no_farther_than_the_laser_reaches():
+    # A URG-04LX (5.6 m) sees nothing of a wall 6 m away: the cells there and beyond stay
+    # unknown (cleared to 8 m, they had opened the map through the walls of a hall).
+    grid = OccupancyGrid(GridParams(resolution=0.1, max_clear_range=8.0), origin=(-10, -10),
+                         size=(20, 20))
+    for _ in range(3):
+        grid.update((0.0, 0.0, 0.0), [], [0.0], open_range=5.6)
+    assert grid.value_at([[5.0, 0.01]])[0] == 0       # within the laser's range: free
+    assert grid.value_at([[6.5, 0.01]])[0] == -1      # beyond it: unknown
+    for _ in range(3):
+        grid.update((0.0, 0.0, 0.0), [], [math.pi / 2])  # without open_range: max_clear_range
+    assert grid.value_at([[0.01, 7.5]])[0] == 0
+
+
 def test_hits_beyond_the_clearing_range_are_not_marked():
     """What a scan marks, a later scan from there can clear: a person seen 5 m away once
     is not an obstacle for good once they have left (the ray then ends on the wall)."""

@@ -31,6 +31,14 @@ def test_sealed_goal_ends_unreachable_in_bounded_time():
     assert result.time_s < 300
 
 
+def test_a_sealed_room_in_a_hall_wider_than_the_laser_reaches_ends_unreachable():
+    # The hall's walls stand up to 8 m from the robot, beyond the URG-04LX's 5.6 m: the map
+    # must not take them for open space (circling the room then lasted to the time limit).
+    result, _, _ = run_trial(REPO / "worlds" / "suite" / "sealed_room_1.yaml", method="cae",
+                             seed=0, time_limit=400, policy=REPO / "models" / "pretrained.npz")
+    assert result.outcome == "unreachable", result
+
+
 def test_the_td3_policy_drives_the_explorer_out_of_the_u_trap():
     """The shipped numpy actor as the local controller, as the policy node runs it."""
     result, _, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="cae", seed=0,

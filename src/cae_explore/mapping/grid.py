@@ -96,7 +96,7 @@ class OccupancyGrid:
     def resolution(self):
         return self.params.resolution
 
-    def update(self, pose, points, open_angles, laser_xy=None):
+    def update(self, pose, points, open_angles, laser_xy=None, open_range=None):
         """Add one scan.
 
         Args:
@@ -104,6 +104,9 @@ class OccupancyGrid:
             points: ``(H, 2)`` hit points in the robot frame, m.
             open_angles: ``(K,)`` robot-frame angles of beams with no return, rad.
             laser_xy: laser position in the robot frame, m (default: the robot centre).
+            open_range: m a beam with no return shows free: the laser's ``range_max``
+                (None: ``max_clear_range``). Beyond it a wall may stand unseen: clearing
+                farther had opened the map through walls 5.6-8 m from a URG-04LX.
         """
         x, y, yaw = pose
         ox, oy = to_parent(pose, (0.0, 0.0) if laser_xy is None else laser_xy)
@@ -113,13 +116,16 @@ class OccupancyGrid:
         # Far hits only clear (to reach) on their way, as open beams do; see the module doc.
         bearing = np.arctan2(hy - oy, hx - ox)
         far = np.hypot(hx - ox, hy - oy) > reach
+        open_a = np.asarray(open_angles, np.float64) + yaw
+        open_reach = reach if open_range is None else min(reach, float(open_range))
         if far.any():
             near = ~far
-            a = np.concatenate([np.asarray(open_angles, np.float64) + yaw, bearing[far]])
+            a = np.concatenate([open_a, bearing[far]])
+            length = np.concatenate([np.full(len(open_a), open_reach), np.full(far.sum(), reach)])
             hx, hy, bearing = hx[near], hy[near], bearing[near]
         else:
-            a = np.asarray(open_angles, np.float64) + yaw
-        ex, ey = ox + reach * np.cos(a), oy + reach * np.sin(a)  # where open beams stop clearing
+            a, length = open_a, np.full(len(open_a), open_reach)
+        ex, ey = ox + length * np.cos(a), oy + length * np.sin(a)  # where open beams stop
         # Every point lies within reach of the laser: when that square fits, so do they.
         h, w = self.logodds.shape
         box = reach + self.resolution

@@ -118,7 +118,8 @@ class DijkstraFollower:
             self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
         self.trajectory.append((time, robot[0], robot[1]))
         try:
-            self.grid.update(pose, beams.points(), beams.angle[beams.open], laser_xy=beams.origin)
+            self.grid.update(pose, beams.points(), beams.angle[beams.open], laser_xy=beams.origin,
+                             open_range=beams.range_max)
         except MapBoundsError:
             return self.finish("map_limit")
         if self.path is None:

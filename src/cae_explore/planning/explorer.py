@@ -9,7 +9,8 @@ store (merge, prune, visit), then act on the state:
 * ``frontier``: follow a path over the built map to its best reachable frontier
   (:mod:`.frontier`), re-planned every ``frontier.replan_period``; back to ``select`` as
   soon as a scan gives an open candidate or shows the goal; no reachable frontier for
-  ``frontier.give_up_after`` (turning on the spot, re-planning): ``unreachable``.
+  ``frontier.give_up_after`` (turning on the spot, re-planning), or frontiers only through
+  once-free occupied cells for ``frontier.vacated_give_up``: ``unreachable``.
 * ``drive``: the local controller drives to the waypoint. Re-select when it is reached,
   becomes invalid (deleted), after ``reselect_period``, or when a clearly cheaper
   candidate appears.
@@ -36,7 +37,7 @@ from ..frames import to_local, to_parent
 from ..mapping import GridParams, MapBoundsError, OccupancyGrid
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
-from .frontier import FrontierParams, carrot, plan_to_frontier
+from .frontier import FrontierParams, carrot, plan_to_frontier, plan_to_frontier_through
 from .position_window import PositionWindow
 from .selection import SelectionParams, candidate_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
@@ -150,6 +151,8 @@ class Explorer:
         self._frontier_committed = False  # escaping a local optimum: follow to the end
         self._frontier_failing_since = None  # time of the first of the plans in a row that
         # found no frontier (None: the last plan found one)
+        self._vacated_since = None  # time of the first of the plans in a row that found
+        # a frontier only through once-free occupied cells (None: the last plan did not)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
         self._costs_memo = None  # (key, map data, costs) of the last open_costs call
 
@@ -176,7 +179,8 @@ class Explorer:
         if self._map_due(time, pose):
             self._mapped_at = (time, x, y, yaw)
             try:
-                self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin)
+                self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin,
+                                 open_range=beams.range_max)
             except MapBoundsError:
                 return self.finish("map_limit")
         found = (cluster_candidates(beams, self.params.clusters) if self.params.method == "cae"
@@ -367,8 +371,15 @@ class Explorer:
                 time - self._frontier_planned < fp.replan_period:
             return Decision(LOOK_AROUND, turn=1.0)  # turn and look while waiting to retry
         if path is None or time - self._frontier_planned >= fp.replan_period:
-            new = plan_to_frontier(self.grid, robot, self.goal, fp, self._frontier_excluded)
+            new, vacated = plan_to_frontier_through(self.grid, robot, self.goal, fp,
+                                                    self._frontier_excluded)
             self._frontier_planned = time
+            if not vacated:
+                self._vacated_since = None
+            elif self._vacated_since is None:
+                self._vacated_since = time
+            elif time - self._vacated_since >= fp.vacated_give_up:
+                return self.finish("unreachable")  # only through walls, for too long
             if new is None and self._frontier_committed:  # the escape has nowhere to go:
                 self.frontier_path, self._frontier_committed = None, False  # candidates
                 self.state = SELECT

@@ -18,7 +18,10 @@ from frontiers alone):
    occupied cells that were free at an earlier scan taken as free: in a building full of
    people those are mostly people seen standing in a passage, or the trace of one walking
    along the laser's line of sight (where they left is hidden behind them). A path
-   through a real obstacle is given up on by the stall check and excluded.
+   through a real obstacle is given up on by the stall check and excluded; and when for
+   ``vacated_give_up`` s every plan has led only through such cells, the explorer ends
+   ``unreachable`` (round a sealed room, rays grazing its thin walls had marked wall
+   cells free once, and paths through them kept the robot circling to the time limit).
 
 All in the grid's (odom) frame, m.
 """
@@ -52,6 +55,9 @@ class FrontierParams:
             (one each replan_period, turning on the spot between them) found no frontier.
             People standing in a passage mark it occupied until the robot sees them leave;
             the corridor's bypass pedestrian takes 11 s a leg. Our choice.
+        vacated_give_up: s; the run also ends ``unreachable`` when for this long every
+            plan found a frontier only through once-free occupied cells (step 4). People
+            leave a doorway within it; walls do not. Our choice.
     """
 
     resolution: float = 0.2
@@ -66,6 +72,7 @@ class FrontierParams:
     stall_time: float = 10.0
     give_up_after: float = 20.0
     through_vacated: bool = True
+    vacated_give_up: float = 60.0
 
     def __post_init__(self):
         check_bool("frontier.through_vacated", self.through_vacated)
@@ -73,12 +80,18 @@ class FrontierParams:
                      "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
         for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius",
-                     "give_up_after"):
+                     "give_up_after", "vacated_give_up"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
 
 
 def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
     """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None."""
+    return plan_to_frontier_through(grid, robot_xy, goal_xy, params, excluded)[0]
+
+
+def plan_to_frontier_through(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
+    """``(path, vacated)``: :func:`plan_to_frontier`'s path, and whether it leads through
+    once-free occupied cells (step 4)."""
     data = grid.to_msg_data()
     path = _plan(data, grid, robot_xy, goal_xy, params, excluded)
     if path is None and params.through_vacated:
@@ -86,7 +99,8 @@ def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=
         if vacated.any():
             path = _plan(np.where(vacated, np.int8(0), data), grid, robot_xy, goal_xy, params,
                          excluded)
-    return path
+            return path, path is not None
+    return path, False
 
 
 def _plan(data, grid, robot_xy, goal_xy, params, excluded):
