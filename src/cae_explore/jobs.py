@@ -111,7 +111,7 @@ def _start(ray, workers, address):
 
 
 def run_jobs(function, jobs, key, path, fields, workers=1, address=None, progress=True,
-             command="jobs"):
+             command="jobs", settings=None):
     """Run ``function(job)`` for each job not yet in the CSV ``path``; returns all rows.
 
     Args:
@@ -122,6 +122,8 @@ def run_jobs(function, jobs, key, path, fields, workers=1, address=None, progres
         key: ``key(row_or_job) -> tuple of str``, a job's identity, from a job or a row.
         workers: jobs at once (locally: Ray's CPUs; on a cluster: the cap on those running).
         address: ``HOST:PORT`` of a running Ray cluster (None: Ray on this computer).
+        settings: what every row depends on, kept beside ``path`` (:func:`check_settings`)
+            once Ray and the address are known to be there.
 
     Beside ``path``, ``nodes.csv`` says which Ray node ran each job (``job``: its key
     joined with ``/``).
@@ -131,6 +133,8 @@ def run_jobs(function, jobs, key, path, fields, workers=1, address=None, progres
     if address is not None:
         check_address(address, command)
     path = Path(path)
+    if settings is not None:
+        check_settings(path.parent, settings)
     rows = read_rows(path, fields)
     done = {key(r) for r in rows}
     todo = [job for job in jobs if key(job) not in done]

@@ -36,7 +36,7 @@ from pathlib import Path
 import yaml
 
 from .errors import CaeError, ParameterError
-from .jobs import check_address, check_settings, import_ray, run_jobs, write_rows
+from .jobs import run_jobs, write_rows
 from .params import check_int
 
 FIELDS = ["point", "seed", "steps", "wall_min", "world", "world_success", "env1_success",
@@ -100,9 +100,8 @@ def load_recipe(path):
             raise ParameterError(f"{path}: evaluate.{name} must be true or false")
     recipe = {"stage": recipe.get("stage"), "train": train, "grid": grid, "seeds": seeds,
               "evaluate": evaluate}
-    for point in points(recipe):  # every job's options, checked as train checks them
-        for seed in seeds:
-            _config(recipe, point, seed, Path("unchecked"), path)
+    for point in points(recipe):  # every point's options, checked as train checks them
+        _config(recipe, point, seeds[0], Path("unchecked"), path)  # (seeds: checked above)
     return recipe
 
 
@@ -192,9 +191,6 @@ def _key(item):
 def run_sweep(recipe_path, out, workers=1, address=None, progress=True):
     """Run the recipe's jobs not yet in ``out/results.csv``; write ``out/table.md``;
     returns all rows."""
-    import_ray("sweep")
-    if address is not None:
-        check_address(address, "sweep")
     recipe = load_recipe(recipe_path)
     evaluate = dict(recipe["evaluate"])
     if evaluate.get("world"):
@@ -202,8 +198,6 @@ def run_sweep(recipe_path, out, workers=1, address=None, progress=True):
     recipe = {**recipe, "train": _absolute(recipe["train"]), "evaluate": evaluate}
     out = Path(out).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    # what every row depends on; more seeds or grid values may join later
-    check_settings(out, {k: recipe[k] for k in ("stage", "train", "evaluate")})
     from .resources import data_file
     scenes = {scene: str(data_file("worlds", f"{scene}.yaml")) for scene in SCENES}
     jobs = []
@@ -214,8 +208,10 @@ def run_sweep(recipe_path, out, workers=1, address=None, progress=True):
             jobs.append({"recipe": recipe, "point": _absolute(point), "seed": seed,
                          "point_label": point_label(point), "scenes": scenes,
                          "out": str(out), "run": str(out / "runs" / f"{name}_seed{seed}")})
+    # (settings: what every row depends on; more seeds or grid values may join later)
     rows = run_jobs(_job, jobs, _key, out / "results.csv", FIELDS, workers=workers,
-                    address=address, progress=progress, command="sweep")
+                    address=address, progress=progress, command="sweep",
+                    settings={k: recipe[k] for k in ("stage", "train", "evaluate")})
     order = {point_label(p): k for k, p in enumerate(points(recipe))}
     rows.sort(key=lambda r: (order.get(r["point"], len(order)), r["point"], int(r["seed"])))
     write_rows(out / "results.csv", FIELDS, rows)

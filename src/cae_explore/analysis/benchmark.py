@@ -6,7 +6,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 from ..errors import ParameterError
-from ..jobs import check_address, check_settings, import_ray, run_jobs
+from ..jobs import run_jobs
 from ..params import check_int
 from .tables import FIELDS, world_tables, write_results
 
@@ -40,7 +40,7 @@ def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progr
     ``out`` with the same settings does only the trials missing there.
     """
     check_int("bench.trials", trials, 1, 10 ** 6)
-    check_int("bench.workers", workers, 1, 1024)
+    check_int("bench.workers", workers, 1, 1024)  # (before the worlds load: it is cheap)
     if not worlds or not methods:
         raise ParameterError("bench: needs at least one world and one method")
     from ..sim import load_world
@@ -50,20 +50,17 @@ def run_benchmark(worlds, methods, trials, workers, out, time_limit=600.0, progr
     if len(set(names.values())) < len(names):
         raise ParameterError("bench: two world files have the same name: "
                              + ", ".join(f"{w} ({n})" for w, n in names.items()))
-    import_ray("bench")
-    if address is not None:
-        check_address(address, "bench")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     policy = str(Path(policy).resolve()) if policy else None
-    check_settings(out, {"time_limit": time_limit, "policy": policy, "shield": shield,
-                         "bags": bags})
     jobs = [{"world": names[str(w)], "path": str(Path(w).resolve()), "method": m, "seed": s,
              "time_limit": time_limit, "policy": policy, "shield": shield,
              "bag": f"bags/{Path(w).stem}_{m}_{s}.bag" if bags else None}
             for w in worlds for m in methods for s in range(trials)]
     rows = run_jobs(_one, jobs, _key, out / "results.csv", FIELDS, workers=workers,
-                    address=address, progress=progress, command="bench")
+                    address=address, progress=progress, command="bench",
+                    settings={"time_limit": time_limit, "policy": policy, "shield": shield,
+                              "bags": bags})
     # (rows of other worlds or seeds an earlier run left in out stay: never lose a row)
     rows.sort(key=lambda r: (r["world"], r["method"], int(r["seed"])))
     write_results(rows, out / "results.csv")

@@ -11,6 +11,7 @@ def grid_graph(free, res, cell_cost=None):
     multiplied by the mean of its two cells' costs (None: 1 everywhere)."""
     ny, nx = free.shape
     flat = free.ravel()
+    weight = None if cell_cost is None else cell_cost.ravel()
     idx = np.arange(nx * ny).reshape(ny, nx)
     rows, cols, costs = [], [], []
     for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
@@ -21,8 +22,7 @@ def grid_graph(free, res, cell_cost=None):
         rows.append(a[ok])
         cols.append(b[ok])
         step = np.full(ok.sum(), res * math.hypot(dx, dy))
-        if cell_cost is not None:
-            weight = cell_cost.ravel()
+        if weight is not None:
             step = step * 0.5 * (weight[a[ok]] + weight[b[ok]])
         costs.append(step)
     rows, cols, costs = np.concatenate(rows), np.concatenate(cols), np.concatenate(costs)
