@@ -3,9 +3,10 @@
 
 1. Candidates per scan, CAE against GDAE, on the paper's three worlds: both extractors run
    on the very same scans, taken along a CAE exploration run of each world.
-2. Time of one full explorer update (scan check, points, clustering, store, selection,
-   map update) for 1081-beam UTM-30LX scans in the cafeteria: p50 and p99, against the
-   25 ms a UTM-30LX leaves between scans. Target: p99 <= 5 ms.
+2. Time of one full explorer update (scan check, points, scan matching, clustering, store,
+   selection, map update) for 1081-beam UTM-30LX scans in the cafeteria, with scan
+   matching off and on over the same scans: p50 and p99, against the 25 ms a UTM-30LX
+   leaves between scans. Target: p99 <= 5 ms with matching on.
 
 Run: tools/env.sh python bench/bench_explorer.py [--seconds S]
 """
@@ -22,6 +23,7 @@ sys.path.insert(0, str(REPO / "src"))
 import numpy as np  # noqa: E402
 
 from cae_explore.perception import check_scan, cluster_candidates, gdae_points  # noqa: E402
+from cae_explore.mapping.matching import MatchParams  # noqa: E402
 from cae_explore.planning import Explorer, ExplorerParams  # noqa: E402
 from cae_explore.frames import to_local  # noqa: E402
 from cae_explore.runner import run_trial  # noqa: E402
@@ -46,23 +48,27 @@ def candidates_per_scan(world_name, seconds):
 
 
 def update_times(steps):
+    """``{matching: (N,) ms}``: one explorer update with scan matching off and on, on the
+    very same scans (two explorers fed in turn, alternating which goes first)."""
     world = load_world(REPO / "worlds" / "cafeteria.yaml")
     sim = Simulator(world, laser=PROFILES["utm30lx"])
-    result = sim.reset(seed=0)
-    explorer = Explorer(to_local(world.start, world.goal), ExplorerParams())
     rng = np.random.default_rng(0)
-    times = []
-    for _ in range(steps):
-        scan, odom = result.scan, result.odom
-        start = time.perf_counter()
-        beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
-                           scan.ranges, scan.angle_max)
-        explorer.update(result.time, (odom.x, odom.y, odom.yaw), beams)
-        times.append(time.perf_counter() - start)
-        result = sim.step(rng.uniform(0.0, 0.5), rng.uniform(-0.8, 0.8), 0.1)
-        if result.collision is not None:
-            result = sim.reset(seed=len(times))
-    return np.array(times) * 1e3
+    times = {False: [], True: []}
+    while len(times[True]) < steps:
+        result = sim.reset(seed=len(times[True]))  # a fresh run after each contact
+        explorers = {m: Explorer(to_local(world.start, world.goal),
+                                 ExplorerParams(matching=MatchParams(enabled=m)))
+                     for m in (False, True)}
+        while result.collision is None and len(times[True]) < steps:
+            scan, odom = result.scan, result.odom
+            for matching in ((False, True) if len(times[True]) % 2 else (True, False)):
+                start = time.perf_counter()
+                beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min,
+                                   scan.range_max, scan.ranges, scan.angle_max)
+                explorers[matching].update(result.time, (odom.x, odom.y, odom.yaw), beams)
+                times[matching].append(time.perf_counter() - start)
+            result = sim.step(rng.uniform(0.0, 0.5), rng.uniform(-0.8, 0.8), 0.1)
+    return {m: np.array(t) * 1e3 for m, t in times.items()}
 
 
 def main():
@@ -75,11 +81,17 @@ def main():
         means, scans = candidates_per_scan(name, args.seconds)
         print(f"{name:10s} candidates per scan over {scans} scans: CAE {means['cae']:.2f}, "
               f"GDAE {means['gdae']:.2f} (CAE/GDAE = {means['cae'] / max(means['gdae'], 1e-9):.2f})")
-    ms = update_times(args.updates)
-    p50, p99 = np.percentile(ms, 50), np.percentile(ms, 99)
-    print(f"explorer update, 1081-beam scans, cafeteria: p50 {p50:.2f} ms, p99 {p99:.2f} ms "
-          f"over {len(ms)} updates = {p99 / 25.0:.0%} of the 25 ms between UTM-30LX scans "
-          f"(target p99 <= 5 ms: {'met' if p99 <= 5.0 else 'MISSED'})")
+    runs = update_times(args.updates)
+    for matching, ms in runs.items():
+        p50, p99 = np.percentile(ms, 50), np.percentile(ms, 99)
+        print(f"explorer update, 1081-beam scans, cafeteria, scan matching "
+              f"{'on ' if matching else 'off'}: p50 {p50:.2f} ms, p99 {p99:.2f} ms over "
+              f"{len(ms)} updates = {p99 / 25.0:.0%} of the 25 ms between UTM-30LX scans "
+              f"(target p99 <= 5 ms: {'met' if p99 <= 5.0 else 'MISSED'})")
+    on, off = runs[True], runs[False]
+    print(f"scan matching costs {np.median(on) - np.median(off):.2f} ms per update at the "
+          f"median (on/off p50 {np.median(on) / np.median(off):.2f}x, "
+          f"p99 {np.percentile(on, 99) / np.percentile(off, 99):.2f}x)")
 
 
 if __name__ == "__main__":

@@ -1,8 +1,8 @@
 <launch>
   <!-- The whole system: simulator, explorer (CAE or GDAE) and the TD3 policy driving to the
        explorer's local goals. Ends by itself when the exploration ends (required explorer
-       with shutdown_on_done). The goal is in the odom frame, which starts at the robot's
-       start pose: the default is the cafeteria's goal, (27.5, 13.5) from (1.5, 1.5). -->
+       with shutdown_on_done). The goal is in the map frame, which starts as the odom frame,
+       at the robot's start pose: the default is the cafeteria's goal, (27.5, 13.5) from (1.5, 1.5). -->
   <arg name="world" default="$(find cae_explore)/worlds/cafeteria.yaml"/>
   <arg name="goal" default="[26.0, 12.0]"/>
   <arg name="method" default="cae"/>

@@ -1,6 +1,7 @@
 <launch>
   <!-- The system on a real robot (no simulator): a TurtleBot2 with a Hokuyo provides /scan,
-       /odom and TF; Kobuki listens on /mobile_base/commands/velocity. -->
+       /odom and TF; Kobuki listens on /mobile_base/commands/velocity. The goal is in the
+       map frame (which starts as the odom frame, or is the SLAM node's). -->
   <arg name="goal"/>
   <arg name="method" default="cae"/>
   <arg name="model" default="$(find cae_explore)/models/pretrained.npz"/>
@@ -11,6 +12,10 @@
   <arg name="laser_mount" default="parameters"/>
   <!-- false: no time-to-collision shield on the explorer's tracked people -->
   <arg name="shield" default="true"/>
+  <!-- internal: the explorer matches each scan to its own map and publishes /map and TF
+       map -> odom; external: a SLAM node already running on the robot (slam_toolbox,
+       gmapping, cartographer) publishes both, and the explorer reads them. -->
+  <arg name="map_source" default="internal"/>
 
   <!-- Both required: either refusing to start (a bad parameter, a missing model) ends the
        launch with its message, instead of leaving the other one running alone. -->
@@ -25,6 +30,7 @@
     <param name="method" value="$(arg method)"/>
     <param name="controller" value="external"/>
     <param name="laser_mount" value="$(arg laser_mount)"/>
+    <param name="map_source" value="$(arg map_source)"/>
     <rosparam param="goal" subst_value="true">$(arg goal)</rosparam>
   </node>
   <node pkg="cae_explore" type="policy_node" name="cae_policy" output="screen" required="true">

@@ -6,7 +6,12 @@
 # cae_explore.planning.*); GDAE's values are those of its published code.
 # --- the node
 controller: simple          # simple: publish cmd_vel (go-to-point) | external: only ~waypoint
-odom_frame: odom
+odom_frame: odom            # odometry's frame (and ~waypoint's and ~people's)
+map_frame: map              # the map's, the goal's and ~status's (REP 105); starts as odom
+map_source: internal        # internal: scan matching to this node's map, publishes map and
+                            # TF map -> odom | external: a SLAM node publishes both (map,
+                            # TF); this node builds no map
+transform_tolerance: 0.1    # s the published map -> odom is dated past its scan
 status_rate: 2.0            # Hz, ~status (ExplorationStatus)
 candidates_rate: 2.0        # Hz, ~candidates, ~candidate_markers, ~trajectory
 map_rate: 1.0               # Hz, map (nav_msgs/OccupancyGrid)
@@ -27,7 +32,7 @@ laser_mount: parameters     # parameters: ~robot/laser_* | tf: from the odometry
 world: ""                   # run name published on /cae_explore/run_info (latched, for bags)
 seed: 0                     # recorded in /cae_explore/run_info
 shield: true                # controller simple: its commands pass the time-to-collision shield
-# goal: [x, y]              # in odom_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)
+# goal: [x, y]              # in map_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)
 # --- the exploration (cae_explore.planning.ExplorerParams)
 method: cae                 # cae (cluster points + CAE heuristic) | gdae (POIs + GDAE heuristic)
 goal_tolerance: 1.0         # the goal counts as reached this near, m (GDAE 1.5)
@@ -82,6 +87,25 @@ grid:
   max_clear_range: 8.0      # m
   grow_margin: 10.0         # m
   max_size: 400.0           # m, the largest side; beyond it the run ends: map_limit
+matching:                   # scan-to-map matching (cae_explore.mapping.matching), m, rad, s
+  enabled: true             # false: the map frame stays the odom frame
+  max_points: 200           # hits per match
+  max_distance: 0.3         # m: a hit pairs with an occupied cell this near
+  max_slide: 0.12           # m: ... and no farther along the wall
+  normal_span: 0.3          # m: a hit's normal from a line through its 4 + 4 neighbours this near
+  iterations: 8             # Gauss-Newton steps per match, at most
+  range_noise: 0.02         # m: one hit's distance to its wall (laser and map)
+  odom_distance_noise: 0.05 # of the distance driven since the last match (std)
+  odom_turn_noise: 0.06     # of the angle turned since then (std)
+  odom_drift: 0.005         # rad/s: std of the heading drift
+  min_position_noise: 0.002 # m
+  min_points: 30            # paired hits a match needs
+  inlier_distance: 0.1      # m: a paired hit this near fits
+  min_inlier_fraction: 0.5  # of the paired hits that must fit
+  drift_gain: 0.02          # share of each match's heading correction rate into the drift estimate
+  max_drift: 0.02           # rad/s: the drift estimate's bound
+  max_jump: 0.3             # m: a match moving the pose farther is refused
+  max_turn: 0.15            # rad: ... or turning it more
 frontier:                   # last resort before "unreachable": a path over the built map
   resolution: 0.2           # m planning cell (the map is pooled to it)
   inflation: 0.08           # m kept beyond ~robot/radius from occupied cells

@@ -13,7 +13,7 @@ odom_frame: odom
 base_frame: base_footprint
 robot_frame: base_link
 laser_frame: base_laser_link
-world_frame: map
+world_frame: world          # ground truth and pedestrians: the world file's coordinates (no TF)
 # laser: utm30lx         # a profile name (urg04lx, utm30lx) or overrides; default: the world's
 # start: [0.0, 0.0, 0.0] # m, m, rad; default: the world's
 # goal: [5.0, 0.0]       # m; default: the world's

@@ -44,10 +44,19 @@ class ExplorerNodeParams:
     """The explorer node (cae_explorer) itself.
 
     Attributes:
-        goal: ``[x, y]`` in ``odom_frame``, m; None: wait for ``/move_base_simple/goal``.
+        goal: ``[x, y]`` in ``map_frame``, m; None: wait for ``/move_base_simple/goal``.
         controller: ``simple`` (this node drives with the go-to-point controller) or
             ``external`` (the policy node drives; this node publishes only the decision).
-        odom_frame: the frame of odometry, goal, map and waypoints.
+        odom_frame: the frame of odometry (and of ``~waypoint`` and ``~people``, for a
+            driver that follows them by odometry).
+        map_frame: the frame of the map, the goal, ``~status``, ``~candidates`` and
+            ``~trajectory`` (REP 105); it starts as the odom frame.
+        map_source: ``internal`` (this node matches each scan to its own map and publishes
+            ``map`` and the TF ``map_frame -> odom_frame``) or ``external`` (a SLAM node on
+            the robot publishes both: this node reads ``map`` and the transform, and
+            builds no map).
+        transform_tolerance: s the published ``map -> odom`` is dated past its scan (as
+            amcl's), so that TF can look up the robot in the map up to then.
         status_rate, candidates_rate, map_rate: Hz of ~status, ~candidates (with the
             markers and ~trajectory) and the map.
         time_limit: s of ROS time after the goal before outcome ``timeout``; 0: none.
@@ -73,6 +82,9 @@ class ExplorerNodeParams:
     goal: Optional[list] = None
     controller: str = "simple"
     odom_frame: str = "odom"
+    map_frame: str = "map"
+    map_source: str = "internal"
+    transform_tolerance: float = 0.1
     status_rate: float = 2.0
     candidates_rate: float = 2.0
     map_rate: float = 1.0
@@ -97,6 +109,12 @@ class ExplorerNodeParams:
                                               for v in self.goal])
         check_choice("~controller", self.controller, {"simple", "external"})
         _check_frame("~odom_frame", self.odom_frame)
+        _check_frame("~map_frame", self.map_frame)
+        if self.map_frame == self.odom_frame:
+            raise ParameterError(f"~map_frame: must differ from ~odom_frame "
+                                 f"({self.odom_frame!r}): map -> odom is a transform")
+        check_choice("~map_source", self.map_source, {"internal", "external"})
+        check_number("~transform_tolerance", self.transform_tolerance, 0, 10, "s")
         for name in ("status_rate", "candidates_rate", "map_rate"):
             check_number(f"~{name}", getattr(self, name), 0, 100, "Hz", low_open=True)
         check_number("~time_limit", self.time_limit, 0, 1e7, "s")
@@ -106,7 +124,7 @@ class ExplorerNodeParams:
         check_bool("~end_on_contact", self.end_on_contact)
         if self.goal is not None and math.hypot(*self.goal) > self.max_goal_distance:
             raise ParameterError(f"~goal: {self.goal} is {math.hypot(*self.goal):.4g} m from the "
-                                 f"odom origin, more than ~max_goal_distance "
+                                 f"map origin, more than ~max_goal_distance "
                                  f"{self.max_goal_distance:g} m")
         check_number("~scan_odom_tolerance", self.scan_odom_tolerance, 0, 1, "s")
         check_bool("~shutdown_on_done", self.shutdown_on_done)
@@ -227,7 +245,9 @@ class SimNodeParams:
             starts: for the whole system (explore.launch), not the simulator alone. Off: the simulator
             never waits (as stage_ros).
         lockstep_timeout: s of wall time waited for a command after a scan.
-        odom_frame, base_frame, robot_frame, laser_frame, world_frame: frame ids.
+        odom_frame, base_frame, robot_frame, laser_frame: frame ids; world_frame: that of the
+            ground truth and the pedestrians (the world file's coordinates; no TF joins it
+            to the robot's frames, and the explorer's map frame is another).
     """
 
     world: str = ""
@@ -247,7 +267,7 @@ class SimNodeParams:
     base_frame: str = "base_footprint"
     robot_frame: str = "base_link"
     laser_frame: str = "base_laser_link"
-    world_frame: str = "map"
+    world_frame: str = "world"
 
     def __post_init__(self):
         _check_text("~world", self.world)

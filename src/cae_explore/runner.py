@@ -2,7 +2,8 @@
 
 The same core the ROS nodes call, stepped as fast as the machine allows. The explorer
 sees only what a robot has: the scan and the odometry; the goal is handed over in the
-odom frame (which starts at the robot's start pose), as the explorer node receives it.
+map frame (which starts as the odom frame, at the robot's start pose), as the explorer
+node receives it. The ground truth only scores: ``pose_error_m``.
 """
 import math
 import time as wallclock
@@ -38,6 +39,8 @@ class TrialResult:
     collisions: int
     min_clearance_m: float
     wall_s: float
+    pose_error_m: float = float("nan")  # RMS of the map-frame pose's position error over
+    # the run's steps against the ground truth (absolute trajectory error), m
 
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
@@ -100,6 +103,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf
+    squared_error, error_steps = 0.0, 0  # of the map-frame position against the truth
     wall0 = wallclock.perf_counter()
     decision = None
     writer = None
@@ -133,6 +137,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
                 next_status += 0.5
         if decision.state == "done":
             break
+        # The map-frame pose (scan matched): the waypoint, the map and the people are there.
+        pose = explorer.pose
         v, w = decision_command(decision.waypoint, decision.turn,
                                 lambda waypoint: drive_to(waypoint, pose, beams, result.time))
         if guard is not None:  # (after the explorer's update: its map has this scan)
@@ -140,6 +146,9 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
                                                                explorer.grid))
             v, w = guard.command(v, w, pose, beams.points(), people_now(people, result.time))
         v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
+        truth = to_local(start_pose, (result.ground_truth.x, result.ground_truth.y))
+        squared_error += float((pose[0] - truth[0]) ** 2 + (pose[1] - truth[1]) ** 2)
+        error_steps += 1
         result = sim.step(v, w, dt)
         gt = result.ground_truth
         # The exact clearance only where the distance field (at most field.error above it)
@@ -152,7 +161,9 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         distance_m=round(explorer.distance, 3), candidates=explorer.store.generated,
         map_area_m2=round(explorer.grid.known_area(), 3), collisions=collisions,
         min_clearance_m=round(min_clear, 3) if math.isfinite(min_clear) else float("nan"),
-        wall_s=round(wallclock.perf_counter() - wall0, 3))
+        wall_s=round(wallclock.perf_counter() - wall0, 3),
+        pose_error_m=round(math.sqrt(squared_error / error_steps), 4) if error_steps
+        else float("nan"))
     if writer is not None:
         writer.write_map(result.time, explorer.grid)
         writer.write_candidates(result.time, explorer.store)

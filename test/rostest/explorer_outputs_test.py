@@ -46,7 +46,7 @@ class ExplorerOutputsTest(unittest.TestCase):
         markers = self.get("cae_explorer/candidate_markers").markers
         self.assertGreater(len(markers), 0)
         for m in markers:
-            self.assertEqual(m.header.frame_id, "odom")
+            self.assertEqual(m.header.frame_id, "map")
             self.assertIn(m.type, (Marker.SPHERE_LIST, Marker.SPHERE))
             self.assertIn(m.action, (Marker.ADD, Marker.DELETE))
             if m.action == Marker.ADD:
@@ -60,7 +60,8 @@ class ExplorerOutputsTest(unittest.TestCase):
         self.assertIn(0, grid.data)
         candidates = self.get("cae_explorer/candidates")
         self.assertGreater(candidates.generated, 0)
-        self.assertEqual(candidates.header.frame_id, "odom")
+        self.assertEqual(candidates.header.frame_id, "map")
+        self.assertEqual(grid.header.frame_id, "map")
 
         def finished():
             status = self.get("cae_explorer/status")

@@ -103,7 +103,7 @@ class RunBagWriter:
             x=float(xy[0]), y=float(xy[1]), z=0.0)
         wp = explorer.waypoint
         msg = t["cae_explore/msg/ExplorationStatus"](
-            header=self._header(time_s, "odom"), method=method, state=explorer.state,
+            header=self._header(time_s, "map"), method=method, state=explorer.state,
             outcome=explorer.outcome or "", goal=point(explorer.goal),
             has_waypoint=wp is not None, waypoint=point(wp if wp is not None else (0, 0)),
             distance_travelled=float(explorer.distance), elapsed=float(time_s),
@@ -121,7 +121,7 @@ class RunBagWriter:
             self.contacts = self.writer.add_connection(CONTACTS_TOPIC, "cae_explore/msg/Contact",
                                                        typestore=self.store)
         msg = t["cae_explore/msg/Contact"](
-            header=self._header(time_s, "map"), kind=collision.kind, index=int(collision.index),
+            header=self._header(time_s, "world"), kind=collision.kind, index=int(collision.index),
             position=t["geometry_msgs/msg/Point"](x=float(position[0]), y=float(position[1]),
                                                   z=0.0))
         self._write(self.contacts, time_s, msg)
@@ -139,7 +139,7 @@ class RunBagWriter:
         info = t["nav_msgs/msg/MapMetaData"](map_load_time=stamp,
                                              resolution=float(grid.resolution), width=w,
                                              height=h, origin=origin)
-        msg = t["nav_msgs/msg/OccupancyGrid"](header=self._header(time_s, "odom"), info=info,
+        msg = t["nav_msgs/msg/OccupancyGrid"](header=self._header(time_s, "map"), info=info,
                                               data=np.ascontiguousarray(data).ravel())
         self._write(self.map, time_s, msg)
 
@@ -150,7 +150,7 @@ class RunBagWriter:
             id=int(cid), position=t["geometry_msgs/msg/Point"](x=float(x), y=float(y), z=0.0),
             state=int(state), kind=int(kind), cost=float("nan"))
             for cid, (x, y), state, kind in zip(store.ids, store.xy, store.state, store.kind)]
-        msg = t["cae_explore/msg/CandidateArray"](header=self._header(time_s, "odom"),
+        msg = t["cae_explore/msg/CandidateArray"](header=self._header(time_s, "map"),
                                                   candidates=items,
                                                   generated=int(store.generated))
         self._write(self.candidates, time_s, msg)
@@ -239,7 +239,7 @@ def read_bag(path):
            "collisions": _contacts(topics, contacts, truth, peds, end, outcome,
                                    float(info.get("robot_radius", TURTLEBOT2.radius))),
            "min_clearance_m": float("nan"),
-           "wall_s": float("nan")}
+           "wall_s": float("nan"), "pose_error_m": float("nan")}  # (no map pose in bags)
     built = None
     if grid is not None and grid.info.width * grid.info.height == len(grid.data) > 0:
         built = (np.asarray(grid.data, np.int8).reshape(grid.info.height, grid.info.width),

@@ -6,16 +6,18 @@ from collections import defaultdict
 import numpy as np
 
 FIELDS = ["world", "method", "seed", "outcome", "reached", "time_s", "distance_m", "candidates",
-          "map_area_m2", "collisions", "min_clearance_m", "wall_s"]
+          "map_area_m2", "collisions", "min_clearance_m", "wall_s", "pose_error_m"]
 
 
 def write_results(rows, path):
-    """Write trial rows (dicts with FIELDS) as CSV."""
+    """Write trial rows (dicts with FIELDS; ``pose_error_m`` may be missing, from a table
+    made before it was measured: NaN) as CSV."""
     with open(path, "w", newline="") as f:
         writer = csv.DictWriter(f, FIELDS)
         writer.writeheader()
         for row in rows:
-            writer.writerow({k: row[k] for k in FIELDS})
+            writer.writerow({k: row.get(k, float("nan")) if k == "pose_error_m" else row[k]
+                             for k in FIELDS})
 
 
 def read_results(path):

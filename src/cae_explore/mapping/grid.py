@@ -77,7 +77,10 @@ class OccupancyGrid:
     Attributes:
         logodds: ``(H, W)`` float32; ``observed``: ``(H, W)`` bool (seen at least once);
             ``was_free``: ``(H, W)`` bool (free at some scan: where a cell now occupied was
-            free before, something moved in, most often a person).
+            free before, something moved in, most often a person); ``hit_sum``:
+            ``(H, W, 2)`` float32, the sum of the map-frame hit positions that fell in each
+            cell, m, and ``hit_count``: ``(H, W)`` float32, how many (their mean places a
+            wall within its cell, for scan matching).
         origin: ``(x, y)`` of the lower-left corner, m.
     """
 
@@ -89,6 +92,8 @@ class OccupancyGrid:
         self.logodds = np.zeros((h, w), np.float32)
         self.observed = np.zeros((h, w), bool)
         self.was_free = np.zeros((h, w), bool)
+        self.hit_sum = np.zeros((h, w, 2), np.float32)
+        self.hit_count = np.zeros((h, w), np.float32)
         self._data = None  # to_msg_data() of the current contents, built on demand
         self._mark = None  # per-cell scratch of update(), all zero between calls
 
@@ -163,7 +168,18 @@ class OccupancyGrid:
         flat_seen[touched] = True
         self.was_free.reshape(-1)[touched[value <= self.params.free_threshold_logodds]] = True
         mark[touched] = 0  # the buffer is reused by the next scan
+        np.add.at(self.hit_sum.reshape(-1, 2), hit_cells, np.column_stack([hx, hy]))
+        np.add.at(self.hit_count.reshape(-1), hit_cells, 1.0)
         self._data = None
+
+    def wall_points(self, iy, ix):
+        """``(N, 2)`` mean hit positions of the cells ``(iy, ix)`` ``(N,)`` each, m: where
+        in each cell the scans saw the surface (the cell's centre if none did)."""
+        count = self.hit_count[iy, ix]
+        res = self.resolution
+        centre = self.origin + (np.column_stack([ix, iy]) + 0.5) * res
+        return np.where(count[:, None] > 0,
+                        self.hit_sum[iy, ix] / np.maximum(count, 1.0)[:, None], centre)
 
     def logodds_at(self, xy):
         """``(N,)`` log-odds of the cells of the points ``xy`` ``(N, 2)`` (m); 0 (unknown)
@@ -171,6 +187,14 @@ class OccupancyGrid:
         iy, ix, inside = self._cells(xy)
         out = np.zeros(len(inside))
         out[inside] = self.logodds[iy[inside], ix[inside]]
+        return out
+
+    def observed_at(self, xy):
+        """``(N,)`` bool: whether the cell of each point ``xy`` ``(N, 2)`` (m) has been seen
+        (hit or crossed by a beam); False off the grid."""
+        iy, ix, inside = self._cells(xy)
+        out = np.zeros(len(inside), bool)
+        out[inside] = self.observed[iy[inside], ix[inside]]
         return out
 
     def free_at(self, xy):
@@ -255,9 +279,9 @@ class OccupancyGrid:
                 f"the map would grow to {new_shape[1] * res:.0f} x {new_shape[0] * res:.0f} m "
                 f"(map.max_size {self.params.max_size:g} m) to take a scan at "
                 f"({x[-1]:.1f}, {y[-1]:.1f}) m")
-        for name in ("logodds", "observed", "was_free"):
+        for name in ("logodds", "observed", "was_free", "hit_sum", "hit_count"):
             old = getattr(self, name)
-            new = np.zeros(new_shape, old.dtype)
+            new = np.zeros(new_shape + old.shape[2:], old.dtype)
             new[add_lo[1]:add_lo[1] + h, add_lo[0]:add_lo[0] + w] = old
             setattr(self, name, new)
         self.origin = self.origin - add_lo * res
@@ -315,15 +339,31 @@ class OccupancyGrid:
         except CaeError as exc:
             raise MapFileError(f"{yaml_path}: {exc}") from None
         params = params or GridParams(resolution=float(meta["resolution"]))
-        grid = cls(params, origin=tuple(meta.get("origin", [0, 0, 0])[:2]), size=(0, 0))
         p = image / 255.0 if meta.get("negate", 0) else (255.0 - image) / 255.0
-        occupied = p > meta.get("occupied_thresh", 0.65)
-        free = p < meta.get("free_thresh", 0.196)
-        grid.logodds = np.zeros(image.shape, np.float32)
+        return cls.from_cells(p < meta.get("free_thresh", 0.196),
+                              p > meta.get("occupied_thresh", 0.65),
+                              tuple(meta.get("origin", [0, 0, 0])[:2]), params)
+
+    @classmethod
+    def from_values(cls, values, origin, params):
+        """A grid holding a map of OccupancyGrid values ``(H, W)`` (-1 unknown, 0..100; row 0
+        at the bottom), such as a SLAM node's ``/map``: below 20 free, 65 and above occupied
+        (map_server's thresholds); ``origin`` ``(x, y)`` m, ``params.resolution`` its cell."""
+        values = np.asarray(values)
+        return cls.from_cells((values >= 0) & (values < 20), values >= 65, origin, params)
+
+    @classmethod
+    def from_cells(cls, free, occupied, origin, params):
+        """A grid of known cells: ``free`` and ``occupied`` ``(H, W)`` bool, row 0 at the
+        bottom (free cells at the free threshold, occupied at the occupied one)."""
+        grid = cls(params, origin=tuple(float(v) for v in origin), size=(0, 0))
+        grid.logodds = np.zeros(free.shape, np.float32)
         grid.logodds[free] = params.free_threshold_logodds
         grid.logodds[occupied] = params.occupied_logodds
         grid.observed = free | occupied
         grid.was_free = free.copy()
+        grid.hit_sum = np.zeros(free.shape + (2,), np.float32)
+        grid.hit_count = np.zeros(free.shape, np.float32)
         grid._data = None
         return grid
 

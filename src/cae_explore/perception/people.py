@@ -117,7 +117,9 @@ class Detections:
     """People seen in one scan, odom frame: ``xy`` ``(K, 2)`` m, ``radius`` ``(K,)`` m,
     ``dynamic`` ``(K,)`` bool (seen where the map was free), ``static`` ``(K,)`` bool (seen
     on cells the map has hit scan after scan); ``beams`` and ``pose``: the scan and the
-    robot's odom pose they came from (None: everywhere is in view)."""
+    robot's odom pose they came from (None: everywhere is in view); ``person_hits``:
+    ``(H,)`` bool over ``beams.points()``, the hits of person-sized segments that are not
+    static (None: not worked out), which scan matching leaves out."""
 
     xy: np.ndarray
     radius: np.ndarray
@@ -125,6 +127,7 @@ class Detections:
     static: np.ndarray
     beams: object = None
     pose: tuple = None
+    person_hits: np.ndarray = None
 
     def in_view(self, xy):
         """``(N,)`` bool: whether the laser could have seen the odom-frame points ``xy``
@@ -147,6 +150,7 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     points = beams.points()
     empty = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
                        beams, pose)
+    empty.person_hits = np.zeros(len(points), bool)
     if len(points) < params.min_points:
         return empty
     index = np.flatnonzero(beams.hit)
@@ -173,19 +177,22 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     centre = mean[keep] + (math.pi / 4) * radius[:, None] * along + beams.origin
     xy = to_parent(pose, centre)
     dynamic = static = np.zeros(len(xy), bool)
+    seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
+    person_segment = keep.copy()
     if grid is not None:
-        seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
         world = to_parent(pose, points)
         logodds = grid.logodds_at(world)
 
         def share(flags):
-            return (np.bincount(seg_of, weights=flags, minlength=len(starts)) / count)[keep]
+            return np.bincount(seg_of, weights=flags, minlength=len(starts)) / count
 
-        static = share(logodds >= params.static_logodds) >= 0.5
+        static_segment = share(logodds >= params.static_logodds) >= 0.5
+        static = static_segment[keep]
         # (this scan's hit is in the map already: free now means seen free several times;
         # the map's was_free is not used, as grazing rays clear the edges of small obstacles)
-        dynamic = share(logodds <= grid.params.free_threshold_logodds) >= 0.5
-    return Detections(xy, radius, dynamic, static, beams, pose)
+        dynamic = share(logodds <= grid.params.free_threshold_logodds)[keep] >= 0.5
+        person_segment &= ~static_segment
+    return Detections(xy, radius, dynamic, static, beams, pose, person_segment[seg_of])
 
 
 class Track:

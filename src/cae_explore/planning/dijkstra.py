@@ -12,8 +12,11 @@ path. (A carrot pulled back to the farthest point in a clear straight line was t
 not kept: among the TurtleBot3 world's pillars it came within the driver's goal tolerance
 and the robot stopped.) It knows the map in
 advance, so it is an upper bound on what mapless exploration can do, not a competitor.
-The interface matches :class:`~cae_explore.planning.explorer.Explorer` (``update``,
-``finish``, ``distance``, ``store``, ``grid``), so the same runner drives it.
+It localises on that map as a robot with a map given does (amcl's job): each scan is
+matched to the known map (:class:`~cae_explore.mapping.matching.ScanMatcher`), so its
+odometry may drift as the explorer's does. The interface matches
+:class:`~cae_explore.planning.explorer.Explorer` (``update``, ``finish``, ``distance``,
+``store``, ``grid``, ``pose``, ``to_odom``), so the same runner drives it.
 """
 import math
 from dataclasses import dataclass
@@ -22,7 +25,8 @@ import numpy as np
 from scipy.sparse.csgraph import dijkstra
 
 from ..mapping import GridParams, MapBoundsError, OccupancyGrid
-from ..frames import to_local
+from ..mapping.matching import MatchParams, ScanMatcher
+from ..frames import to_local, to_parent
 from ..params import check_number
 from ..robot import TURTLEBOT2
 from .explorer import DONE, DRIVE, Decision
@@ -98,7 +102,7 @@ class DijkstraFollower:
     """Follows the planned path; the same interface as the explorer (for the runner)."""
 
     def __init__(self, world, start_pose, goal_xy_world, params=DijkstraParams(),
-                 grid_params=GridParams()):
+                 grid_params=GridParams(), matching=MatchParams()):
         self.params = params
         path, self.path_length = shortest_path(world, np.array(start_pose[:2]),
                                                np.array(goal_xy_world), params)
@@ -106,13 +110,17 @@ class DijkstraFollower:
         self.goal = to_local(start_pose, np.asarray(goal_xy_world, np.float64))
         self.store = CandidateStore()  # plans, generates no candidates
         self.grid = OccupancyGrid(grid_params)
+        self.known = known_map(world, start_pose, grid_params)
+        self.matcher = ScanMatcher(matching)
+        self.pose = None  # map-frame (x, y, yaw) at the last update
         self.state, self.outcome, self.waypoint = DRIVE, None, None
         self.trajectory, self.distance, self._progress = [], 0.0, 0
         self.blacklist = []
 
-    def update(self, time, pose, beams):
+    def update(self, time, odom_pose, beams):
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
+        pose = self.pose = self.matcher.match(odom_pose, beams.points(), self.known, time)
         robot = np.array(pose[:2])
         if self.trajectory:
             self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
@@ -136,6 +144,29 @@ class DijkstraFollower:
         self.waypoint = target
         return Decision(DRIVE, waypoint=target.copy())
 
+    def to_odom(self, xy):
+        """Map-frame points (m) in the odom frame (see Explorer.to_odom)."""
+        return to_local(self.matcher.correction, xy)
+
     def finish(self, outcome):
         self.state, self.outcome = DONE, outcome
         return Decision(DONE, outcome=outcome)
+
+
+def known_map(world, start_pose, grid_params=GridParams()):
+    """The world's walls as an :class:`OccupancyGrid` in the frame of ``start_pose`` (the
+    map frame the follower localises in): a cell is occupied when a surface passes
+    through it (the distance field reads 0 there)."""
+    x0, y0, x1, y1 = world.bounds
+    corners = to_local(start_pose, np.array([[x0, y0], [x0, y1], [x1, y0], [x1, y1]]))
+    lo, hi = corners.min(axis=0), corners.max(axis=0)
+    grid = OccupancyGrid(grid_params, origin=tuple(lo), size=tuple(hi - lo))
+    res = grid.resolution
+    h, w = grid.logodds.shape
+    gx, gy = np.meshgrid(lo[0] + (np.arange(w) + 0.5) * res, lo[1] + (np.arange(h) + 0.5) * res)
+    centres = to_parent(start_pose, np.stack([gx.ravel(), gy.ravel()], axis=1))
+    dist, _ = world.field.lookup(centres)
+    occupied = (dist <= 0.5 * res).reshape(h, w)
+    grid.logodds[occupied] = grid_params.occupied_logodds
+    grid.observed[occupied] = True
+    return grid

@@ -25,8 +25,13 @@ The run ends with an outcome: ``reached`` (within ``goal_tolerance``), ``unreach
 (nothing left to try), ``map_limit`` (the map would outgrow ``GridParams.max_size``),
 ``timeout`` or ``collision`` (the last two decided by the caller, which owns time limits
 and contact, through :meth:`Explorer.finish`).
-Everything is in the odom frame; thresholds are our choice unless said (GDAE's published
-values are the starting points).
+Poses come in the odom frame; everything else is in the map frame (REP 105): each scan that
+goes into the map is first matched to it (:mod:`cae_explore.mapping.matching`), which keeps
+the correction ``map -> odom`` (:attr:`Explorer.matcher`); the map frame starts as the odom
+frame, and the goal is given in it. With ``matching.enabled`` false the two frames stay one;
+with a SLAM node's map and ``map -> odom`` (:meth:`Explorer.use_slam`) the explorer uses
+those and builds no map of its own.
+Thresholds are our choice unless said (GDAE's published values are the starting points).
 """
 import math
 from dataclasses import dataclass, field, replace
@@ -35,14 +40,17 @@ import numpy as np
 
 from ..frames import to_local, to_parent
 from ..mapping import GridParams, MapBoundsError, OccupancyGrid
+from ..mapping.matching import MatchParams, ScanMatcher
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
+from ..perception.people import PeopleParams, detect_people
 from .frontier import FrontierParams, carrot, plan_to_frontier, plan_to_frontier_through
 from .position_window import PositionWindow
 from .selection import SelectionParams, candidate_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
 SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
+MATCH_PEOPLE = PeopleParams()  # person-sized segments, as the tracker finds them
 
 
 @dataclass(frozen=True)
@@ -90,6 +98,7 @@ class ExplorerParams:
     store: StoreParams = field(default_factory=StoreParams)
     selection: SelectionParams = None
     grid: GridParams = field(default_factory=GridParams)
+    matching: MatchParams = field(default_factory=MatchParams)
     frontier: FrontierParams = field(default_factory=FrontierParams)
 
     def __post_init__(self):
@@ -113,7 +122,7 @@ class ExplorerParams:
 
 @dataclass
 class Decision:
-    """What the explorer wants now: drive to ``waypoint`` (odom xy), turn on the spot
+    """What the explorer wants now: drive to ``waypoint`` (map xy), turn on the spot
     (``turn`` rad/s), or stop (``done`` with ``outcome``)."""
 
     state: str
@@ -130,6 +139,9 @@ class Explorer:
         self.goal = np.asarray(goal_xy, np.float64)
         self.store = CandidateStore(params.store)
         self.grid = OccupancyGrid(params.grid)
+        self.matcher = ScanMatcher(params.matching)
+        self.pose = None  # the robot's (x, y, yaw) in the map frame at the last update
+        self.external = False  # the map and map -> odom come from a SLAM node (use_slam)
         self.state = SELECT
         self.waypoint = None
         self.waypoint_id = None  # store id, or None when the waypoint is the goal
@@ -158,26 +170,31 @@ class Explorer:
 
     # ------------------------------------------------------------------ public
 
-    def update(self, time, pose, beams):
+    def update(self, time, odom_pose, beams):
         """One exploration step.
 
         Args:
             time: s (monotonic, the caller's clock).
-            pose: robot ``(x, y, yaw)`` in the odom frame.
+            odom_pose: robot ``(x, y, yaw)`` in the odom frame.
             beams: :class:`~cae_explore.perception.Beams` of the latest scan.
         Returns:
-            :class:`Decision`.
+            :class:`Decision` (its waypoint in the map frame; :meth:`to_odom` converts).
         """
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
+        hits = beams.points()
+        mapped = not self.external and self._map_due(time, odom_pose)
+        # Matched only when the scan goes into the map: the map then takes the new pose.
+        pose = (self._match(time, odom_pose, beams, hits) if mapped
+                else self.matcher.to_map(odom_pose))
+        self.pose = pose
         x, y, yaw = pose
         robot = np.array([x, y])
         self._track(time, robot)
-        def to_odom(points):  # robot-frame points (K, 2) -> odom frame
+        def to_odom(points):  # robot-frame points (K, 2) -> map frame
             return to_parent(pose, np.asarray(points, np.float64).reshape(-1, 2))
-        hits = beams.points()
-        if self._map_due(time, pose):
-            self._mapped_at = (time, x, y, yaw)
+        if mapped:
+            self._mapped_at = (time, *odom_pose)
             try:
                 self.grid.update(pose, hits, beams.angle[beams.open], laser_xy=beams.origin,
                                  open_range=beams.range_max)
@@ -242,6 +259,29 @@ class Explorer:
                                     self.grid, self.blacklist)
             self._costs_memo = memo = (key, data, costs)
         return idx, memo[2]
+
+    def _match(self, time, odom_pose, beams, hits):
+        """The scan-matched map pose, from the hits that are not on people: a person
+        walking with the robot, mapped a scan ago, dragged the match along with them."""
+        if not self.params.matching.enabled:
+            return self.matcher.to_map(odom_pose)
+        people = detect_people(beams, self.matcher.to_map(odom_pose), MATCH_PEOPLE, self.grid)
+        return self.matcher.match(odom_pose, hits[~people.person_hits], self.grid, time)
+
+    def use_slam(self, correction, grid=None):
+        """Take the pose and the map from a SLAM node from now on: its ``map -> odom``
+        ``correction`` ``(x, y, yaw)`` (m, rad) and, when given, its map (an
+        :class:`OccupancyGrid` in the map frame); the explorer then neither matches nor
+        maps. Call it with every new transform and map."""
+        self.external = True
+        self.matcher.correction = tuple(float(v) for v in correction)
+        if grid is not None:
+            self.grid = grid
+
+    def to_odom(self, xy):
+        """Map-frame points ``(2,)`` or ``(N, 2)`` (m) in the odom frame, with the current
+        correction (for a controller that drives by odometry)."""
+        return to_local(self.matcher.correction, xy)
 
     def finish(self, outcome):
         """End the run with ``outcome`` (reached, unreachable, timeout, collision, map_limit)."""

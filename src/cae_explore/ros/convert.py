@@ -1,5 +1,6 @@
 """Conversions between the core's plain data and ROS messages."""
 import math
+from dataclasses import replace
 
 import numpy as np
 import rospy
@@ -11,6 +12,9 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from cae_explore.msg import (Candidate, CandidateArray, Pedestrian, PedestrianArray, People,
                              TrackedPerson)
+from cae_explore.errors import CaeError
+from cae_explore.frames import to_local, yaw_of_quaternion
+from cae_explore.mapping import OccupancyGrid as MappingGrid
 from cae_explore.perception import check_scan
 
 # RViz colours of candidate states: open green, visited blue, failed red, deleted grey.
@@ -224,3 +228,52 @@ def grid_msg(grid, frame_id, stamp):
     msg.info.origin.orientation.w = 1.0
     msg.data = np.ascontiguousarray(data).ravel().tolist()
     return msg
+
+
+class MapMessageError(CaeError, ValueError):
+    """A nav_msgs/OccupancyGrid that cannot be used as the explorer's map."""
+
+
+def grid_from_msg(msg, params):
+    """nav_msgs/OccupancyGrid (a SLAM node's ``/map``) -> :class:`cae_explore.mapping.
+    OccupancyGrid` with ``params`` (a GridParams; its resolution becomes the message's).
+    Raises :class:`MapMessageError` for a rotated origin, a bad resolution or size."""
+    info = msg.info
+    q = info.origin.orientation
+    yaw = yaw_of_quaternion(q.z, q.w) if (q.z or q.w) else 0.0
+    if abs(yaw) > 1e-6 or abs(q.x) > 1e-6 or abs(q.y) > 1e-6:
+        raise MapMessageError("the map's origin is rotated (yaw %.4g rad): not supported"
+                              % yaw)
+    if not (np.isfinite(info.resolution) and info.resolution > 0):
+        raise MapMessageError("the map's resolution is %r" % info.resolution)
+    if info.width * info.height != len(msg.data) or len(msg.data) == 0:
+        raise MapMessageError("the map has %d cells, not %d x %d" % (
+            len(msg.data), info.width, info.height))
+    values = np.asarray(msg.data, np.int8).reshape(info.height, info.width)
+    return MappingGrid.from_values(values, (info.origin.position.x, info.origin.position.y),
+                                   replace(params, resolution=float(info.resolution)))
+
+
+def transform_people(tracks, correction):
+    """Tracks in the map frame as seen in the odom frame (``correction``: ``map -> odom``
+    ``(x, y, yaw)``): light copies with ``position``, ``velocity``, ``covariance`` turned
+    and moved, the other attributes as they are."""
+    c, s = math.cos(correction[2]), math.sin(correction[2])
+    rot = np.array([[c, s], [-s, c]])  # map -> odom for vectors
+    block = np.zeros((4, 4))
+    block[:2, :2] = block[2:, 2:] = rot
+    out = []
+    for t in tracks:
+        copy = _MovedTrack(t)
+        copy.position = to_local(correction, t.position)
+        copy.velocity = rot @ t.velocity
+        copy.covariance = block @ t.covariance @ block.T
+        out.append(copy)
+    return out
+
+
+class _MovedTrack:
+    """A track's fields, to be given in another frame (see :func:`transform_people`)."""
+
+    def __init__(self, track):
+        self.id, self.radius, self.born = track.id, track.radius, track.born

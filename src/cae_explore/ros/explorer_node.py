@@ -1,13 +1,18 @@
 """The explorer as a ROS node: scans and odometry in, local goal, map and status out.
 
 Subscribes ``scan`` (LaserScan) and ``odom`` (Odometry); the goal comes from ``~goal``
-(``[x, y]`` in ``~odom_frame``) or ``/move_base_simple/goal`` (RViz's 2D Nav Goal; other
-frames are transformed with TF). Publishes ``~waypoint`` (PoseStamped), ``~candidates``
-(cae_explore/CandidateArray), ``~candidate_markers`` (MarkerArray), ``map``
-(OccupancyGrid), ``~trajectory`` (Path), ``~status`` (cae_explore/ExplorationStatus),
+(``[x, y]`` in ``~map_frame``) or ``/move_base_simple/goal`` (RViz's 2D Nav Goal; other
+frames are transformed with TF). Frames follow REP 105: with ``~map_source: internal``
+each scan is matched to the node's own map (:mod:`cae_explore.mapping.matching`), which it
+publishes on ``map`` in ``~map_frame`` with the TF ``map -> odom``; with ``external`` a SLAM
+node publishes both, and this node reads ``map`` and looks the transform up at each scan.
+Publishes ``~waypoint`` (PoseStamped, in ``~odom_frame`` for a driver that follows it by
+odometry), ``~candidates`` (cae_explore/CandidateArray), ``~candidate_markers``
+(MarkerArray), ``map`` (OccupancyGrid), ``~trajectory`` (Path), ``~status``
+(cae_explore/ExplorationStatus),
 ``~decided`` (std_msgs/Header: the stamp of each scan taken, for the simulator's lockstep),
 ``~people`` (cae_explore/People: the laser people tracker's people, on the explorer's map,
-for the policy node's shield) with ``~people_markers`` (MarkerArray) and, with
+for the policy node's shield; in ``~odom_frame``) with ``~people_markers`` (MarkerArray) and, with
 ``~controller: simple``, ``cmd_vel`` (through the shield, with ``~shield``). Every
 decision becomes a command through :func:`cae_explore.command.decision_command`, here or
 in the policy node (which reads the look-around turn from ``~status``). All parameters
@@ -66,12 +71,19 @@ class ExplorerNode:
         self.ended_after = None   # s of ROS time from the goal to the end of the run
         self.tf_buffer = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.tf_broadcaster = tf2_ros.TransformBroadcaster()
+        self.slam_map = None  # the SLAM node's newest map (~map_source external), a grid
+        self.slam_reported = set()  # what a missing SLAM input was said for (once each)
         self.inputs = SensorInputs("cae_explorer", self.p, self.robot, self.tf_buffer)
         self.pub_cmd = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         self.pub_waypoint = rospy.Publisher("~waypoint", PoseStamped, queue_size=1)
         self.pub_candidates = rospy.Publisher("~candidates", CandidateArray, queue_size=1)
         self.pub_markers = rospy.Publisher("~candidate_markers", MarkerArray, queue_size=1)
-        self.pub_map = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+        self.internal = self.p.map_source == "internal"
+        if self.internal:
+            self.pub_map = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+        else:
+            rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1, buff_size=2 ** 24)
         self.pub_path = rospy.Publisher("~trajectory", Path, queue_size=1)
         self.pub_status = rospy.Publisher("~status", ExplorationStatus, queue_size=1)
         self.pub_decided = rospy.Publisher("~decided", Header, queue_size=1)
@@ -92,18 +104,20 @@ class ExplorerNode:
         self.timers = [
             RosTimer(1.0 / self.p.status_rate, self.publish_status, "cae_explorer status"),
             RosTimer(1.0 / self.p.candidates_rate, self.publish_candidates,
-                     "cae_explorer candidates"),
-            RosTimer(1.0 / self.p.map_rate, self.publish_map, "cae_explorer map")]
+                     "cae_explorer candidates")]
+        if self.internal:  # (external: the SLAM node publishes the map)
+            self.timers.append(RosTimer(1.0 / self.p.map_rate, self.publish_map,
+                                        "cae_explorer map"))
         if self.p.controller == "simple":
             self.timers.append(WallTimer(0.02, self.watchdog, "cae_explorer watchdog"))
 
     # ------------------------------------------------------------------ inputs
 
     def start(self, goal_xy):
-        """Explore toward ``goal_xy`` (m, odom frame) from now, if it lies within
-        ~max_goal_distance of the robot (of the odom origin before the first odometry)."""
+        """Explore toward ``goal_xy`` (m, map frame) from now, if it lies within
+        ~max_goal_distance of the robot (of the map origin before the first odometry)."""
         with self.lock:
-            here = (0.0, 0.0) if self.inputs.pose is None else self.inputs.pose[:2]
+            here = (0.0, 0.0) if self.inputs.pose is None else self.map_pose(self.inputs.pose)[:2]
             distance = float(np.hypot(goal_xy[0] - here[0], goal_xy[1] - here[1]))
             refused = distance > self.p.max_goal_distance
             if not refused:
@@ -113,7 +127,7 @@ class ExplorerNode:
                              % (goal_xy[0], goal_xy[1], distance, self.p.max_goal_distance))
             return
         rospy.loginfo("cae_explorer: goal (%.2f, %.2f) in %s, method %s", goal_xy[0], goal_xy[1],
-                      self.p.odom_frame, self.explorer_params.method)
+                      self.p.map_frame, self.explorer_params.method)
 
     def _shield(self):
         """A new shield for the simple controller (its speed limits, the robot's body)."""
@@ -125,9 +139,20 @@ class ExplorerNode:
         odometry stream)."""
         return PoseHistory(max_extrapolation=self.p.scan_odom_tolerance)
 
+    def map_pose(self, odom_pose):
+        """An odom-frame pose in the map frame, with the exploration's correction (none
+        before the first goal)."""
+        if self.explorer is None:
+            return tuple(odom_pose)
+        return self.explorer.matcher.to_map(odom_pose)
+
     def _restart(self, goal_xy):
-        """A new exploration toward ``goal_xy`` (under the lock)."""
+        """A new exploration toward ``goal_xy`` (under the lock). Its map frame starts as
+        the odom frame (internal) or is the SLAM node's."""
+        correction = None if self.explorer is None else self.explorer.matcher.correction
         self.explorer = Explorer(np.asarray(goal_xy, np.float64), self.explorer_params)
+        if not self.internal:
+            self.explorer.use_slam(correction or (0.0, 0.0, 0.0), self.slam_map)
         self.tracker.reset()  # its map is new: tracks are judged on it
         self.goal_time = rospy.get_time()
         self.last_state = None
@@ -159,23 +184,63 @@ class ExplorerNode:
             self.publish_status()
 
     def on_goal(self, msg):
-        frame = msg.header.frame_id or self.p.odom_frame
+        frame = msg.header.frame_id or self.p.map_frame
         x, y = msg.pose.position.x, msg.pose.position.y
         if not (np.isfinite(x) and np.isfinite(y)):
             self.refuse_goal("non-finite position (%s, %s)" % (x, y))
             return
-        if frame != self.p.odom_frame:
+        if frame == self.p.odom_frame:  # with this node's own correction (TF may lag it)
+            with self.lock:
+                x, y = self.map_pose((x, y, 0.0))[:2]
+        elif frame != self.p.map_frame:
             try:
-                t = self.tf_buffer.lookup_transform(self.p.odom_frame, frame, rospy.Time(0),
+                t = self.tf_buffer.lookup_transform(self.p.map_frame, frame, rospy.Time(0),
                                                     rospy.Duration(0.5))
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                     tf2_ros.ExtrapolationException) as exc:
-                self.refuse_goal("no transform from %s to %s (%s)" % (frame, self.p.odom_frame,
+                self.refuse_goal("no transform from %s to %s (%s)" % (frame, self.p.map_frame,
                                                                        exc))
                 return
             tr, q = t.transform.translation, t.transform.rotation
             x, y = to_parent((tr.x, tr.y, yaw_of_quaternion(q.z, q.w)), (x, y))
         self.start((float(x), float(y)))
+
+    def on_map(self, msg):
+        """A SLAM node's map (~map_source external): the exploration's map from now on."""
+        try:
+            grid = convert.grid_from_msg(msg, self.explorer_params.grid)
+        except convert.MapMessageError as exc:
+            rospy.logwarn_throttle(10.0, "cae_explorer: map refused: %s" % exc)
+            return
+        if msg.header.frame_id and msg.header.frame_id != self.p.map_frame:
+            rospy.logwarn_throttle(10.0, "cae_explorer: map refused: in frame %r, not "
+                                   "~map_frame %r" % (msg.header.frame_id, self.p.map_frame))
+            return
+        with self.lock:
+            self.slam_map = grid
+            if self.explorer is not None:
+                self.explorer.use_slam(self.explorer.matcher.correction, grid)
+
+    def slam_correction(self, stamp):
+        """The SLAM node's ``map -> odom`` at ``stamp`` (the newest if it has none that
+        late), or None (said once per cause) when TF has none."""
+        for when in (stamp, rospy.Time(0)):
+            try:
+                t = self.tf_buffer.lookup_transform(self.p.map_frame, self.p.odom_frame, when)
+            except tf2_ros.ExtrapolationException:
+                continue
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException) as exc:
+                self._say_once("tf", "no transform %s -> %s from the SLAM node (%s): scans "
+                               "wait for it" % (self.p.map_frame, self.p.odom_frame, exc))
+                return None
+            tr, q = t.transform.translation, t.transform.rotation
+            return (tr.x, tr.y, yaw_of_quaternion(q.z, q.w))
+        return None
+
+    def _say_once(self, key, text):
+        if key not in self.slam_reported:
+            self.slam_reported.add(key)
+            rospy.logwarn("cae_explorer: %s" % text)
 
     def on_odom(self, msg):
         with self.lock:
@@ -212,6 +277,9 @@ class ExplorerNode:
             if beams is None and self.p.controller == "simple":  # refused (logged): stop now
                 self.safety.filter(rospy.get_time(), 0.0, 0.0, None, None, None)
                 self.pub_cmd.publish(Twist())
+            if beams is not None and self.internal and (
+                    self.explorer is None or self.explorer.state == "done"):
+                self.publish_correction(msg.header.stamp)  # (TF stays up: RViz, others)
             if beams is None or self.explorer is None or self.inputs.pose is None:
                 return
             finished = self.explorer.state == "done"
@@ -229,11 +297,24 @@ class ExplorerNode:
             if finished:  # the run is over: the robot stays stopped
                 self.pub_cmd.publish(Twist())
                 return
+            if not self.internal:  # the SLAM node's pose and map, or wait for them
+                correction = self.slam_correction(msg.header.stamp)
+                if correction is None or self.slam_map is None:
+                    if self.slam_map is None:
+                        self._say_once("map", "no map from the SLAM node yet on %s: scans "
+                                       "wait for it" % rospy.resolve_name("map"))
+                    if self.p.controller == "simple":
+                        self.pub_cmd.publish(Twist())
+                    return
+                self.explorer.use_slam(correction)
             now = rospy.get_time()
             if self.p.time_limit > 0 and now - self.goal_time > self.p.time_limit:
                 decision = self.explorer.finish("timeout")
             else:
                 decision = self.explorer.update(now, pose, beams)
+            if self.internal:
+                self.publish_correction(msg.header.stamp)
+            pose = self.map_pose(pose)  # the scan's pose in the map frame
             self.track_people(pose, beams, msg.header.stamp)
             # Under the lock: a goal refused or a clock jump meanwhile cannot be overtaken
             # by this (older) decision's waypoint.
@@ -241,9 +322,18 @@ class ExplorerNode:
 
     # ------------------------------------------------------------------ outputs
 
+    def publish_correction(self, stamp):
+        """TF ``map -> odom``: the scan matcher's correction (none before the first goal),
+        dated ~transform_tolerance past the scan it came from."""
+        x, y, yaw = (0.0, 0.0, 0.0) if self.explorer is None else self.explorer.matcher.correction
+        self.tf_broadcaster.sendTransform(convert.transform_msg(
+            x, y, yaw, self.p.map_frame, self.p.odom_frame,
+            stamp + rospy.Duration(self.p.transform_tolerance)))
+
     def act(self, decision, pose, beams, stamp):
         """Publish the decision: the waypoint (the policy node drives to it) or, with no
-        waypoint, the turn in ~status; with ~controller simple also the command."""
+        waypoint, the turn in ~status; with ~controller simple also the command. ``pose``
+        is the map-frame pose of the scan."""
         changed = decision.state != self.last_state
         if changed:  # what the explorer decided, for the log
             where = "" if decision.waypoint is None else \
@@ -252,9 +342,9 @@ class ExplorerNode:
                 self.last_state, decision.state, pose[0], pose[1], where))
             self.last_state = decision.state
         self.turn = decision.turn if decision.waypoint is None else 0.0
-        if decision.waypoint is not None:
-            self.pub_waypoint.publish(convert.pose_stamped(decision.waypoint, self.p.odom_frame,
-                                                          stamp))
+        if decision.waypoint is not None:  # (a driver by odometry follows it there)
+            self.pub_waypoint.publish(convert.pose_stamped(
+                self.explorer.to_odom(decision.waypoint), self.p.odom_frame, stamp))
         if changed and decision.state != "done":  # at once, not at status_rate: the policy
             self.publish_status()                  # node learns of a look-around (end: end())
         if decision.state == "done":
@@ -279,8 +369,12 @@ class ExplorerNode:
         and publish its people."""
         people = self.tracker.update(stamp.to_sec(), detect_people(
             beams, pose, self.tracker.params, self.explorer.grid))
-        self.pub_people.publish(convert.people_msg(people, self.p.odom_frame, stamp))
-        self.pub_people_markers.publish(convert.people_markers(people, self.p.odom_frame, stamp))
+        # Tracked on the map; published in the odom frame, where the policy node's shield
+        # places the robot by odometry.
+        in_odom = convert.transform_people(people, self.explorer.matcher.correction)
+        self.pub_people.publish(convert.people_msg(in_odom, self.p.odom_frame, stamp))
+        self.pub_people_markers.publish(convert.people_markers(in_odom, self.p.odom_frame,
+                                                               stamp))
 
     def end(self, decision):
         """The run is over: zero the robot, publish the final status, log the outcome."""
@@ -308,7 +402,7 @@ class ExplorerNode:
             ex = self.explorer
             msg = ExplorationStatus(method=self.explorer_params.method)
             msg.header.stamp = rospy.Time.now()
-            msg.header.frame_id = self.p.odom_frame
+            msg.header.frame_id = self.p.map_frame
             if ex is None:
                 msg.state = "waiting_for_goal"
             else:
@@ -333,10 +427,10 @@ class ExplorerNode:
                 return
             store = ex.store
             costs = np.full(len(store), np.nan)
-            idx, open_costs = ex.open_costs(np.array(self.inputs.pose[:2]))
+            idx, open_costs = ex.open_costs(np.array(self.map_pose(self.inputs.pose)[:2]))
             costs[idx] = open_costs
             stamp = rospy.Time.now()
-            frame = self.p.odom_frame
+            frame = self.p.map_frame
             self.pub_candidates.publish(convert.candidates_msg(store, costs, frame, stamp))
             self.pub_markers.publish(convert.candidate_markers(store, ex.waypoint, frame, stamp))
             self.pub_path.publish(convert.path_msg(ex.trajectory, frame, stamp))
@@ -345,7 +439,7 @@ class ExplorerNode:
         with self.lock:
             if self.explorer is None:
                 return
-            msg = convert.grid_msg(self.explorer.grid, self.p.odom_frame, rospy.Time.now())
+            msg = convert.grid_msg(self.explorer.grid, self.p.map_frame, rospy.Time.now())
         self.pub_map.publish(msg)
 
 

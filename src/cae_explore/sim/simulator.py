@@ -130,6 +130,7 @@ class Simulator:
                              f"({start[0]:g}, {start[1]:g}) overlaps a wall or obstacle")
         self.time = 0.0
         self.pose = [start[0], start[1], wrap_angle(start[2])]
+        self.start_pose = tuple(self.pose)  # where odometry (and the map frame) starts
         self.twist = [0.0, 0.0]
         self.odom_pose = [0.0, 0.0, 0.0]
         self.odom_twist = [0.0, 0.0]

@@ -1,0 +1,337 @@
+"""Scan-to-map matching: the robot's pose in the map frame from its scan and the map so far.
+
+Odometry drifts (a gyro bias of 0.03 deg/s turns a goal 46 m ahead metres to the side in a
+few minutes), so the explorer keeps the correction ``map -> odom`` (REP 105) and refines
+it with every scan that goes into the map: point-to-line ICP against the map's occupied
+cells. The scan's hits, placed at the pose odometry predicts (``correction * odom``), are
+paired with the wall seen in their nearest occupied cell (the mean of the hits that fell
+in it), and Gauss-Newton steps move the pose to shrink each pair's distance along the wall's normal,
+estimated from the hit's neighbours in the scan. Only the distance across a wall counts:
+the likelihood field tried first also pulled along walls, toward the dots a far, sparse
+wall leaves in the map and toward the unseen end of a mapped wall, and held the pose back
+by the robot's whole motion along a corridor. A prior keeps the pose near the odometry's
+prediction where the scan says little (along a featureless corridor).
+
+A match is refused, and the odometry's prediction kept (the correction unchanged), when it
+is not to be trusted; each refusal is counted by its reason:
+
+* ``few_points``: fewer than ``min_points`` hits with a normal fall in cells the map has
+  seen, within ``max_distance`` of an occupied cell (an empty map at the start, open space,
+  a laser blinded);
+* ``low_score``: after matching, fewer than ``min_inlier_fraction`` of those hits lie
+  within ``inlier_distance`` of an occupied cell: the scan does not fit the map;
+* ``jump``: the match moves the pose more than ``max_jump`` / ``max_turn`` from the
+  prediction: a wrong local optimum, not drift (drift grows by millimetres per scan).
+
+The constants are our choice (the paper's robot built its map with its own SLAM and gives
+none); they were set on the corridor and cafeteria worlds with the TurtleBot2 odometry
+profile (:data:`cae_explore.sim.robot.TURTLEBOT2_ODOMETRY`).
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..frames import compose, inverse
+from ..params import check_bool, check_int, check_number
+
+REASONS = ("few_points", "low_score", "jump")
+
+
+@dataclass(frozen=True)
+class MatchParams:
+    """Scan matching constants (m, rad unless said).
+
+    Attributes:
+        enabled: match scans to the map (False: the map frame is the odom frame).
+        max_points: hits used per match, evenly thinned from the scan (cost grows with it).
+        max_distance: a hit is paired with an occupied cell at most this far, m.
+        max_slide: a pair whose hit lies farther than this from its cell along the wall
+            is dropped, m (about a cell: the wall does not reach there in the map).
+        normal_span: a hit's normal is that of the line fitted through it and its four
+            neighbours on either side in the scan, all within this distance of it, m; a
+            hit without (a corner, clutter, a sparse far wall) takes no part.
+        iterations: Gauss-Newton steps per match, at most (it stops when a step is below
+            1 mm and 0.001 rad).
+        range_noise: standard deviation of one hit's distance to its wall, laser and
+            map together, m: weighs the scan against the odometry.
+        odom_distance_noise, odom_turn_noise: standard deviation of the odometry's
+            motion since the last match, relative to the distance driven and the angle
+            turned; odom_drift: of its heading, rad per s of time (a gyro's bias);
+            min_position_noise: m, the least position uncertainty of a prediction. The
+            prediction is weighed by these against the scan: along a corridor only it
+            holds the pose, and where odometry is better than one scan's match (driving
+            straight) it keeps the match's noise out of the map. Our choice: about twice
+            the TurtleBot2 profile's values.
+        min_points: a match needs this many paired hits.
+        inlier_distance: a paired hit this near its cell counts as fitting, m.
+        min_inlier_fraction: a match is kept when at least this fraction of the paired
+            hits fit after matching.
+        drift_gain: how much of each match's heading correction per second goes into
+            the estimate of the odometry's heading drift (its gyro's bias), which then
+            turns each prediction; 0: none estimated. Without it the prediction the scan
+            is weighed against keeps the bias, the map takes a little of it with every
+            scan, and the heading followed a 0.03 deg/s bias at a third of its rate.
+        max_drift: the drift estimate is kept within +-this, rad/s.
+        max_jump, max_turn: a match moving the pose farther than this from the odometry's
+            prediction is refused, m and rad.
+    """
+
+    enabled: bool = True
+    max_points: int = 200
+    max_distance: float = 0.3
+    max_slide: float = 0.12
+    normal_span: float = 0.3
+    iterations: int = 8
+    range_noise: float = 0.02
+    odom_distance_noise: float = 0.05
+    odom_turn_noise: float = 0.06
+    odom_drift: float = 0.005
+    min_position_noise: float = 0.002
+    min_points: int = 30
+    inlier_distance: float = 0.1
+    min_inlier_fraction: float = 0.5
+    drift_gain: float = 0.02
+    max_drift: float = 0.02
+    max_jump: float = 0.3
+    max_turn: float = 0.15
+
+    def __post_init__(self):
+        check_bool("matching.enabled", self.enabled)
+        check_int("matching.max_points", self.max_points, 10, 100000)
+        check_number("matching.max_distance", self.max_distance, 0.0, 5.0, "m", low_open=True)
+        check_number("matching.max_slide", self.max_slide, 0.0, 5.0, "m", low_open=True)
+        check_number("matching.normal_span", self.normal_span, 0.0, 5.0, "m", low_open=True)
+        check_int("matching.iterations", self.iterations, 1, 100)
+        check_number("matching.range_noise", self.range_noise, 0.0, 1.0, "m", low_open=True)
+        check_number("matching.odom_distance_noise", self.odom_distance_noise, 0.0, 10.0)
+        check_number("matching.odom_turn_noise", self.odom_turn_noise, 0.0, 10.0)
+        check_number("matching.odom_drift", self.odom_drift, 0.0, 1.0, "rad/s", low_open=True)
+        check_number("matching.min_position_noise", self.min_position_noise, 0.0, 1.0, "m",
+                     low_open=True)
+        check_int("matching.min_points", self.min_points, 3, 100000)
+        check_number("matching.inlier_distance", self.inlier_distance, 0.0, 2.0, "m",
+                     low_open=True)
+        check_number("matching.min_inlier_fraction", self.min_inlier_fraction, 0.0, 1.0)
+        check_number("matching.drift_gain", self.drift_gain, 0.0, 1.0)
+        check_number("matching.max_drift", self.max_drift, 0.0, 1.0, "rad/s")
+        check_number("matching.max_jump", self.max_jump, 0.0, 10.0, "m", low_open=True)
+        check_number("matching.max_turn", self.max_turn, 0.0, math.pi, "rad", low_open=True)
+
+
+class ScanMatcher:
+    """The correction ``map -> odom`` as a pose ``(x, y, yaw)`` (m, rad); identity at start,
+    so the map frame starts as the odom frame.
+
+    Attributes:
+        correction: the current ``map -> odom`` pose.
+        matched: matches kept; ``refused``: dict reason -> count (see the module doc).
+    """
+
+    def __init__(self, params=MatchParams()):
+        self.params = params
+        self.correction = (0.0, 0.0, 0.0)
+        self.matched = 0
+        self.refused = {reason: 0 for reason in REASONS}
+        self._since = None  # (odom pose, time) of the last match kept (None: none yet)
+        self.drift = 0.0  # the odometry's heading drift estimated, rad/s
+
+    def to_map(self, odom_pose):
+        """The map-frame pose of an odom-frame pose ``(x, y, yaw)``, with the current
+        correction."""
+        return compose(self.correction, odom_pose)
+
+    def to_odom(self, map_pose):
+        """The odom-frame pose of a map-frame pose (the inverse of :meth:`to_map`)."""
+        return compose(inverse(self.correction), map_pose)
+
+    def match(self, odom_pose, points, grid, time):
+        """Match one scan; returns the map-frame pose (the prediction when refused).
+
+        Args:
+            odom_pose: the robot's ``(x, y, yaw)`` by odometry at the scan.
+            time: the scan's time, s (the odometry's heading drifts with it).
+            points: ``(H, 2)`` hits in the robot frame in scan order, m.
+            grid: the :class:`~cae_explore.mapping.OccupancyGrid` built so far (before
+                this scan goes in).
+        """
+        predicted = self.to_map(odom_pose)
+        if not self.params.enabled:
+            return predicted
+        p = self.params
+        elapsed = 0.0 if self._since is None else max(time - self._since[1], 0.0)
+        # The heading the odometry would have without its drift (the estimate of it).
+        predicted = (predicted[0], predicted[1], _wrap(predicted[2] - self.drift * elapsed))
+        points = np.asarray(points, np.float64).reshape(-1, 2)
+        # What the map could have marked (nearer than its max_clear_range), evenly
+        # thinned in scan order; then those with a normal.
+        index = np.flatnonzero(np.hypot(points[:, 0], points[:, 1])
+                               < grid.params.max_clear_range)
+        if len(index) > p.max_points:
+            index = index[np.linspace(0, len(index) - 1, p.max_points).astype(np.int64)]
+        normals, valid = scan_normals(points, index, p.normal_span)
+        used, normals = points[index[valid]], normals[valid]
+        if len(used) < p.min_points:
+            return self._refuse("few_points", predicted)
+        pose = np.array(predicted, np.float64)
+        prior = self._prior(odom_pose, time)
+        # Pairs are made once and kept through the Gauss-Newton steps (a match moves the
+        # pose by millimetres), made again if it moved more than half a cell.
+        for _ in range(2):
+            start = pose.copy()
+            placed = _place(pose, used)
+            walls, found = nearest_walls(grid, placed, p.max_distance)
+            # Only hits in cells the map has seen: a wall's unseen continuation beyond
+            # the mapped part is not a wall of the map's.
+            found &= grid.observed_at(placed)
+            if np.count_nonzero(found) < p.min_points:
+                return self._refuse("few_points", predicted)
+            pose = self._solve(pose, np.asarray(predicted), prior, used[found],
+                               normals[found], walls[found])
+            if math.hypot(*(pose[:2] - start[:2])) <= 0.5 * grid.resolution:
+                break
+        jump = pose - np.asarray(predicted)
+        if math.hypot(jump[0], jump[1]) > p.max_jump or abs(_wrap(jump[2])) > p.max_turn:
+            return self._refuse("jump", predicted)
+        gap = np.hypot(*(_place(pose, used[found]) - walls[found]).T)
+        if np.count_nonzero(gap <= p.inlier_distance) < p.min_inlier_fraction * len(gap):
+            return self._refuse("low_score", predicted)
+        matched = (float(pose[0]), float(pose[1]), _wrap(float(pose[2])))
+        self.correction = compose(matched, inverse(odom_pose))
+        self.matched += 1
+        if elapsed > 0.0:  # the heading correction per second left: the drift not yet known
+            rate = (predicted[2] - matched[2]) / elapsed
+            self.drift = min(max(self.drift + p.drift_gain * _wrap(rate * elapsed) / elapsed,
+                                 -p.max_drift), p.max_drift)
+        self._since = (odom_pose, time)
+        return matched
+
+    def _solve(self, pose, predicted, prior, points, normals, walls):
+        """Gauss-Newton from ``pose`` ``(3,)``: the pose minimising the hits' distances
+        across their walls (``points``, ``normals`` robot frame, ``walls`` map frame, ``(K,
+        2)`` each) plus the prior's pull toward ``predicted``."""
+        p = self.params
+        pose = pose.copy()
+        for _ in range(p.iterations):
+            placed = _place(pose, points)
+            c, s = math.cos(pose[2]), math.sin(pose[2])
+            n = normals @ np.array([[c, s], [-s, c]])  # robot -> map frame
+            gap = placed - walls
+            across = np.einsum("ij,ij->i", n, gap)
+            along = n[:, 0] * gap[:, 1] - n[:, 1] * gap[:, 0]
+            # A pair far along the wall is not the same wall: the hit lies beyond the
+            # mapped part (its nearest cell is the part's end, behind the robot along a
+            # corridor), and with a normal a little off it would pull the pose back.
+            near = (np.abs(across) <= p.max_distance) & (np.abs(along) <= p.max_slide)
+            n, residual = n[near], across[near]
+            lever = placed[near] - pose[:2]
+            jac = np.column_stack([n[:, 0], n[:, 1],
+                                   n[:, 1] * lever[:, 0] - n[:, 0] * lever[:, 1]])
+            offset = pose - predicted
+            offset[2] = _wrap(offset[2])
+            step = -np.linalg.solve(jac.T @ jac + np.diag(prior),
+                                    jac.T @ residual + prior * offset)
+            pose += step
+            if math.hypot(step[0], step[1]) < 1e-3 and abs(step[2]) < 1e-3:
+                break
+        return pose
+
+    def _prior(self, odom_pose, time):
+        """``(3,)`` weights of the prediction in x, y, yaw, per m^2 and per rad^2 in units
+        of one hit's squared distance: ``range_noise^2 / sigma^2``, sigma the odometry's
+        uncertainty over its motion since the last match kept (the first match: that of
+        one step)."""
+        p = self.params
+        if self._since is None:
+            distance = turn = elapsed = 0.0
+        else:
+            (x0, y0, yaw0), t0 = self._since
+            distance = math.hypot(odom_pose[0] - x0, odom_pose[1] - y0)
+            turn = abs(_wrap(odom_pose[2] - yaw0))
+            elapsed = max(time - t0, 0.0)
+        sigma_xy = max(p.odom_distance_noise * distance, p.min_position_noise)
+        sigma_yaw = math.hypot(p.odom_turn_noise * turn, p.odom_drift * max(elapsed, 0.1))
+        weight_xy = (p.range_noise / sigma_xy) ** 2
+        return np.array([weight_xy, weight_xy, (p.range_noise / sigma_yaw) ** 2])
+
+    def _refuse(self, reason, predicted):
+        self.refused[reason] += 1
+        return predicted
+
+
+def scan_normals(points, index, span, neighbours=4, max_flatness=0.5):
+    """Unit normals ``(M, 2)`` of the hits ``points[index]`` (``points`` ``(N, 2)`` in scan
+    order, ``index`` ``(M,)``), and ``(M,)`` whether each has one: the perpendicular to the
+    line fitted (principal axis) through the hit and its ``neighbours`` on either side in
+    the scan, when all lie within ``span`` m of it and form a line (the spread across at
+    most ``max_flatness`` times the spread along). Fitted, not taken from the two next
+    hits: a centimetre of range noise at beams a centimetre apart turns those by tens of
+    degrees. Hits within ``neighbours`` of either end of the scan have none."""
+    n, k = len(points), neighbours
+    index = np.asarray(index, np.int64)
+    normals = np.zeros((len(index), 2))
+    valid = (index >= k) & (index < n - k)
+    if not valid.any():
+        return normals, valid
+    # Window sums of x, y, xx, xy, yy over [i - k, i + k] from cumulative sums.
+    x, y = points[:, 0], points[:, 1]
+    cum = np.zeros((n + 1, 5))
+    np.cumsum(np.column_stack([x, y, x * x, x * y, y * y]), axis=0, out=cum[1:])
+    i = index[valid]
+    sums = (cum[i + k + 1] - cum[i - k]) / (2 * k + 1)
+    mx, my = sums[:, 0], sums[:, 1]
+    sxx, sxy, syy = sums[:, 2] - mx * mx, sums[:, 3] - mx * my, sums[:, 4] - my * my
+    angle = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)  # of the principal axis
+    half = np.sqrt(0.25 * (sxx - syy) ** 2 + sxy ** 2)
+    along, across = 0.5 * (sxx + syy) + half, 0.5 * (sxx + syy) - half
+    centre = points[i]
+    reach = np.maximum(np.hypot(*(points[i - k] - centre).T),
+                       np.hypot(*(points[i + k] - centre).T))
+    ok = (reach <= span) & (along > 0) & (across <= max_flatness ** 2 * along)
+    normals[valid] = np.column_stack([-np.sin(angle), np.cos(angle)])
+    valid[valid] = ok
+    return normals, valid
+
+
+def nearest_walls(grid, xy, radius):
+    """``(walls (N, 2), found (N,))``: for each point ``xy`` ``(N, 2)`` (m), where the scans
+    saw the wall (:meth:`OccupancyGrid.wall_points`) in the nearest occupied cell within
+    ``radius`` m, looked for among the cells round the point's (a cell's centre is up to
+    half a cell off the wall, the same way along a whole straight wall); found False
+    with none. A search of the few cells round each point, not a distance transform of
+    the map: a match pairs a hundred or two hits."""
+    res = grid.resolution
+    r = int(math.ceil(radius / res))
+    dy, dx = np.mgrid[-r:r + 1, -r:r + 1]
+    keep = np.hypot(dx, dy) <= r + 0.5
+    dx, dy = dx[keep], dy[keep]
+    cell = np.floor((xy - grid.origin) / res).astype(np.int64)
+    cx, cy = cell[:, :1] + dx, cell[:, 1:] + dy  # (N, K) candidate cells
+    h, w = grid.logodds.shape
+    inside = (cx >= 0) & (cx < w) & (cy >= 0) & (cy < h)
+    cx, cy = np.where(inside, cx, 0), np.where(inside, cy, 0)
+    occupied = inside & (grid.logodds[cy, cx] >= grid.params.occupied_logodds)
+    owner, which = np.nonzero(occupied)
+    walls = np.zeros_like(xy)
+    found = np.zeros(len(xy), bool)
+    if len(owner) == 0:
+        return walls, found
+    points = grid.wall_points(cy[owner, which], cx[owner, which])
+    d2 = np.sum((points - xy[owner]) ** 2, axis=1)
+    order = np.lexsort((d2, owner))  # by point, nearest first
+    first = order[np.r_[True, owner[order][1:] != owner[order][:-1]]]
+    close = d2[first] <= radius * radius
+    walls[owner[first[close]]] = points[first[close]]
+    found[owner[first[close]]] = True
+    return walls, found
+
+
+def _place(pose, points):
+    """Robot-frame points ``(N, 2)`` in the map frame for the pose ``(3,)`` array."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.column_stack([pose[0] + c * points[:, 0] - s * points[:, 1],
+                            pose[1] + s * points[:, 0] + c * points[:, 1]])
+
+
+def _wrap(angle):
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
