@@ -94,7 +94,7 @@ def test_policy_node_names_bad_parameters(private, match):
     ({"status_rate": 0}, r"~status_rate"),
     ({"odom_frame": ""}, r"~odom_frame: a frame id cannot be empty"),
     ({"seed": 1.5}, r"~seed: expected a whole number"),
-    ({"goal": [300.0, 0.0]}, r"~goal: \[300.0, 0.0\] is 300 m from the odom origin, more than "
+    ({"goal": [300.0, 0.0]}, r"~goal: \[300.0, 0.0\] is 300 m from the map origin, more than "
                              r"~max_goal_distance 200 m"),
     ({"max_goal_distance": 0.0}, r"~max_goal_distance"),
     ({"end_on_contact": "no"}, r"~end_on_contact: expected true or false"),

@@ -19,7 +19,7 @@ def _topics(node):
 def test_every_rviz_topic_is_published_by_a_node():
     config = yaml.safe_load((REPO / "rviz" / "explore.rviz").read_text())
     manager = config["Visualization Manager"]
-    assert manager["Global Options"]["Fixed Frame"] == "odom"
+    assert manager["Global Options"]["Fixed Frame"] == "map"  # REP 105
     sim, explorer = _topics("sim_node.py"), _topics("explorer_node.py")
     shown = [d.get("Topic") or d.get("Marker Topic") for d in manager["Displays"]]
     shown = [t for t in shown if t]

@@ -27,7 +27,7 @@ class ExploreDriftTest(unittest.TestCase):
         self.lock = threading.Lock()
         self.truth, self.odom, self.status, self.map_frame = {}, {}, None, None
         self.waypoints = []  # (stamp, x, y) in odom
-        self.tf = tf2_ros.Buffer(rospy.Duration(60.0))
+        self.tf = tf2_ros.Buffer(rospy.Duration(600.0))  # (the whole run)
         self.listener = tf2_ros.TransformListener(self.tf)
         rospy.Subscriber("base_pose_ground_truth", Odometry, self.keep, callback_args="truth")
         rospy.Subscriber("odom", Odometry, self.keep, callback_args="odom")
@@ -77,18 +77,20 @@ class ExploreDriftTest(unittest.TestCase):
             stamps = sorted(set(self.truth) & set(self.odom))
             truth, odom = dict(self.truth), dict(self.odom)
             waypoints = list(self.waypoints)
-        map_errors, odom_errors, turned = [], [], []
+        map_errors, odom_errors, turned, failed = [], [], [], []
         for stamp in stamps[::10]:
             try:
                 c = self.correction(stamp)
-            except tf2_ros.TransformException:
+            except tf2_ros.TransformException as exc:
+                failed.append(str(exc))
                 continue
             real = to_local(start, truth[stamp][:2])
             here = to_parent(c, odom[stamp][:2])
             map_errors.append(math.hypot(*(here - real)))
             odom_errors.append(math.hypot(*(odom[stamp][:2] - real)))
             turned.append(abs(c[2]))
-        self.assertGreater(len(map_errors), 100, "too few poses with TF map -> odom")
+        self.assertGreater(len(map_errors), 100, "%d poses with TF map -> odom of %d (%s)" % (
+            len(map_errors), len(stamps), failed[:1] + failed[-1:]))
         rms = math.sqrt(sum(e * e for e in map_errors) / len(map_errors))
         odom_rms = math.sqrt(sum(e * e for e in odom_errors) / len(odom_errors))
         print("explore_drift: %d poses, map pose RMS error %.3f m (odometry's %.3f m), "

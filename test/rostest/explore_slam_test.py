@@ -25,7 +25,7 @@ class ExploreSlamTest(unittest.TestCase):
     def setUp(self):
         self.lock = threading.Lock()
         self.status, self.map, self.pairs = None, None, []
-        self.tf = tf2_ros.Buffer(rospy.Duration(60.0))
+        self.tf = tf2_ros.Buffer(rospy.Duration(600.0))  # (the whole run)
         self.listener = tf2_ros.TransformListener(self.tf)
         rospy.Subscriber("cae_explorer/status", ExplorationStatus, self.on_status)
         rospy.Subscriber("cae_explorer/waypoint", PoseStamped, self.on_waypoint)
@@ -60,7 +60,7 @@ class ExploreSlamTest(unittest.TestCase):
         self.assertAlmostEqual(status.goal.y, 0.0, places=6)
         known = sum(1 for v in grid.data if v != -1) * grid.info.resolution ** 2
         self.assertAlmostEqual(status.map_area, known, delta=1e-6 * known + 1e-9)
-        _, publishers, _ = rosgraph.Master("/explore_slam_test").getSystemState()
+        publishers, _, _ = rosgraph.Master("/explore_slam_test").getSystemState()
         topic_publishers = dict((topic, nodes) for topic, nodes in publishers)
         self.assertEqual(topic_publishers.get("/map"), ["/slam_standin"])
         checked = 0

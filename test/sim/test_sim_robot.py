@@ -8,7 +8,7 @@ from cae_explore.sim import RobotParams, Simulator, build_world
 from cae_explore.sim.robot import integrate_arc, limit_velocity
 
 OPEN = {"walls": [[[-50, -50], [50, -50], [50, 50], [-50, 50], [-50, -50]]], "start": [0, 0, 0]}
-FAST = RobotParams(a_max=1e9, alpha_max=1e9)  # no ramps: the command is the motion
+FAST = RobotParams(a_max=1e9, alpha_max=1e9, odometry="exact")  # no ramps: the command is the motion
 
 
 def test_integrate_arc_matches_the_circle():
