@@ -3,12 +3,14 @@ std_msgs/Header header
 string method              # cae | gdae
 string state               # waiting_for_goal | select | drive | look_around | frontier | done
 string outcome             # "" while running; reached | unreachable | timeout | collision
-geometry_msgs/Point goal   # odom frame, m
+geometry_msgs/Point goal   # map frame (the header's), m
 bool has_waypoint
 geometry_msgs/Point waypoint
-float32 distance_travelled # m, from odometry
+float32 distance_travelled # m, along the map-frame poses
 float32 elapsed            # s since the goal was received
 uint32 candidates_generated
 uint32 candidates_open
 float32 map_area           # m^2 of known cells
 float32 turn               # rad/s to turn on the spot while there is no waypoint (look_around)
+uint32 matches             # scans matched to the map (map_source internal)
+uint32 matches_refused     # matches refused (too few points, a poor fit, a jump): odometry kept

@@ -96,13 +96,13 @@ matching:                   # scan-to-map matching (cae_explore.mapping.matching
   iterations: 8             # Gauss-Newton steps per match, at most
   range_noise: 0.02         # m: one hit's distance to its wall (laser and map)
   odom_distance_noise: 0.05 # of the distance driven since the last match (std)
-  odom_turn_noise: 0.06     # of the angle turned since then (std)
+  odom_turn_noise: 0.03     # of the angle turned since then (std)
   odom_drift: 0.005         # rad/s: std of the heading drift
   min_position_noise: 0.002 # m
   min_points: 30            # paired hits a match needs
   inlier_distance: 0.1      # m: a paired hit this near fits
   min_inlier_fraction: 0.5  # of the paired hits that must fit
-  drift_gain: 0.02          # share of each match's heading correction rate into the drift estimate
+  drift_gain: 0.05          # share of each match's heading correction rate into the drift estimate
   max_drift: 0.02           # rad/s: the drift estimate's bound
   max_jump: 0.3             # m: a match moving the pose farther is refused
   max_turn: 0.15            # rad: ... or turning it more

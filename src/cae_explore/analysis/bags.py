@@ -108,6 +108,8 @@ class RunBagWriter:
             has_waypoint=wp is not None, waypoint=point(wp if wp is not None else (0, 0)),
             distance_travelled=float(explorer.distance), elapsed=float(time_s),
             candidates_generated=int(explorer.store.generated),
+            matches=int(explorer.matcher.matched),
+            matches_refused=int(sum(explorer.matcher.refused.values())),
             candidates_open=int(len(explorer.store.open_indices())),
             map_area=float(explorer.grid.known_area()),
             turn=float(turn) if wp is None else 0.0)

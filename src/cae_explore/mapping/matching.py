@@ -24,8 +24,9 @@ is not to be trusted; each refusal is counted by its reason:
   prediction: a wrong local optimum, not drift (drift grows by millimetres per scan).
 
 The constants are our choice (the paper's robot built its map with its own SLAM and gives
-none); they were set on the corridor and cafeteria worlds with the TurtleBot2 odometry
-profile (:data:`cae_explore.sim.robot.TURTLEBOT2_ODOMETRY`).
+none); they were set with the TurtleBot2 odometry profile
+(:data:`cae_explore.sim.robot.TURTLEBOT2_ODOMETRY`) on the corridor and cafeteria worlds,
+seeds 0-4, and last on the corridor's seeds 100-104 (``experiments/scan_matching/``).
 """
 import math
 from dataclasses import dataclass
@@ -61,17 +62,20 @@ class MatchParams:
             min_position_noise: m, the least position uncertainty of a prediction. The
             prediction is weighed by these against the scan: along a corridor only it
             holds the pose, and where odometry is better than one scan's match (driving
-            straight) it keeps the match's noise out of the map. Our choice: about twice
-            the TurtleBot2 profile's values.
+            straight) it keeps the match's noise out of the map. Our choice, set on the
+            corridor's validation seeds (100-104): the profile's turn-rate noise, 2.5
+            times its speed noise, ten times its gyro bias.
         min_points: a match needs this many paired hits.
         inlier_distance: a paired hit this near its cell counts as fitting, m.
         min_inlier_fraction: a match is kept when at least this fraction of the paired
             hits fit after matching.
         drift_gain: how much of each match's heading correction per second goes into
             the estimate of the odometry's heading drift (its gyro's bias), which then
-            turns each prediction; 0: none estimated. Without it the prediction the scan
-            is weighed against keeps the bias, the map takes a little of it with every
-            scan, and the heading followed a 0.03 deg/s bias at a third of its rate.
+            turns each prediction, weighed by the share of drift in the heading's
+            uncertainty since the last match (little after a turn); 0: none estimated.
+            Without it the prediction the scan is weighed against keeps the bias, the map
+            takes a little of it with every scan, and the heading followed a 0.03 deg/s
+            bias at a third of its rate.
         max_drift: the drift estimate is kept within +-this, rad/s.
         max_jump, max_turn: a match moving the pose farther than this from the odometry's
             prediction is refused, m and rad.
@@ -85,13 +89,13 @@ class MatchParams:
     iterations: int = 8
     range_noise: float = 0.02
     odom_distance_noise: float = 0.05
-    odom_turn_noise: float = 0.06
+    odom_turn_noise: float = 0.03
     odom_drift: float = 0.005
     min_position_noise: float = 0.002
     min_points: int = 30
     inlier_distance: float = 0.1
     min_inlier_fraction: float = 0.5
-    drift_gain: float = 0.02
+    drift_gain: float = 0.05
     max_drift: float = 0.02
     max_jump: float = 0.3
     max_turn: float = 0.15
@@ -200,9 +204,15 @@ class ScanMatcher:
         self.correction = compose(matched, inverse(odom_pose))
         self.matched += 1
         if elapsed > 0.0:  # the heading correction per second left: the drift not yet known
-            rate = (predicted[2] - matched[2]) / elapsed
-            self.drift = min(max(self.drift + p.drift_gain * _wrap(rate * elapsed) / elapsed,
-                                 -p.max_drift), p.max_drift)
+            rate = _wrap(predicted[2] - matched[2]) / elapsed
+            # Weighed by the share of the heading's uncertainty that is drift, not turn
+            # noise: corrections after a turn (3 % of it) had taught a bias 3-5 times the
+            # true one, and it turned the heading the other way.
+            turned = abs(_wrap(odom_pose[2] - self._since[0][2]))
+            drift_var = (p.odom_drift * elapsed) ** 2
+            share = drift_var / (drift_var + (p.odom_turn_noise * turned) ** 2)
+            self.drift = min(max(self.drift + p.drift_gain * share * rate, -p.max_drift),
+                             p.max_drift)
         self._since = (odom_pose, time)
         return matched
 

@@ -417,6 +417,8 @@ class ExplorerNode:
                 msg.candidates_generated = ex.store.generated
                 msg.candidates_open = len(ex.store.open_indices())
                 msg.map_area = ex.grid.known_area()
+                msg.matches = ex.matcher.matched
+                msg.matches_refused = sum(ex.matcher.refused.values())
                 msg.turn = self.turn
         self.pub_status.publish(msg)
 
