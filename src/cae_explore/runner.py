@@ -167,6 +167,7 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     if writer is not None:
         writer.write_map(result.time, explorer.grid)
         writer.write_candidates(result.time, explorer.store)
+        writer.write_trajectory(result.time, explorer.trajectory)
         writer.close()
     return summary, explorer, sim
 

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags
+from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags, read_bag
 from cae_explore.runner import run_trial
 
 from repo_paths import REPO
@@ -14,13 +14,13 @@ from repo_paths import REPO
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     out = tmp_path_factory.mktemp("run")
-    result, _, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="cae", seed=0,
-                             time_limit=200, bag=out / "u.bag")
-    return result, out / "u.bag"
+    result, explorer, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="cae",
+                                    seed=0, time_limit=200, bag=out / "u.bag")
+    return result, out / "u.bag", explorer
 
 
 def test_bag_gives_the_runs_row(run):
-    result, bag = run
+    result, bag, _ = run
     row = analyze_bag(bag)
     assert (row["world"], row["method"], row["outcome"], row["reached"]) == \
         ("u_trap", "cae", "reached", 1)
@@ -29,8 +29,15 @@ def test_bag_gives_the_runs_row(run):
     assert row["time_s"] == pytest.approx(result.time_s, abs=0.11)
 
 
+def test_the_picture_draws_the_map_frame_path_not_the_drifting_odometry(run):
+    _, bag, explorer = run
+    drawn = read_bag(bag).trajectory
+    path = np.array([(x, y) for _, x, y in explorer.trajectory])
+    assert drawn.shape == path.shape and np.allclose(drawn, path)
+
+
 def test_truncated_and_missing_bags_are_named_and_others_still_analysed(run, tmp_path):
-    _, bag = run
+    _, bag, _ = run
     cut = tmp_path / "cut.bag"
     cut.write_bytes(bag.read_bytes()[: bag.stat().st_size // 3])
     junk = tmp_path / "junk.bag"
@@ -45,7 +52,7 @@ def test_truncated_and_missing_bags_are_named_and_others_still_analysed(run, tmp
 def test_report_writes_the_map_the_picture_and_the_summary(run, tmp_path):
     from cae_explore.analysis.report import write_run_report
     from cae_explore.mapping import OccupancyGrid
-    result, bag = run
+    result, bag, _ = run
     row = write_run_report(bag, tmp_path / "report")
     files = {p.name for p in (tmp_path / "report").iterdir()}
     assert files == {"map.pgm", "map.yaml", "trajectory.png", "summary.json"}
@@ -63,7 +70,7 @@ def test_report_writes_the_map_the_picture_and_the_summary(run, tmp_path):
 
 def test_world_figures_one_per_world_with_a_panel_per_method(run, tmp_path):
     from cae_explore.analysis.report import world_figures
-    _, bag = run
+    _, bag, _ = run
     other, _, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="gdae", seed=0,
                             time_limit=200, bag=tmp_path / "g.bag")
     paths = world_figures([bag, tmp_path / "g.bag", tmp_path / "missing.bag"], tmp_path / "f")

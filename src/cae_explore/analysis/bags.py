@@ -6,13 +6,15 @@ Topics used: ``/odom`` (nav_msgs/Odometry: the distance travelled), and
 map area; the first status with an outcome ends the run, later ones are not read).
 ``/cae_explore/run_info`` (std_msgs/String, JSON ``{"world", "method", "seed",
 "robot_radius"}``) names the run when present; ``/map`` (nav_msgs/OccupancyGrid) and
-``/cae_explorer/candidates`` (cae_explore/CandidateArray), when present, give the pictures
-(their last message counts). Contacts are counted up to the end of the run from
-``/contacts`` (cae_explore/Contact, the simulator's events, which the headless runner
-writes too); a bag without them but with ``/base_pose_ground_truth`` and ``/pedestrians``
-has its pedestrian contacts counted from those (walls are then not seen); a bag with
-neither counts the outcome ``collision`` as one. Offline analysis needs rosbags
-(Python >= 3.10); the robot side never imports this module.
+``/cae_explorer/candidates`` (cae_explore/CandidateArray) and ``/cae_explorer/trajectory``
+(nav_msgs/Path, the map-frame poses), when present, give the pictures (their last message
+counts; without the path the picture draws the odometry, which drifts from the map).
+Contacts are counted up to the end of the run from ``/contacts`` (cae_explore/Contact, the
+simulator's events, which the headless runner writes too); a bag without them but with
+``/base_pose_ground_truth`` and ``/pedestrians`` has its pedestrian contacts counted from
+those (walls are then not seen); a bag with neither counts the outcome ``collision`` as
+one. Offline analysis needs rosbags (Python >= 3.10); the robot side never imports this
+module.
 """
 import json
 import math
@@ -30,6 +32,7 @@ from ..robot import TURTLEBOT2
 MSG_DIR = Path(__file__).resolve().parents[3] / "msg"
 STATUS_TOPIC, ODOM_TOPIC, INFO_TOPIC = "/cae_explorer/status", "/odom", "/cae_explore/run_info"
 MAP_TOPIC, CANDIDATES_TOPIC = "/map", "/cae_explorer/candidates"
+TRAJECTORY_TOPIC = "/cae_explorer/trajectory"
 CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC = ("/contacts", "/base_pose_ground_truth",
                                                   "/pedestrians")
 
@@ -67,6 +70,8 @@ class RunBagWriter:
                                               typestore=self.store)
         self.candidates = self.writer.add_connection(
             CANDIDATES_TOPIC, "cae_explore/msg/CandidateArray", typestore=self.store)
+        self.trajectory = self.writer.add_connection(TRAJECTORY_TOPIC, "nav_msgs/msg/Path",
+                                                     typestore=self.store)
         self.contacts = None  # added with the first contact
 
     def _write(self, conn, time_s, msg):
@@ -157,15 +162,29 @@ class RunBagWriter:
                                                   generated=int(store.generated))
         self._write(self.candidates, time_s, msg)
 
+    def write_trajectory(self, time_s, trajectory):
+        """The explorer's map-frame path (nav_msgs/Path), ``trajectory`` its ``(t, x, y)``
+        list, as the explorer node publishes ``~trajectory``."""
+        t = self._t
+        poses = [t["geometry_msgs/msg/PoseStamped"](
+            header=self._header(when, "map"),
+            pose=t["geometry_msgs/msg/Pose"](
+                position=t["geometry_msgs/msg/Point"](x=float(x), y=float(y), z=0.0),
+                orientation=t["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0)))
+            for when, x, y in trajectory]
+        self._write(self.trajectory, time_s,
+                    t["nav_msgs/msg/Path"](header=self._header(time_s, "map"), poses=poses))
+
     def close(self):
         self.writer.close()
 
 
 @dataclass
 class BagRun:
-    """What one bag holds about a run (odom frame, m).
+    """What one bag holds about a run (map frame, m).
 
-    ``row``: the results row; ``trajectory`` ``(T, 2)``; ``goal`` ``(2,)``; ``map``: None
+    ``row``: the results row; ``trajectory`` ``(T, 2)`` (the map-frame path if the bag has
+    it, else the odometry); ``goal`` ``(2,)``; ``map``: None
     or ``(data (H, W) int8, resolution, origin (x, y))``; ``candidates`` ``(K, 2)`` and
     ``candidate_states`` ``(K,)`` (empty without the topic).
     """
@@ -195,11 +214,11 @@ def read_bag(path):
             missing = {ODOM_TOPIC, STATUS_TOPIC} - topics
             if missing:
                 raise BagError(f"{path}: lacks the topics {sorted(missing)}")
-            info, odom, status, grid, candidates = {}, [], None, None, None
+            info, odom, status, grid, candidates, path_msg = {}, [], None, None, None, None
             contacts, truth, peds, end = [], {}, {}, None
             wanted = [c for c in reader.connections if c.topic in
                       (ODOM_TOPIC, STATUS_TOPIC, INFO_TOPIC, MAP_TOPIC, CANDIDATES_TOPIC,
-                       CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC)]
+                       CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC, TRAJECTORY_TOPIC)]
             for conn, _, raw in reader.messages(connections=wanted):
                 msg = reader.deserialize(raw, conn.msgtype)
                 if conn.topic == ODOM_TOPIC:
@@ -223,6 +242,8 @@ def read_bag(path):
                     grid = msg
                 elif conn.topic == CANDIDATES_TOPIC:
                     candidates = msg
+                elif conn.topic == TRAJECTORY_TOPIC:
+                    path_msg = msg
     except BagError:
         raise
     except Exception as exc:  # rosbags raises several types for truncated or corrupt files
@@ -251,7 +272,10 @@ def read_bag(path):
     if candidates is not None and len(candidates.candidates):
         cand_xy = np.array([(c.position.x, c.position.y) for c in candidates.candidates])
         cand_state = np.array([c.state for c in candidates.candidates], np.int64)
-    return BagRun(path=path, row=row, trajectory=xy,
+    drawn = xy
+    if path_msg is not None and len(path_msg.poses) >= 2:
+        drawn = np.array([(q.pose.position.x, q.pose.position.y) for q in path_msg.poses])
+    return BagRun(path=path, row=row, trajectory=drawn,
                   goal=np.array([status.goal.x, status.goal.y]), map=built,
                   candidates=cand_xy, candidate_states=cand_state)
 

@@ -64,8 +64,8 @@ def draw_run(ax, run):
     ax.scatter(*run.goal, s=80, c="limegreen", marker="*", edgecolors="k", label="goal",
                zorder=4)
     ax.set_aspect("equal")
-    ax.set_xlabel("x (m, odom)")
-    ax.set_ylabel("y (m, odom)")
+    ax.set_xlabel("x (m, map)")
+    ax.set_ylabel("y (m, map)")
 
 
 def world_figures(bags, out):
