@@ -34,8 +34,9 @@ def test_sealed_goal_ends_unreachable_in_bounded_time():
 def test_a_sealed_room_in_a_hall_wider_than_the_laser_reaches_ends_unreachable():
     # The hall's walls stand up to 8 m from the robot, beyond the URG-04LX's 5.6 m: the map
     # must not take them for open space (circling the room then lasted to the time limit).
+    # (With exact odometry it said so in 157 s; with the drifting default, 390-460 s.)
     result, _, _ = run_trial(REPO / "worlds" / "suite" / "sealed_room_1.yaml", method="cae",
-                             seed=0, time_limit=400, policy=REPO / "models" / "pretrained.npz")
+                             seed=0, time_limit=600, policy=REPO / "models" / "pretrained.npz")
     assert result.outcome == "unreachable", result
 
 
