@@ -6,7 +6,7 @@ string outcome             # "" while running; reached | unreachable | timeout |
 geometry_msgs/Point goal   # map frame (the header's), m
 bool has_waypoint
 geometry_msgs/Point waypoint
-float32 distance_travelled # m, along the map-frame poses
+float32 distance_travelled # m, driven by odometry
 float32 elapsed            # s since the goal was received
 uint32 candidates_generated
 uint32 candidates_open

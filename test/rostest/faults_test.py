@@ -86,9 +86,10 @@ class FakeRobot:
                 msg = convert.scan_to_msg(result.scan, frame, stamp)
                 if ranges is not None:
                     msg.ranges = [ranges] * len(msg.ranges)
-                self.pub_scan.publish(msg)
+                sent = time.monotonic()  # (before: a node's warning can arrive before
+                self.pub_scan.publish(msg)  # publish returns, and must count as after it)
                 if self.scan_changed_at is None:
-                    self.scan_changed_at = time.monotonic()
+                    self.scan_changed_at = sent
             self.last_published = time.monotonic()
 
 

@@ -148,7 +148,8 @@ class Explorer:
         self.outcome = None
         self.blacklist = []
         self.trajectory = []
-        self.distance = 0.0
+        self.distance = 0.0  # m driven, by odometry
+        self._odom_xy = None  # the odometry's position at the last update
         self._history = PositionWindow(params.frozen_window)
         self._best_goal_distance = math.inf
         self._last_progress = 0.0
@@ -190,7 +191,7 @@ class Explorer:
         self.pose = pose
         x, y, yaw = pose
         robot = np.array([x, y])
-        self._track(time, robot)
+        self._track(time, robot, odom_pose)
         def to_odom(points):  # robot-frame points (K, 2) -> map frame
             return to_parent(pose, np.asarray(points, np.float64).reshape(-1, 2))
         if mapped:
@@ -300,11 +301,14 @@ class Explorer:
                 or abs(math.remainder(pose[2] - yaw0, math.tau)) >= p.map_update_angle
                 or math.hypot(pose[0] - x0, pose[1] - y0) >= p.map_update_distance)
 
-    def _track(self, time, robot):
+    def _track(self, time, robot, odom_xy):
         x, y = robot[0], robot[1]
-        if self.trajectory:
-            _, x0, y0 = self.trajectory[-1]
-            self.distance += float(np.hypot(x - x0, y - y0))
+        # The distance driven by odometry (as a bag's /odom gives it): the map poses also
+        # move by the matches' millimetres while the robot stands.
+        if self._odom_xy is not None:
+            self.distance += float(np.hypot(odom_xy[0] - self._odom_xy[0],
+                                            odom_xy[1] - self._odom_xy[1]))
+        self._odom_xy = (float(odom_xy[0]), float(odom_xy[1]))
         self.trajectory.append((time, x, y))
         self._history.add(float(time), float(x), float(y))
         d = float(np.hypot(self.goal[0] - x, self.goal[1] - y))
