@@ -122,7 +122,7 @@ class DijkstraFollower:
             return Decision(DONE, outcome=self.outcome)
         pose = self.pose = self.matcher.match(odom_pose, beams.points(), self.known, time)
         robot = np.array(pose[:2])
-        if self.trajectory:
+        if self.trajectory:  # (along the matched poses, on the known map: no drift in it)
             self.distance += float(np.hypot(*(robot - self.trajectory[-1][1:])))
         self.trajectory.append((time, robot[0], robot[1]))
         try:
