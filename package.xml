@@ -24,6 +24,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslib</exec_depend>
   <exec_depend>rospkg</exec_depend>

@@ -48,6 +48,7 @@ from cae_explore.perception.pose_history import PoseHistory
 from cae_explore.planning import Explorer, GoToPointParams, go_to_point
 from cae_explore.ros import convert
 from cae_explore.ros.inputs import SensorInputs
+from cae_explore.ros.tf_input import TfInput
 from cae_explore.ros.timers import RosTimer, WallTimer
 from cae_explore.safety import SafetyLayer, SafetyParams, Shield, ShieldParams, people_now
 
@@ -70,7 +71,7 @@ class ExplorerNode:
         self.lag_reported = False  # a scan skipped for want of odometry at its stamp was said
         self.ended_after = None   # s of ROS time from the goal to the end of the run
         self.tf_buffer = tf2_ros.Buffer()
-        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.tf_input = TfInput(self.tf_buffer)  # (a clock jump is handled here: see it)
         self.tf_broadcaster = tf2_ros.TransformBroadcaster()
         self.slam_map = None  # the SLAM node's newest map (~map_source external), a grid
         self.slam_reported = set()  # what a missing SLAM input was said for (once each)
@@ -167,6 +168,7 @@ class ExplorerNode:
         if not self.inputs.clock_moved_back(msg.header.stamp.to_sec(), then):
             return
         self.poses = self._pose_history()
+        self.tf_input.clear()  # transforms from the future of the new run's clock
         self.safety = SafetyLayer(SafetyParams.for_robot(self.robot))
         self.shield = self._shield()
         self.tracker.reset()
