@@ -35,15 +35,15 @@ def yaw_of_quaternion(qz, qw):
 def compose(a, b):
     """The pose ``b`` (given in the frame of ``a``) in ``a``'s parent frame: ``a * b``."""
     x, y = to_parent(a, (b[0], b[1]))
-    return (float(x), float(y), _wrap(a[2] + b[2]))
+    return (float(x), float(y), wrap_angle(a[2] + b[2]))
 
 
 def inverse(a):
     """The pose of ``a``'s parent frame in the frame of ``a``: ``a^-1``."""
     x, y = to_local(a, (0.0, 0.0))
-    return (float(x), float(y), _wrap(-a[2]))
+    return (float(x), float(y), wrap_angle(-a[2]))
 
 
-def _wrap(angle):
+def wrap_angle(angle):
     """Angle wrapped into [-pi, pi), rad."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..frames import compose, inverse
+from ..frames import compose, inverse, to_parent, wrap_angle
 from ..params import check_bool, check_int, check_number
 
 REASONS = ("few_points", "low_score", "jump")
@@ -145,10 +145,6 @@ class ScanMatcher:
         correction."""
         return compose(self.correction, odom_pose)
 
-    def to_odom(self, map_pose):
-        """The odom-frame pose of a map-frame pose (the inverse of :meth:`to_map`)."""
-        return compose(inverse(self.correction), map_pose)
-
     def match(self, odom_pose, points, grid, time):
         """Match one scan; returns the map-frame pose (the prediction when refused).
 
@@ -163,9 +159,9 @@ class ScanMatcher:
         if not self.params.enabled:
             return predicted
         p = self.params
-        elapsed = 0.0 if self._since is None else max(time - self._since[1], 0.0)
+        distance, turned, elapsed = self._motion(odom_pose, time)
         # The heading the odometry would have without its drift (the estimate of it).
-        predicted = (predicted[0], predicted[1], _wrap(predicted[2] - self.drift * elapsed))
+        predicted = (predicted[0], predicted[1], wrap_angle(predicted[2] - self.drift * elapsed))
         points = np.asarray(points, np.float64).reshape(-1, 2)
         # What the map could have marked (nearer than its max_clear_range), evenly
         # thinned in scan order; then those with a normal.
@@ -178,12 +174,12 @@ class ScanMatcher:
         if len(used) < p.min_points:
             return self._refuse("few_points", predicted)
         pose = np.array(predicted, np.float64)
-        prior = self._prior(odom_pose, time)
+        prior = self._prior(distance, turned, elapsed)
         # Pairs are made once and kept through the Gauss-Newton steps (a match moves the
         # pose by millimetres), made again if it moved more than half a cell.
         for _ in range(2):
             start = pose.copy()
-            placed = _place(pose, used)
+            placed = to_parent(pose, used)
             walls, found = nearest_walls(grid, placed, p.max_distance)
             # Only hits in cells the map has seen: a wall's unseen continuation beyond
             # the mapped part is not a wall of the map's.
@@ -195,20 +191,19 @@ class ScanMatcher:
             if math.hypot(*(pose[:2] - start[:2])) <= 0.5 * grid.resolution:
                 break
         jump = pose - np.asarray(predicted)
-        if math.hypot(jump[0], jump[1]) > p.max_jump or abs(_wrap(jump[2])) > p.max_turn:
+        if math.hypot(jump[0], jump[1]) > p.max_jump or abs(wrap_angle(jump[2])) > p.max_turn:
             return self._refuse("jump", predicted)
-        gap = np.hypot(*(_place(pose, used[found]) - walls[found]).T)
+        gap = np.hypot(*(to_parent(pose, used[found]) - walls[found]).T)
         if np.count_nonzero(gap <= p.inlier_distance) < p.min_inlier_fraction * len(gap):
             return self._refuse("low_score", predicted)
-        matched = (float(pose[0]), float(pose[1]), _wrap(float(pose[2])))
+        matched = (float(pose[0]), float(pose[1]), wrap_angle(float(pose[2])))
         self.correction = compose(matched, inverse(odom_pose))
         self.matched += 1
         if elapsed > 0.0:  # the heading correction per second left: the drift not yet known
-            rate = _wrap(predicted[2] - matched[2]) / elapsed
+            rate = wrap_angle(predicted[2] - matched[2]) / elapsed
             # Weighed by the share of the heading's uncertainty that is drift, not turn
             # noise: corrections after a turn (3 % of it) had taught a bias 3-5 times the
             # true one, and it turned the heading the other way.
-            turned = abs(_wrap(odom_pose[2] - self._since[0][2]))
             drift_var = (p.odom_drift * elapsed) ** 2
             share = drift_var / (drift_var + (p.odom_turn_noise * turned) ** 2)
             self.drift = min(max(self.drift + p.drift_gain * share * rate, -p.max_drift),
@@ -223,7 +218,7 @@ class ScanMatcher:
         p = self.params
         pose = pose.copy()
         for _ in range(p.iterations):
-            placed = _place(pose, points)
+            placed = to_parent(pose, points)
             c, s = math.cos(pose[2]), math.sin(pose[2])
             n = normals @ np.array([[c, s], [-s, c]])  # robot -> map frame
             gap = placed - walls
@@ -238,7 +233,7 @@ class ScanMatcher:
             jac = np.column_stack([n[:, 0], n[:, 1],
                                    n[:, 1] * lever[:, 0] - n[:, 0] * lever[:, 1]])
             offset = pose - predicted
-            offset[2] = _wrap(offset[2])
+            offset[2] = wrap_angle(offset[2])
             step = -np.linalg.solve(jac.T @ jac + np.diag(prior),
                                     jac.T @ residual + prior * offset)
             pose += step
@@ -246,19 +241,21 @@ class ScanMatcher:
                 break
         return pose
 
-    def _prior(self, odom_pose, time):
+    def _motion(self, odom_pose, time):
+        """``(distance m, turn rad, elapsed s)`` of the odometry since the last match kept
+        (all 0 before the first)."""
+        if self._since is None:
+            return 0.0, 0.0, 0.0
+        (x0, y0, yaw0), t0 = self._since
+        return (math.hypot(odom_pose[0] - x0, odom_pose[1] - y0),
+                abs(wrap_angle(odom_pose[2] - yaw0)), max(time - t0, 0.0))
+
+    def _prior(self, distance, turn, elapsed):
         """``(3,)`` weights of the prediction in x, y, yaw, per m^2 and per rad^2 in units
         of one hit's squared distance: ``range_noise^2 / sigma^2``, sigma the odometry's
         uncertainty over its motion since the last match kept (the first match: that of
         one step)."""
         p = self.params
-        if self._since is None:
-            distance = turn = elapsed = 0.0
-        else:
-            (x0, y0, yaw0), t0 = self._since
-            distance = math.hypot(odom_pose[0] - x0, odom_pose[1] - y0)
-            turn = abs(_wrap(odom_pose[2] - yaw0))
-            elapsed = max(time - t0, 0.0)
         sigma_xy = max(p.odom_distance_noise * distance, p.min_position_noise)
         sigma_yaw = math.hypot(p.odom_turn_noise * turn, p.odom_drift * max(elapsed, 0.1))
         weight_xy = (p.range_noise / sigma_xy) ** 2
@@ -336,12 +333,3 @@ def nearest_walls(grid, xy, radius):
     return walls, found
 
 
-def _place(pose, points):
-    """Robot-frame points ``(N, 2)`` in the map frame for the pose ``(3,)`` array."""
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return np.column_stack([pose[0] + c * points[:, 0] - s * points[:, 1],
-                            pose[1] + s * points[:, 0] + c * points[:, 1]])
-
-
-def _wrap(angle):
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi

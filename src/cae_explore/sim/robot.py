@@ -2,6 +2,7 @@
 import math
 from dataclasses import dataclass
 
+from ..frames import wrap_angle
 from ..params import check_choice, check_number
 from ..robot import TURTLEBOT2, RobotDescription
 
@@ -74,11 +75,6 @@ def integrate_arc(x, y, yaw, v, w, dt):
         y -= v / w * (math.cos(new_yaw) - math.cos(yaw))
         yaw = new_yaw
     return x, y, wrap_angle(yaw)
-
-
-def wrap_angle(a):
-    """Angle wrapped into [-pi, pi), rad."""
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def limit_velocity(params, v_now, w_now, v_cmd, w_cmd, dt):
