@@ -87,6 +87,7 @@ grid:
   max_clear_range: 8.0      # m
   grow_margin: 10.0         # m
   max_size: 400.0           # m, the largest side; beyond it the run ends: map_limit
+  wall_hits: 20             # a cell's wall place is the mean of its first this many hits
 matching:                   # scan-to-map matching (cae_explore.mapping.matching), m, rad, s
   enabled: true             # false: the map frame stays the odom frame
   max_points: 200           # hits per match
@@ -97,12 +98,13 @@ matching:                   # scan-to-map matching (cae_explore.mapping.matching
   range_noise: 0.02         # m: one hit's distance to its wall (laser and map)
   odom_distance_noise: 0.05 # of the distance driven since the last match (std)
   odom_turn_noise: 0.03     # of the angle turned since then (std)
-  odom_drift: 0.005         # rad/s: std of the heading drift
+  heading_noise: 0.001      # rad/s^0.5: the heading's random walk beyond the turn noise
   min_position_noise: 0.002 # m
   min_points: 30            # paired hits a match needs
   inlier_distance: 0.1      # m: a paired hit this near fits
   min_inlier_fraction: 0.5  # of the paired hits that must fit
-  drift_gain: 0.05          # share of each match's heading correction rate into the drift estimate
+  drift_noise: 0.002        # rad/s: std of the heading drift (gyro bias) at the start
+  drift_walk: 0.00001       # rad/s^1.5: how fast the drift itself may change
   max_drift: 0.02           # rad/s: the drift estimate's bound
   max_jump: 0.3             # m: a match moving the pose farther is refused
   max_turn: 0.15            # rad: ... or turning it more

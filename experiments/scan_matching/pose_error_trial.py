@@ -8,7 +8,7 @@ position error), the mean and largest heading error, the final error and the ref
 
 Run: tools/env.sh python experiments/scan_matching/pose_error_trial.py WORLD SEED NOISE
          [--match key=value ...] [--no-people]
-e.g. ... worlds/corridor.yaml 3 1 --match odom_drift=0.002
+e.g. ... worlds/corridor.yaml 3 1 --match heading_noise=0.001
 """
 import argparse
 import dataclasses

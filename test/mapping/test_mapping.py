@@ -145,7 +145,7 @@ def test_explorer_map_updates_can_be_throttled_by_motion():
     counts = {}
     for period in (0.0, 1.0):
         explorer = Explorer((20.0, 0.0), ExplorerParams(
-            map_update_distance=0.25 if period else 0.0,
+            map_update_distance=0.25 if period else 0.0, reselect_period=100.0,
             map_update_angle=0.25 if period else 0.0, map_update_period=period))
         calls = []
         update = explorer.grid.update
@@ -156,3 +156,35 @@ def test_explorer_map_updates_can_be_throttled_by_motion():
         counts[period] = len(calls)
     assert counts[0.0] == 26
     assert counts[1.0] == 4  # t = 0, 1.0, 2.0 s, and the move
+
+
+def test_the_scan_of_a_check_for_a_cheaper_candidate_stays_out_of_the_map():
+    """One heavy job per scan: the periodic check's update neither matches nor maps."""
+    beams = check_scan(-np.pi / 2, np.pi / 180, 0.05, 5.6, np.full(181, 3.0))
+    explorer = Explorer((20.0, 0.0), ExplorerParams(reselect_period=1.0))
+    mapped = []
+    update = explorer.grid.update
+    explorer.grid.update = lambda *a, **k: (mapped.append(a[0]), update(*a, **k))
+    times = [0.1 * k for k in range(25)]
+    for t in times:
+        explorer.update(t, (0.0, 0.0, 0.0), beams)
+    assert explorer.state == "drive"
+    # Selected at 0 s; checked at 1.0 and 2.0 s (the updates left out of the map).
+    assert len(mapped) == len(times) - 2
+    assert explorer.matcher.matched == len(times) - 3  # (the first scan has no map to match)
+
+
+def test_a_cells_wall_place_is_set_by_its_first_hits():
+    grid = OccupancyGrid(GridParams(resolution=0.1, wall_hits=3), origin=(-5, -5), size=(10, 10))
+    for _ in range(3):
+        grid.update((0.0, 0.0, 0.0), [[2.02, 0.05]], [])
+    for _ in range(10):  # later hits in the same cell, 6 cm off: the wall stays put
+        grid.update((0.0, 0.0, 0.0), [[2.08, 0.05]], [])
+    iy, ix = np.array([50]), np.array([70])
+    assert grid.wall_points(iy, ix)[0] == pytest.approx([2.02, 0.05], abs=1e-5)
+    assert grid.hit_count[50, 70] == 3
+
+
+def test_a_bad_wall_hits_count_is_refused_by_name():
+    with pytest.raises(CaeError, match="map.wall_hits"):
+        GridParams(wall_hits=0)

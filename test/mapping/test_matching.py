@@ -19,7 +19,7 @@ from cae_explore.sim.world import build_world
 from repo_paths import REPO
 
 # A prediction trusted little (as after a long time unmatched): the scan decides.
-WEAK_PRIOR = MatchParams(odom_drift=0.5, min_position_noise=0.05)
+WEAK_PRIOR = MatchParams(heading_noise=0.5, min_position_noise=0.05)
 
 
 def room_with_pillar():
@@ -143,7 +143,7 @@ def test_a_constant_heading_drift_is_learnt():
 
 
 @pytest.mark.parametrize("field, value", [("max_points", 0), ("max_distance", -0.1),
-                                          ("range_noise", 0.0), ("drift_gain", 2.0),
+                                          ("range_noise", 0.0), ("drift_noise", 0.0),
                                           ("max_turn", 4.0), ("enabled", 1)])
 def test_bad_parameters_are_refused_by_name(field, value):
     with pytest.raises(ParameterError, match=f"matching.{field}"):

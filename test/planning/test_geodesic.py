@@ -54,6 +54,39 @@ def test_the_goal_and_points_outside_the_map_are_reached_through_unknown_space()
     assert np.all(np.isfinite(to_goal)) and np.all(to_goal <= 1.09 * straight + 0.45)
 
 
+def test_a_goal_far_in_unknown_space_gets_the_distances_of_a_raster_that_holds_it():
+    from scipy.ndimage import distance_transform_edt
+    from scipy.sparse.csgraph import dijkstra
+    from cae_explore.planning.graph import grid_graph
+    rng = np.random.default_rng(3)
+    walls = rng.random((50, 50)) < 0.08     # clutter over a 10 x 10 m map of 0.2 m cells
+    grid = OccupancyGrid(GridParams(resolution=0.2), origin=(0.0, 0.0), size=(10.0, 10.0))
+    grid.logodds[:] = -5.0
+    grid.logodds[walls] = 5.0
+    grid.observed[:] = True
+    grid._data = None
+    goal = np.array([31.1, -13.3])
+    points = rng.uniform(0.5, 9.5, (12, 2))
+    to_goal = distances_to_goal(grid, goal, points, 0.2, 0.25)
+    # The reference: one Dijkstra on a raster grown (with unknown, free cells) to hold the
+    # goal, from the goal's cell.
+    pad = 120
+    occupied = np.pad(walls, pad)
+    passable = distance_transform_edt(~occupied) * 0.2 > 0.25
+    nx = occupied.shape[1]
+    gx, gy = (np.floor(goal / 0.2) + pad).astype(int)
+    lengths = dijkstra(grid_graph(passable, 0.2), directed=False, indices=gy * nx + gx)
+    ix, iy = (np.floor(points / 0.2) + pad).astype(int).T
+    best = lengths[iy * nx + ix]  # (a cell blocked: the least round it)
+    around = np.min([lengths[(iy + dy) * nx + ix + dx]
+                     for dy in (-1, 0, 1) for dx in (-1, 0, 1)], axis=0)
+    best = np.where(np.isfinite(best), best, around)
+    reached = np.isfinite(best)
+    assert reached.sum() >= 8
+    assert np.array_equal(np.isfinite(to_goal), reached)
+    assert to_goal[reached] == pytest.approx(best[reached], abs=1e-9)
+
+
 def test_a_candidate_sealed_off_by_walls_is_unreachable_and_costs_extra():
     walls = np.zeros((100, 100), bool)
     walls[60, 60:91] = walls[90, 60:91] = walls[60:91, 60] = walls[60:91, 90] = True  # a box

@@ -19,7 +19,7 @@ import yaml
 
 from ..frames import to_parent
 from ..errors import CaeError
-from ..params import check_number
+from ..params import check_int, check_number
 from ..sim.image_io import read_image, write_pgm
 
 
@@ -46,6 +46,13 @@ class GridParams:
         max_size: the grid's largest side, m; growing beyond raises MapBoundsError. Our
             choice: 400 m (16 M cells, about 100 MB at 0.1 m), a large building's floor;
             it bounds the memory a drifting or runaway odometry can take.
+        wall_hits: where a cell's wall lies (for scan matching) is the mean of the
+            first this many hits in it; later hits leave it. The scans that first saw a
+            wall set it, and the later ones are matched to it: hits placed at matched
+            poses otherwise moved the wall with the pose's error, the map followed the
+            pose, and along a corridor the heading drifted away with both (ATE up to
+            0.11 m against at most 0.085 m over the corridor's validation seeds 100-119;
+            ``experiments/scan_matching/``). Our choice.
     """
 
     resolution: float = 0.1
@@ -57,6 +64,7 @@ class GridParams:
     max_clear_range: float = 8.0
     grow_margin: float = 10.0
     max_size: float = 400.0
+    wall_hits: int = 20
 
     def __post_init__(self):
         check_number("map.resolution", self.resolution, 0.005, 5.0, "m")
@@ -69,6 +77,7 @@ class GridParams:
         check_number("map.max_clear_range", self.max_clear_range, 0, 1000, "m", low_open=True)
         check_number("map.grow_margin", self.grow_margin, 0, 1000, "m")
         check_number("map.max_size", self.max_size, 1, 10000, "m")
+        check_int("map.wall_hits", self.wall_hits, 1, 1000000)
 
 
 class OccupancyGrid:
@@ -80,7 +89,7 @@ class OccupancyGrid:
             free before, something moved in, most often a person); ``hit_sum``:
             ``(H, W, 2)`` float32, the sum of the map-frame hit positions that fell in each
             cell, m, and ``hit_count``: ``(H, W)`` float32, how many (their mean places a
-            wall within its cell, for scan matching).
+            wall within its cell, for scan matching; up to ``wall_hits`` of them).
         origin: ``(x, y)`` of the lower-left corner, m.
     """
 
@@ -168,8 +177,10 @@ class OccupancyGrid:
         flat_seen[touched] = True
         self.was_free.reshape(-1)[touched[value <= self.params.free_threshold_logodds]] = True
         mark[touched] = 0  # the buffer is reused by the next scan
-        np.add.at(self.hit_sum.reshape(-1, 2), hit_cells, np.column_stack([hx, hy]))
-        np.add.at(self.hit_count.reshape(-1), hit_cells, 1.0)
+        first = self.hit_count.reshape(-1)[hit_cells] < self.params.wall_hits
+        np.add.at(self.hit_sum.reshape(-1, 2), hit_cells[first],
+                  np.column_stack([hx[first], hy[first]]))
+        np.add.at(self.hit_count.reshape(-1), hit_cells[first], 1.0)
         self._data = None
 
     def wall_points(self, iy, ix):

@@ -12,6 +12,15 @@ wall leaves in the map and toward the unseen end of a mapped wall, and held the 
 by the robot's whole motion along a corridor. A prior keeps the pose near the odometry's
 prediction where the scan says little (along a featureless corridor).
 
+The pose and the odometry's heading drift (a gyro's bias) are estimated together, as an
+extended Kalman filter would: the prediction's covariance is that of the last match
+kept, carried along by the odometry's motion since, plus the odometry's noise over it;
+Gauss-Newton then finds the most likely ``(x, y, yaw, drift)`` given the prediction and
+the scan, and its inverse Hessian is the new covariance. A straight corridor shows the
+heading only through walls mapped seconds before, so the drift must be known well: the
+ad hoc estimate this replaced (a share of each heading correction) left the corridor's
+map pose 0.11-0.17 m off in some seeds (``experiments/scan_matching/``).
+
 A match is refused, and the odometry's prediction kept (the correction unchanged), when it
 is not to be trusted; each refusal is counted by its reason:
 
@@ -58,24 +67,26 @@ class MatchParams:
             map together, m: weighs the scan against the odometry.
         odom_distance_noise, odom_turn_noise: standard deviation of the odometry's
             motion since the last match, relative to the distance driven and the angle
-            turned; odom_drift: of its heading, rad per s of time (a gyro's bias);
-            min_position_noise: m, the least position uncertainty of a prediction. The
-            prediction is weighed by these against the scan: along a corridor only it
-            holds the pose, and where odometry is better than one scan's match (driving
-            straight) it keeps the match's noise out of the map. Our choice, set on the
-            corridor's validation seeds (100-104): the profile's turn-rate noise, 2.5
-            times its speed noise, ten times its gyro bias.
+            turned; heading_noise: of its heading's random walk beyond that, rad per
+            square root of s; min_position_noise: m, the least position uncertainty a
+            prediction adds. The prediction is weighed by these (and the last match's
+            covariance) against the scan: along a corridor only it holds the pose, and
+            where odometry is better than one scan's match (driving straight) it keeps
+            the match's noise out of the map. Our choice: the profile's turn-rate noise,
+            2.5 times its speed noise; heading_noise set on the corridor's validation
+            seeds (100-119).
         min_points: a match needs this many paired hits.
         inlier_distance: a paired hit this near its cell counts as fitting, m.
         min_inlier_fraction: a match is kept when at least this fraction of the paired
             hits fit after matching.
-        drift_gain: how much of each match's heading correction per second goes into
-            the estimate of the odometry's heading drift (its gyro's bias), which then
-            turns each prediction, weighed by the share of drift in the heading's
-            uncertainty since the last match (little after a turn); 0: none estimated.
-            Without it the prediction the scan is weighed against keeps the bias, the map
-            takes a little of it with every scan, and the heading followed a 0.03 deg/s
-            bias at a third of its rate.
+        drift_noise: standard deviation of the odometry's heading drift (its gyro's
+            bias) before the first match, rad/s (four times the TurtleBot2 profile's).
+            The drift is estimated with the pose, and each prediction is turned by it:
+            without it the prediction the scan is weighed against keeps the bias, the
+            map takes a little of it with every scan, and the heading followed a
+            0.03 deg/s bias at a third of its rate.
+        drift_walk: how fast the drift itself may change, rad/s per square root of s
+            (a gyro's bias wanders with temperature; our choice).
         max_drift: the drift estimate is kept within +-this, rad/s.
         max_jump, max_turn: a match moving the pose farther than this from the odometry's
             prediction is refused, m and rad.
@@ -90,12 +101,13 @@ class MatchParams:
     range_noise: float = 0.02
     odom_distance_noise: float = 0.05
     odom_turn_noise: float = 0.03
-    odom_drift: float = 0.005
+    heading_noise: float = 0.001
     min_position_noise: float = 0.002
     min_points: int = 30
     inlier_distance: float = 0.1
     min_inlier_fraction: float = 0.5
-    drift_gain: float = 0.05
+    drift_noise: float = 0.002
+    drift_walk: float = 1e-5
     max_drift: float = 0.02
     max_jump: float = 0.3
     max_turn: float = 0.15
@@ -110,14 +122,16 @@ class MatchParams:
         check_number("matching.range_noise", self.range_noise, 0.0, 1.0, "m", low_open=True)
         check_number("matching.odom_distance_noise", self.odom_distance_noise, 0.0, 10.0)
         check_number("matching.odom_turn_noise", self.odom_turn_noise, 0.0, 10.0)
-        check_number("matching.odom_drift", self.odom_drift, 0.0, 1.0, "rad/s", low_open=True)
+        check_number("matching.heading_noise", self.heading_noise, 0.0, 1.0, "rad/s^0.5",
+                     low_open=True)
         check_number("matching.min_position_noise", self.min_position_noise, 0.0, 1.0, "m",
                      low_open=True)
         check_int("matching.min_points", self.min_points, 3, 100000)
         check_number("matching.inlier_distance", self.inlier_distance, 0.0, 2.0, "m",
                      low_open=True)
         check_number("matching.min_inlier_fraction", self.min_inlier_fraction, 0.0, 1.0)
-        check_number("matching.drift_gain", self.drift_gain, 0.0, 1.0)
+        check_number("matching.drift_noise", self.drift_noise, 0.0, 1.0, "rad/s", low_open=True)
+        check_number("matching.drift_walk", self.drift_walk, 0.0, 1.0, "rad/s^1.5")
         check_number("matching.max_drift", self.max_drift, 0.0, 1.0, "rad/s")
         check_number("matching.max_jump", self.max_jump, 0.0, 10.0, "m", low_open=True)
         check_number("matching.max_turn", self.max_turn, 0.0, math.pi, "rad", low_open=True)
@@ -129,6 +143,9 @@ class ScanMatcher:
 
     Attributes:
         correction: the current ``map -> odom`` pose.
+        drift: the odometry's heading drift estimated, rad/s.
+        covariance: ``(4, 4)`` of the map pose ``(x, y, yaw)`` at the last match kept and
+            of ``drift`` (m, rad, rad/s); the pose is exact at the start.
         matched: matches kept; ``refused``: dict reason -> count (see the module doc).
     """
 
@@ -138,7 +155,8 @@ class ScanMatcher:
         self.matched = 0
         self.refused = {reason: 0 for reason in REASONS}
         self._since = None  # (odom pose, time) of the last match kept (None: none yet)
-        self.drift = 0.0  # the odometry's heading drift estimated, rad/s
+        self.drift = 0.0
+        self.covariance = np.diag([0.0, 0.0, 0.0, params.drift_noise ** 2])
 
     def to_map(self, odom_pose):
         """The map-frame pose of an odom-frame pose ``(x, y, yaw)``, with the current
@@ -173,23 +191,25 @@ class ScanMatcher:
         used, normals = points[index[valid]], normals[valid]
         if len(used) < p.min_points:
             return self._refuse("few_points", predicted)
-        pose = np.array(predicted, np.float64)
-        prior = self._prior(distance, turned, elapsed)
+        prior = np.array([*predicted, self.drift])
+        information = self._information(predicted, distance, turned, elapsed)
+        state = prior.copy()
         # Pairs are made once and kept through the Gauss-Newton steps (a match moves the
         # pose by millimetres), made again if it moved more than half a cell.
         for _ in range(2):
-            start = pose.copy()
-            placed = to_parent(pose, used)
+            start = state.copy()
+            placed = to_parent(state[:3], used)
             walls, found = nearest_walls(grid, placed, p.max_distance)
             # Only hits in cells the map has seen: a wall's unseen continuation beyond
             # the mapped part is not a wall of the map's.
             found &= grid.observed_at(placed)
             if np.count_nonzero(found) < p.min_points:
                 return self._refuse("few_points", predicted)
-            pose = self._solve(pose, np.asarray(predicted), prior, used[found],
-                               normals[found], walls[found])
-            if math.hypot(*(pose[:2] - start[:2])) <= 0.5 * grid.resolution:
+            state, hessian = self._solve(state, prior, information, used[found],
+                                         normals[found], walls[found])
+            if math.hypot(*(state[:2] - start[:2])) <= 0.5 * grid.resolution:
                 break
+        pose = state[:3]
         jump = pose - np.asarray(predicted)
         if math.hypot(jump[0], jump[1]) > p.max_jump or abs(wrap_angle(jump[2])) > p.max_turn:
             return self._refuse("jump", predicted)
@@ -199,27 +219,22 @@ class ScanMatcher:
         matched = (float(pose[0]), float(pose[1]), wrap_angle(float(pose[2])))
         self.correction = compose(matched, inverse(odom_pose))
         self.matched += 1
-        if elapsed > 0.0:  # the heading correction per second left: the drift not yet known
-            rate = wrap_angle(predicted[2] - matched[2]) / elapsed
-            # Weighed by the share of the heading's uncertainty that is drift, not turn
-            # noise: corrections after a turn (3 % of it) had taught a bias 3-5 times the
-            # true one, and it turned the heading the other way.
-            drift_var = (p.odom_drift * elapsed) ** 2
-            share = drift_var / (drift_var + (p.odom_turn_noise * turned) ** 2)
-            self.drift = min(max(self.drift + p.drift_gain * share * rate, -p.max_drift),
-                             p.max_drift)
+        self.drift = min(max(float(state[3]), -p.max_drift), p.max_drift)
+        self.covariance = p.range_noise ** 2 * np.linalg.inv(hessian)
         self._since = (odom_pose, time)
         return matched
 
-    def _solve(self, pose, predicted, prior, points, normals, walls):
-        """Gauss-Newton from ``pose`` ``(3,)``: the pose minimising the hits' distances
-        across their walls (``points``, ``normals`` robot frame, ``walls`` map frame, ``(K,
-        2)`` each) plus the prior's pull toward ``predicted``."""
+    def _solve(self, state, prior, information, points, normals, walls):
+        """Gauss-Newton from ``state`` ``(4,)`` (x, y, yaw, drift): the state minimising the
+        hits' squared distances across their walls (``points``, ``normals`` robot frame,
+        ``walls`` map frame, ``(K, 2)`` each) plus the prior's ``(d^T information d)``,
+        ``d`` the offset from ``prior`` ``(4,)``. Returns ``(state, hessian (4, 4))``, both
+        in units of one hit's squared distance."""
         p = self.params
-        pose = pose.copy()
+        state = state.copy()
         for _ in range(p.iterations):
-            placed = to_parent(pose, points)
-            c, s = math.cos(pose[2]), math.sin(pose[2])
+            placed = to_parent(state[:3], points)
+            c, s = math.cos(state[2]), math.sin(state[2])
             n = normals @ np.array([[c, s], [-s, c]])  # robot -> map frame
             gap = placed - walls
             across = np.einsum("ij,ij->i", n, gap)
@@ -229,17 +244,20 @@ class ScanMatcher:
             # corridor), and with a normal a little off it would pull the pose back.
             near = (np.abs(across) <= p.max_distance) & (np.abs(along) <= p.max_slide)
             n, residual = n[near], across[near]
-            lever = placed[near] - pose[:2]
+            lever = placed[near] - state[:2]
             jac = np.column_stack([n[:, 0], n[:, 1],
                                    n[:, 1] * lever[:, 0] - n[:, 0] * lever[:, 1]])
-            offset = pose - predicted
+            offset = state - prior
             offset[2] = wrap_angle(offset[2])
-            step = -np.linalg.solve(jac.T @ jac + np.diag(prior),
-                                    jac.T @ residual + prior * offset)
-            pose += step
+            hessian = information.copy()
+            hessian[:3, :3] += jac.T @ jac  # the scan says nothing of the drift directly
+            gradient = information @ offset
+            gradient[:3] += jac.T @ residual
+            step = -np.linalg.solve(hessian, gradient)
+            state += step
             if math.hypot(step[0], step[1]) < 1e-3 and abs(step[2]) < 1e-3:
                 break
-        return pose
+        return state, hessian
 
     def _motion(self, odom_pose, time):
         """``(distance m, turn rad, elapsed s)`` of the odometry since the last match kept
@@ -250,16 +268,25 @@ class ScanMatcher:
         return (math.hypot(odom_pose[0] - x0, odom_pose[1] - y0),
                 abs(wrap_angle(odom_pose[2] - yaw0)), max(time - t0, 0.0))
 
-    def _prior(self, distance, turn, elapsed):
-        """``(3,)`` weights of the prediction in x, y, yaw, per m^2 and per rad^2 in units
-        of one hit's squared distance: ``range_noise^2 / sigma^2``, sigma the odometry's
-        uncertainty over its motion since the last match kept (the first match: that of
-        one step)."""
+    def _information(self, predicted, distance, turn, elapsed):
+        """``(4, 4)`` information of the prediction ``(x, y, yaw, drift)``, in units of one
+        hit's squared distance (``range_noise^2`` times the inverse covariance): the last
+        match's covariance carried to ``predicted`` by the odometry's motion since (a
+        heading error there swings the motion round it; the drift turns the heading by
+        ``elapsed`` s of it), plus the odometry's noise over that motion."""
         p = self.params
+        last = predicted if self._since is None else self.to_map(self._since[0])
+        carry = np.eye(4)
+        carry[0, 2] = -(predicted[1] - last[1])
+        carry[1, 2] = predicted[0] - last[0]
+        carry[2, 3] = -elapsed
         sigma_xy = max(p.odom_distance_noise * distance, p.min_position_noise)
-        sigma_yaw = math.hypot(p.odom_turn_noise * turn, p.odom_drift * max(elapsed, 0.1))
-        weight_xy = (p.range_noise / sigma_xy) ** 2
-        return np.array([weight_xy, weight_xy, (p.range_noise / sigma_yaw) ** 2])
+        # (At least a 10 Hz scan's heading noise, so that the first match has a prior.)
+        noise = np.diag([sigma_xy ** 2, sigma_xy ** 2,
+                         (p.odom_turn_noise * turn) ** 2 + p.heading_noise ** 2 * max(elapsed, 0.1),
+                         p.drift_walk ** 2 * elapsed])
+        covariance = carry @ self.covariance @ carry.T + noise
+        return p.range_noise ** 2 * np.linalg.inv(covariance)
 
     def _refuse(self, reason, predicted):
         self.refused[reason] += 1

@@ -184,7 +184,13 @@ class Explorer:
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
         hits = beams.points()
-        mapped = not self.external and self._map_due(time, odom_pose)
+        # One heavy job per scan: the update that checks for a cheaper candidate (the map
+        # distances, about 4 ms) uses its scan for nothing else (no match, about 2 ms, no
+        # map update, no new candidates); the next scan does. All at once had put the
+        # update's p99 at 8 ms (bench/bench_explorer.py).
+        checking = (self.state == DRIVE
+                    and time - self._checked_at >= self.params.reselect_period)
+        mapped = not self.external and not checking and self._map_due(time, odom_pose)
         # Matched only when the scan goes into the map: the map then takes the new pose.
         pose = (self._match(time, odom_pose, beams, hits) if mapped
                 else self.matcher.to_map(odom_pose))
@@ -201,10 +207,11 @@ class Explorer:
                                  open_range=beams.range_max)
             except MapBoundsError:
                 return self.finish("map_limit")
-        found = (cluster_candidates(beams, self.params.clusters) if self.params.method == "cae"
-                 else gdae_points(beams, self.params.poi))
-        self.store.add(to_odom(found.xy), found.kind, time)
-        self.store.prune(to_odom(hits))
+        if not checking:
+            found = (cluster_candidates(beams, self.params.clusters)
+                     if self.params.method == "cae" else gdae_points(beams, self.params.poi))
+            self.store.add(to_odom(found.xy), found.kind, time)
+            self.store.prune(to_odom(hits))
         self.store.visit(robot)
 
         if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
@@ -453,6 +460,7 @@ class Explorer:
             self._looked = False
         self.state = DRIVE
         self._selected_at = time
+        self._checked_at = time  # every candidate was just ranked: check a period later
 
     def _goal_in_sight(self, robot, beams, pose):
         """The goal is near and the scan shows a free corridor to it."""

@@ -7,14 +7,18 @@ near side of a long wall, as well as one on the way round it. Here the map is po
 ``clearance`` to an occupied block are blocked, every other cell, unknown ones included,
 is passable (optimistic: the unseen part of the building may be open). One Dijkstra from
 the goal's cell (8-connected, scipy's csgraph) gives the distance of every candidate. The
-raster is cut (or grown with unknown cells) to the box round its known cells, the goal
-and every candidate. A point whose cell is blocked (a candidate next to a
+raster is cut (or grown with unknown cells) to the box round its known cells and every
+candidate (Dijkstra's cost is in the cells). A goal outside that box, in unknown space, is
+joined to each passable cell on the box's edge by the 8-connected distance across free
+cells (octile: a straight and a diagonal run), which is exact there, as all outside the
+box is unknown and so free: a goal 46 m down a corridor no longer adds the cells on the
+way to it. A point whose cell is blocked (a candidate next to a
 wall, at this coarse cell) takes its least distance over the 3 x 3 cells round it; one no
 path reaches gets ``inf``. All in the grid's (odom) frame, m. Our choice: the paper's
 heuristic is lost.
 """
 import numpy as np
-from scipy.ndimage import distance_transform_edt
+from scipy.ndimage import binary_dilation
 from scipy.sparse.csgraph import dijkstra
 
 from .graph import grid_graph, pool_blocks
@@ -41,20 +45,38 @@ def distances_to_goal(grid, goal_xy, points_xy, cell, clearance):
         occupied, known = np.zeros((1, 1), bool), np.zeros((1, 1), bool)
     else:
         occupied, known = pooled[0], ~pooled[1]
-    occupied, origin = _window(occupied, known, grid.origin, res,
-                               np.vstack([points, goal_xy]))
+    reach = int(clearance // res)
+    # (The margin keeps every cell outside the box farther than clearance from the
+    # occupied cells inside: free, as the octile join needs.)
+    occupied, origin = _window(occupied, known, grid.origin, res, points, margin=reach + 2)
     ny, nx = occupied.shape
-    passable = distance_transform_edt(~occupied) * res > clearance
+    # Blocked: within clearance of an occupied block's centre (a dilation by that disk,
+    # the same cells as a distance transform's test at a tenth of its cost).
+    dy, dx = np.mgrid[-reach:reach + 1, -reach:reach + 1]
+    disk = np.hypot(dx, dy) * res <= clearance
+    passable = ~binary_dilation(occupied, disk)
     gx, gy = _cell(goal_xy, origin, res)
-    passable[gy, gx] = True  # where the paths start, blocked or not (a goal by a wall)
-    lengths = dijkstra(grid_graph(passable, res), directed=False, indices=gy * nx + gx)
+    if 0 <= gx < nx and 0 <= gy < ny:
+        passable[gy, gx] = True  # where the paths start, blocked or not (a goal by a wall)
+        lengths = dijkstra(grid_graph(passable, res), directed=False, indices=gy * nx + gx)
+    else:
+        edge = np.zeros_like(passable)
+        edge[[0, -1], :] = edge[:, [0, -1]] = True
+        ey, ex = np.nonzero(edge & passable)
+        run_x, run_y = np.abs(ex - gx), np.abs(ey - gy)
+        octile = res * (np.abs(run_x - run_y) + np.sqrt(2.0) * np.minimum(run_x, run_y))
+        source = nx * ny  # a node of its own, joined to the edge cells
+        joins = (np.full(len(ey), source), ey * nx + ex, octile)
+        lengths = dijkstra(grid_graph(passable, res, extra_edges=joins), directed=False,
+                           indices=source)
     ix, iy = _cell(points, origin, res)
+    own = lengths[iy * nx + ix]
     best = np.full(len(points), np.inf)
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
             jx, jy = np.clip(ix + dx, 0, nx - 1), np.clip(iy + dy, 0, ny - 1)
             best = np.minimum(best, lengths[jy * nx + jx])
-    return best
+    return np.where(np.isfinite(own), own, best)
 
 
 def _cell(xy, origin, res):

@@ -5,10 +5,12 @@ import numpy as np
 from scipy.sparse import coo_matrix
 
 
-def grid_graph(free, res, cell_cost=None):
+def grid_graph(free, res, cell_cost=None, extra_edges=None):
     """8-connected graph (CSR, Euclidean step costs in m) over the True cells of ``free``
     ``(NY, NX)``; node ``iy * NX + ix``. ``cell_cost`` ``(NY, NX)``: each step's length is
-    multiplied by the mean of its two cells' costs (None: 1 everywhere)."""
+    multiplied by the mean of its two cells' costs (None: 1 everywhere). ``extra_edges``:
+    ``(rows, cols, lengths)`` more edges, whose nodes may lie beyond the raster's (the
+    graph then has ``max node + 1`` of them)."""
     ny, nx = free.shape
     flat = free.ravel()
     weight = None if cell_cost is None else cell_cost.ravel()
@@ -25,8 +27,14 @@ def grid_graph(free, res, cell_cost=None):
         if weight is not None:
             step = step * 0.5 * (weight[a[ok]] + weight[b[ok]])
         costs.append(step)
+    nodes = nx * ny
+    if extra_edges is not None:
+        rows.append(np.asarray(extra_edges[0], np.int64))
+        cols.append(np.asarray(extra_edges[1], np.int64))
+        costs.append(np.asarray(extra_edges[2], np.float64))
+        nodes = max(nodes, int(max(rows[-1].max(initial=-1), cols[-1].max(initial=-1))) + 1)
     rows, cols, costs = np.concatenate(rows), np.concatenate(cols), np.concatenate(costs)
-    return coo_matrix((costs, (rows, cols)), shape=(nx * ny, nx * ny)).tocsr()
+    return coo_matrix((costs, (rows, cols)), shape=(nodes, nodes)).tocsr()
 
 
 def trace_path(pred, source, target):
