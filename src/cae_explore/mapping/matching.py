@@ -12,9 +12,10 @@ wall leaves in the map and toward the unseen end of a mapped wall, and held the 
 by the robot's whole motion along a corridor. A prior keeps the pose near the odometry's
 prediction where the scan says little (along a featureless corridor).
 
-The pose and the odometry's heading drift (a gyro's bias) are estimated together, as an
-extended Kalman filter would: the prediction's covariance is that of the last match
-kept, carried along by the odometry's motion since, plus the odometry's noise over it;
+The heading and the odometry's heading drift (a gyro's bias) are estimated with the
+position, as an extended Kalman filter would: the prediction's covariance is that of the
+last match kept (its position taken as exact), carried along by the odometry's motion
+since, plus the odometry's noise over it;
 Gauss-Newton then finds the most likely ``(x, y, yaw, drift)`` given the prediction and
 the scan, and its inverse Hessian is the new covariance. A straight corridor shows the
 heading only through walls mapped seconds before, so the drift must be known well: the
@@ -145,7 +146,8 @@ class ScanMatcher:
         correction: the current ``map -> odom`` pose.
         drift: the odometry's heading drift estimated, rad/s.
         covariance: ``(4, 4)`` of the map pose ``(x, y, yaw)`` at the last match kept and
-            of ``drift`` (m, rad, rad/s); the pose is exact at the start.
+            of ``drift`` (m, rad, rad/s); the position's rows are 0 (taken as exact at
+            each match); the pose is exact at the start.
         matched: matches kept; ``refused``: dict reason -> count (see the module doc).
     """
 
@@ -221,6 +223,11 @@ class ScanMatcher:
         self.matched += 1
         self.drift = min(max(float(state[3]), -p.max_drift), p.max_drift)
         self.covariance = p.range_noise ** 2 * np.linalg.inv(hessian)
+        # The position is taken as exact at each match, its prior only the odometry's
+        # motion since (the heading and the drift keep theirs): with the position's
+        # uncertainty carried on, a few pairs at walls' ends slid the pose along a
+        # maze's corridors by a metre (ATE 0.33 m against 0.075 m).
+        self.covariance[:2, :] = self.covariance[:, :2] = 0.0
         self._since = (odom_pose, time)
         return matched
 

@@ -165,8 +165,14 @@ def known_map(world, start_pose, grid_params=GridParams()):
     h, w = grid.logodds.shape
     gx, gy = np.meshgrid(lo[0] + (np.arange(w) + 0.5) * res, lo[1] + (np.arange(h) + 0.5) * res)
     centres = to_parent(start_pose, np.stack([gx.ravel(), gy.ravel()], axis=1))
-    dist, _ = world.field.lookup(centres)
+    dist, away = world.field.lookup(centres)
     occupied = (dist <= 0.5 * res).reshape(h, w)
     grid.logodds[occupied] = grid_params.occupied_logodds
     grid.observed[occupied] = True
+    # Where in each cell the wall lies (for the follower's scan matching): its centre
+    # moved onto the surface. Cell centres alone are up to half a cell off a wall, the
+    # same way along it, and slid the matched pose along the maze's corridors.
+    surface = to_local(start_pose, centres - dist[:, None] * away).reshape(h, w, 2)
+    grid.hit_sum[occupied] = surface[occupied]
+    grid.hit_count[occupied] = 1.0
     return grid

@@ -463,18 +463,30 @@ class Explorer:
         self._checked_at = time  # every candidate was just ranked: check a period later
 
     def _goal_in_sight(self, robot, beams, pose):
-        """The goal is near and the scan shows a free corridor to it."""
+        """The goal is near and the scan shows a free corridor to it: the beams toward
+        the goal reach past it, and no hit lies within the robot's radius of the straight
+        way there (a cone of beams alone let a pillar by the robot, 0.1 m off the way,
+        hold the robot against it for 200 s)."""
         d = float(np.hypot(*(self.goal - robot)))
         if d > self.params.goal_sight_range:
             return False
         local = to_local(pose, self.goal) - beams.origin
         bearing = math.atan2(local[1], local[0])
         dist = math.hypot(*local)
-        width = math.asin(min(1.0, self.params.clusters.robot_radius / max(dist, 1e-6)))
+        radius = self.params.clusters.robot_radius
+        width = math.asin(min(1.0, radius / max(dist, 1e-6)))
         near = np.abs((beams.angle - bearing + math.pi) % (2 * math.pi) - math.pi) <= width
         if not near.any():
             return False
         seen = beams.hit[near] | beams.open[near]
         reach = np.where(beams.open[near], np.inf, beams.range[near])
-        return bool(seen.all() and np.all(reach > dist))
+        if not (seen.all() and np.all(reach > dist)):
+            return False
+        # Hits in the laser frame, along the way and across it, up to where the goal
+        # counts as reached (a goal by a wall stays in sight).
+        hits = beams.points() - beams.origin
+        along = (hits[:, 0] * local[0] + hits[:, 1] * local[1]) / max(dist, 1e-6)
+        across = np.abs(hits[:, 0] * local[1] - hits[:, 1] * local[0]) / max(dist, 1e-6)
+        ahead = (along > 0.0) & (along < dist - self.params.goal_tolerance)
+        return not np.any(ahead & (across < radius))
 
