@@ -9,7 +9,7 @@ in every trial of the paper's worlds with noise 1 and matching, and >= 95 % of t
 occupied cells within 2 cells of a true obstacle.
 
 Run: tools/env.sh python bench/bench_drift.py [--seeds 5] [--workers 2] [--out results/drift]
-     [--worlds worlds/corridor.yaml ...]
+     [--worlds worlds/corridor.yaml ...] [--conditions 0:on 1:off 1:on 2:on]
 """
 import argparse
 import os
@@ -27,7 +27,21 @@ from cae_explore.sim import load_world  # noqa: E402
 PAPER_WORLDS = [REPO / "worlds" / f"{name}.yaml" for name in ("corridor", "cafeteria", "car_park")]
 REAL_MAP_WORLDS = [REPO / "worlds" / "suite" / f"{name}.yaml"
                    for name in ("autolab_0", "cave_0", "rooms_0", "turtlebot3_0")]
-CONDITIONS = [(0.0, True), (1.0, False), (1.0, True), (2.0, True)]  # (noise, matching)
+CONDITIONS = ["0:on", "1:off", "1:on", "2:on"]  # odometry noise : scan matching
+
+
+def condition(text):
+    """``(noise, matching)`` of ``NOISE:on`` or ``NOISE:off``."""
+    noise, _, matching = text.partition(":")
+    if matching not in ("on", "off"):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected NOISE:on or NOISE:off")
+    try:
+        value = float(noise)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: the noise {noise!r} is not a number")
+    if not 0.0 <= value <= 100.0:
+        raise argparse.ArgumentTypeError(f"{text!r}: the noise must lie in [0, 100]")
+    return value, matching == "on"
 
 
 def main():
@@ -37,12 +51,16 @@ def main():
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--time-limit", type=float, default=600.0)
     parser.add_argument("--out", type=Path, default=REPO / "results" / "drift")
+    parser.add_argument("--conditions", nargs="+", type=condition,
+                        default=[condition(c) for c in CONDITIONS],
+                        help="NOISE:on|off, the odometry profile's scale and scan matching")
     args = parser.parse_args()
     policy = str((REPO / "models" / "pretrained.npz").resolve())
     jobs = [{"path": str(w.resolve()), "world": load_world(w).name, "noise": noise,
              "matching": matching, "seed": seed, "time_limit": args.time_limit,
              "policy": policy}
-            for w in args.worlds for noise, matching in CONDITIONS for seed in range(args.seeds)]
+            for w in args.worlds for noise, matching in args.conditions
+            for seed in range(args.seeds)]
     args.out.mkdir(parents=True, exist_ok=True)
     rows = run_jobs(drift_trial, jobs,
                     lambda r: (str(r["world"]), str(float(r["noise"])), str(int(r["matching"])),
