@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """One headless trial with drifting odometry: the map pose's error against the ground truth.
 
-Runs CAE with the go-to-point controller (quicker than the policy, and the pose error does
-not depend on who drives) on a world whose odometry is the TurtleBot2 profile scaled by
-NOISE, with any scan-matching parameters overridden, and prints the outcome, the ATE (RMS
-position error), the mean and largest heading error, the final error and the refusals.
+Runs CAE with the go-to-point controller (quicker than the policy), or with ``--policy``
+the shipped TD3 policy through the shield as explore.launch drives, on a world whose
+odometry is the TurtleBot2 profile scaled by NOISE, with any scan-matching parameters
+overridden, and prints the outcome, the ATE (RMS position error), the mean and largest
+heading error, the final error and the refusals.
 
 Run: tools/env.sh python experiments/scan_matching/pose_error_trial.py WORLD SEED NOISE
-         [--match key=value ...] [--no-people]
+         [--match key=value ...] [--no-people] [--policy models/pretrained.npz]
 e.g. ... worlds/corridor.yaml 3 1 --match heading_noise=0.001
 """
 import argparse
@@ -36,6 +37,7 @@ def main():
     parser.add_argument("noise", type=float)
     parser.add_argument("--match", nargs="*", default=[], help="MatchParams key=value")
     parser.add_argument("--no-people", action="store_true")
+    parser.add_argument("--policy", type=Path, help="a numpy actor to drive with")
     args = parser.parse_args()
     world = with_odometry_noise(load_world(args.world), args.noise)
     if args.no_people:
@@ -52,7 +54,8 @@ def main():
                        (pose[2] - yaw + math.pi) % (2 * math.pi) - math.pi))
 
     result, explorer, _ = run_trial(world, method="cae", seed=args.seed, on_step=on_step,
-                                    explorer_params=params)
+                                    explorer_params=params,
+                                    policy=None if args.policy is None else str(args.policy))
     e = np.array(errors[:-1])  # (the last step is the end, after the explorer's last pose)
     print(f"{args.world.stem} seed {args.seed} noise {args.noise:g}x {overrides}: "
           f"{result.outcome} {result.time_s} s, ATE {result.pose_error_m:.4f} m, heading "
