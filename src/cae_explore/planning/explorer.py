@@ -38,7 +38,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ..frames import to_local, to_parent
+from ..frames import to_local, to_parent, wrap_angle
 from ..mapping import GridParams, MapBoundsError, OccupancyGrid
 from ..mapping.matching import MatchParams, ScanMatcher
 from ..params import check_choice, check_number
@@ -229,7 +229,7 @@ class Explorer:
             self._escape(time, robot)
         if self.state == DRIVE and self._must_reselect(time, robot):
             self.state = SELECT
-        if (self.state == DRIVE and time - self._checked_at >= self.params.reselect_period):
+        if checking and self.state == DRIVE:  # (still driving: not stuck, nothing reached)
             self._checked_at = time
             if self._cheaper_exists(robot):
                 self.state = SELECT
@@ -472,10 +472,10 @@ class Explorer:
             return False
         local = to_local(pose, self.goal) - beams.origin
         bearing = math.atan2(local[1], local[0])
-        dist = math.hypot(*local)
+        dist = max(math.hypot(*local), 1e-6)
         radius = self.params.clusters.robot_radius
-        width = math.asin(min(1.0, radius / max(dist, 1e-6)))
-        near = np.abs((beams.angle - bearing + math.pi) % (2 * math.pi) - math.pi) <= width
+        width = math.asin(min(1.0, radius / dist))
+        near = np.abs(wrap_angle(beams.angle - bearing)) <= width
         if not near.any():
             return False
         seen = beams.hit[near] | beams.open[near]
@@ -485,8 +485,8 @@ class Explorer:
         # Hits in the laser frame, along the way and across it, up to where the goal
         # counts as reached (a goal by a wall stays in sight).
         hits = beams.points() - beams.origin
-        along = (hits[:, 0] * local[0] + hits[:, 1] * local[1]) / max(dist, 1e-6)
-        across = np.abs(hits[:, 0] * local[1] - hits[:, 1] * local[0]) / max(dist, 1e-6)
+        along = (hits[:, 0] * local[0] + hits[:, 1] * local[1]) / dist
+        across = np.abs(hits[:, 0] * local[1] - hits[:, 1] * local[0]) / dist
         ahead = (along > 0.0) & (along < dist - self.params.goal_tolerance)
         return not np.any(ahead & (across < radius))
 
