@@ -15,7 +15,10 @@ def to_local(pose, points):
     p = np.asarray(points, np.float64)
     dx, dy = p[..., 0] - x0, p[..., 1] - y0
     c, s = math.cos(yaw0), math.sin(yaw0)
-    return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=-1)
+    out = np.empty(p.shape)  # (filled, not np.stack-ed: half the cost on a few points)
+    out[..., 0] = c * dx + s * dy
+    out[..., 1] = -s * dx + c * dy
+    return out
 
 
 def to_parent(pose, points):
@@ -23,8 +26,11 @@ def to_parent(pose, points):
     x0, y0, yaw0 = pose
     p = np.asarray(points, np.float64)
     c, s = math.cos(yaw0), math.sin(yaw0)
-    return np.stack([x0 + c * p[..., 0] - s * p[..., 1], y0 + s * p[..., 0] + c * p[..., 1]],
-                    axis=-1)
+    px, py = p[..., 0], p[..., 1]
+    out = np.empty(p.shape)
+    out[..., 0] = x0 + c * px - s * py
+    out[..., 1] = y0 + s * px + c * py
+    return out
 
 
 def yaw_of_quaternion(qz, qw):

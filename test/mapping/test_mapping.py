@@ -99,7 +99,8 @@ def test_grid_growth_is_bounded_and_a_runaway_run_ends_map_limit():
     explorer = Explorer(np.array([1000.0, 0.0]), params)
     scan = check_scan(-math.pi / 2, math.pi / 180, 0.05, 5.6, np.full(181, 3.0))
     explorer.update(0.0, (0.0, 0.0, 0.0), scan)
-    decision = explorer.update(0.1, (60.0, 0.0, 0.0), scan)
+    explorer.update(0.1, (0.0, 0.0, 0.0), scan)  # the selection's scan, left out of the map
+    decision = explorer.update(0.2, (60.0, 0.0, 0.0), scan)
     assert (decision.state, decision.outcome) == ("done", "map_limit")
     with pytest.raises(CaeError, match="max_size"):
         GridParams(max_size=0.0)
@@ -154,12 +155,13 @@ def test_explorer_map_updates_can_be_throttled_by_motion():
             explorer.update(k * 0.1, (0.0, 0.0, 0.0), beams)
         explorer.update(2.5, (0.3, 0.0, 0.0), beams)  # moved 0.3 m: due at once
         counts[period] = len(calls)
-    assert counts[0.0] == 26
+    assert counts[0.0] == 25  # all but the selection's scan at 0.1 s
     assert counts[1.0] == 4  # t = 0, 1.0, 2.0 s, and the move
 
 
-def test_the_scan_of_a_check_for_a_cheaper_candidate_stays_out_of_the_map():
-    """One heavy job per scan: the periodic check's update neither matches nor maps."""
+def test_the_scans_that_rank_candidates_stay_out_of_the_map():
+    """One heavy job per scan: the selection's and the periodic check's updates neither
+    match nor map."""
     beams = check_scan(-np.pi / 2, np.pi / 180, 0.05, 5.6, np.full(181, 3.0))
     explorer = Explorer((20.0, 0.0), ExplorerParams(reselect_period=1.0))
     mapped = []
@@ -169,9 +171,9 @@ def test_the_scan_of_a_check_for_a_cheaper_candidate_stays_out_of_the_map():
     for t in times:
         explorer.update(t, (0.0, 0.0, 0.0), beams)
     assert explorer.state == "drive"
-    # Selected at 0 s; checked at 1.0 and 2.0 s (the updates left out of the map).
-    assert len(mapped) == len(times) - 2
-    assert explorer.matcher.matched == len(times) - 3  # (the first scan has no map to match)
+    # Mapped at 0 s, selected at 0.1 s, checked at 1.1 and 2.1 s (the updates left out).
+    assert len(mapped) == len(times) - 3
+    assert explorer.matcher.matched == len(times) - 4  # (the first scan has no map to match)
 
 
 def test_a_cells_wall_place_is_set_by_its_first_hits():

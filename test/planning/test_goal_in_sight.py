@@ -24,6 +24,8 @@ def first_waypoint(boxes):
                        s.angle_max, (lp.mount_x, lp.mount_y, lp.mount_yaw))
     explorer = Explorer(np.array([3.5, 0.0]))
     decision = explorer.update(0.0, (0.0, 0.0, 0.0), beams)
+    if explorer.state == "select":  # the first scan went into the map: the next selects
+        decision = explorer.update(0.1, (0.0, 0.0, 0.0), beams)
     return decision.waypoint
 
 

@@ -25,7 +25,9 @@ def explorer_with_a_cheaper_candidate(switch_ratio):
     pose = (o.x, o.y, o.yaw)
     params = ExplorerParams(selection=SelectionParams(switch_ratio=switch_ratio))
     explorer = Explorer(np.array(world.goal), params)
-    first = explorer.update(0.0, pose, beams)
+    explorer.update(0.0, pose, beams)  # mapped: the selection waits for the next scan
+    assert explorer.state == "select"
+    first = explorer.update(0.1, pose, beams)
     assert first.state == "drive" and explorer.waypoint_id is not None
     explorer.store.add([[4.5, -0.3]], 0, 0.5)  # free corridor, nearer the goal
     new_id = explorer.store.ids[-1]

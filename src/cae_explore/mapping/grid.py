@@ -186,11 +186,14 @@ class OccupancyGrid:
     def wall_points(self, iy, ix):
         """``(N, 2)`` mean hit positions of the cells ``(iy, ix)`` ``(N,)`` each, m: where
         in each cell the scans saw the surface (the cell's centre if none did)."""
-        count = self.hit_count[iy, ix]
-        res = self.resolution
-        centre = self.origin + (np.column_stack([ix, iy]) + 0.5) * res
-        return np.where(count[:, None] > 0,
-                        self.hit_sum[iy, ix] / np.maximum(count, 1.0)[:, None], centre)
+        iy, ix = np.asarray(iy, np.int64), np.asarray(ix, np.int64)
+        cells = iy * self.logodds.shape[1] + ix  # flat takes: a match asks for thousands
+        count = self.hit_count.reshape(-1).take(cells)
+        out = self.hit_sum.reshape(-1, 2).take(cells, axis=0) / np.maximum(count, 1.0)[:, None]
+        none = count == 0
+        if none.any():
+            out[none] = self.origin + (np.column_stack([ix[none], iy[none]]) + 0.5) * self.resolution
+        return out
 
     def logodds_at(self, xy):
         """``(N,)`` log-odds of the cells of the points ``xy`` ``(N, 2)`` (m); 0 (unknown)

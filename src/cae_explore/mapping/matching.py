@@ -346,24 +346,37 @@ def nearest_walls(grid, xy, radius):
     dy, dx = np.mgrid[-r:r + 1, -r:r + 1]
     keep = np.hypot(dx, dy) <= r + 0.5
     dx, dy = dx[keep], dy[keep]
-    cell = np.floor((xy - grid.origin) / res).astype(np.int64)
-    cx, cy = cell[:, :1] + dx, cell[:, 1:] + dy  # (N, K) candidate cells
     h, w = grid.logodds.shape
-    inside = (cx >= 0) & (cx < w) & (cy >= 0) & (cy < h)
-    cx, cy = np.where(inside, cx, 0), np.where(inside, cy, 0)
-    occupied = inside & (grid.logodds[cy, cx] >= grid.params.occupied_logodds)
-    owner, which = np.nonzero(occupied)
+    cell = np.floor((xy - grid.origin) / res).astype(np.int64)
+    # (N, K) flat indices of the candidate cells; points whose disc crosses the grid's
+    # edge (rare: the grid grows ahead of the scans) have their cells off it masked.
+    flat = (cell[:, 1] * w + cell[:, 0])[:, None] + (dy * w + dx)[None, :]
+    edge = ((cell[:, 0] < r) | (cell[:, 0] >= w - r) | (cell[:, 1] < r)
+            | (cell[:, 1] >= h - r))
+    if edge.any():
+        cx, cy = cell[edge, :1] + dx, cell[edge, 1:] + dy
+        inside = (cx >= 0) & (cx < w) & (cy >= 0) & (cy < h)
+        flat[edge] = np.where(inside, cy * w + cx, 0)
+    occupied = grid.logodds.reshape(-1).take(flat) >= grid.params.occupied_logodds
+    if edge.any():
+        occupied[edge] &= inside
+    owner, which = np.nonzero(occupied)  # owner ascending: one run per point
     walls = np.zeros_like(xy)
     found = np.zeros(len(xy), bool)
     if len(owner) == 0:
         return walls, found
-    points = grid.wall_points(cy[owner, which], cx[owner, which])
+    cells = flat[owner, which]
+    points = grid.wall_points(cells // w, cells % w)
     d2 = np.sum((points - xy[owner]) ** 2, axis=1)
-    order = np.lexsort((d2, owner))  # by point, nearest first
-    first = order[np.r_[True, owner[order][1:] != owner[order][:-1]]]
-    close = d2[first] <= radius * radius
-    walls[owner[first[close]]] = points[first[close]]
-    found[owner[first[close]]] = True
+    # Each point's nearest: the least d2 of its run (a reduceat, not a sort, as the runs
+    # are contiguous), the run's first entry at that least.
+    new_run = np.r_[True, owner[1:] != owner[:-1]]
+    least = np.minimum.reduceat(d2, np.flatnonzero(new_run))
+    best = np.flatnonzero(d2 == least[np.cumsum(new_run) - 1])
+    best = best[np.r_[True, owner[best][1:] != owner[best][:-1]]]
+    best = best[d2[best] <= radius * radius]
+    walls[owner[best]] = points[best]
+    found[owner[best]] = True
     return walls, found
 
 

@@ -2,7 +2,9 @@
 
 Every scan: update the map (when the robot has moved or turned enough since the last map
 update: ``map_update_*``), generate candidates (CAE clusters or GDAE POIs), update the
-store (merge, prune, visit), then act on the state:
+store (merge, prune, visit), then act on the state. A scan that ranks the candidates (a
+selection, or the periodic check for a cheaper one) is neither matched nor mapped: a
+selection that falls due on a mapped scan waits for the next one, driving on meanwhile.
 
 * ``select``: the goal in sight becomes the waypoint; else the cheapest open candidate;
   with none open, turn on the spot once to look round; still none: ``frontier``.
@@ -184,13 +186,16 @@ class Explorer:
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
         hits = beams.points()
-        # One heavy job per scan: the update that checks for a cheaper candidate (the map
-        # distances, about 4 ms) uses its scan for nothing else (no match, about 2 ms, no
-        # map update, no new candidates); the next scan does. All at once had put the
-        # update's p99 at 8 ms (bench/bench_explorer.py).
+        # One heavy job per scan: an update that ranks the candidates (the map distances,
+        # about 2-4 ms), to check for a cheaper one or to select, uses its scan for nothing
+        # else (no match, about 2 ms, no map update; a check takes no new candidates
+        # either); the next scan does. All at once had put the update's p99 at 6-8 ms
+        # (bench/bench_explorer.py).
         checking = (self.state == DRIVE
                     and time - self._checked_at >= self.params.reselect_period)
-        mapped = not self.external and not checking and self._map_due(time, odom_pose)
+        selecting = self._mapped_at is not None and self._selection_due()
+        mapped = (not self.external and not checking and not selecting
+                  and self._map_due(time, odom_pose))
         # Matched only when the scan goes into the map: the map then takes the new pose.
         pose = (self._match(time, odom_pose, beams, hits) if mapped
                 else self.matcher.to_map(odom_pose))
@@ -233,12 +238,16 @@ class Explorer:
             self._checked_at = time
             if self._cheaper_exists(robot):
                 self.state = SELECT
+        if mapped and self._selection_due() and not self._goal_in_sight(robot, beams, pose):
+            return self._deferred()  # the next scan ranks the candidates (see above)
         if self.state in (SELECT, LOOK_AROUND):
             self._select(time, robot, beams, to_odom, pose)
         if self.state == FRONTIER:
             decision = self._follow_frontier(time, robot)
             if decision is not None:
                 return decision
+            if mapped and not self._goal_in_sight(robot, beams, pose):
+                return self._deferred()
             self._select(time, robot, beams, to_odom, pose)
             if self.state == FRONTIER:  # nothing open: the last resort takes over
                 return self._follow_frontier(time, robot)
@@ -368,6 +377,21 @@ class Explorer:
         index = None if self.waypoint_id is None else self.store.index_of(self.waypoint_id)
         if index is not None:
             self.store.state[index] = state
+
+    def _selection_due(self):
+        """Whether the next :meth:`_select` ranks candidates: in ``select``, or looking
+        round with a candidate open."""
+        return self.state == SELECT or (self.state == LOOK_AROUND
+                                        and len(self.store.open_indices()) > 0)
+
+    def _deferred(self):
+        """The motion for a scan whose selection waits for the next one (0.1 s at 10 Hz):
+        on to the last waypoint, on turning while looking round, else standing."""
+        if self.state == LOOK_AROUND:
+            return Decision(LOOK_AROUND, turn=1.0)
+        if self.waypoint is None:
+            return Decision(LOOK_AROUND, turn=0.0)
+        return Decision(DRIVE, waypoint=self.waypoint.copy())
 
     def _cheaper_exists(self, robot):
         index = None if self.waypoint_id is None else self.store.index_of(self.waypoint_id)
