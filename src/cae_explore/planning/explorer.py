@@ -9,8 +9,10 @@ selection that falls due on a mapped scan waits for the next one, driving on mea
 * ``select``: the goal in sight becomes the waypoint; else the cheapest open candidate;
   with none open, turn on the spot once to look round; still none: ``frontier``.
 * ``frontier``: follow a path over the built map to its best reachable frontier
-  (:mod:`.frontier`), re-planned every ``frontier.replan_period``; back to ``select`` as
-  soon as a scan gives an open candidate or shows the goal; no reachable frontier for
+  (:mod:`.frontier`), re-planned every ``frontier.replan_period``; back to ``select`` when
+  the scan shows the goal, or when the periodic check (every ``reselect_period``) finds an
+  open candidate clearly cheaper than the frontier by the same heuristic, or when no
+  frontier is left and a candidate is open; no reachable frontier for
   ``frontier.give_up_after`` (turning on the spot, re-planning), or frontiers only through
   once-free occupied cells for ``frontier.vacated_give_up``: ``unreachable``.
 * ``drive``: the local controller drives to the waypoint. Re-select when it is reached,
@@ -48,7 +50,7 @@ from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_poin
 from ..perception.people import PeopleParams, detect_people
 from .frontier import FrontierParams, carrot, plan_to_frontier, plan_to_frontier_through
 from .position_window import PositionWindow
-from .selection import SelectionParams, candidate_costs
+from .selection import SelectionParams, candidate_costs, point_costs
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
 SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
@@ -191,7 +193,7 @@ class Explorer:
         # else (no match, about 2 ms, no map update; a check takes no new candidates
         # either); the next scan does. All at once had put the update's p99 at 6-8 ms
         # (bench/bench_explorer.py).
-        checking = (self.state == DRIVE
+        checking = ((self.state == DRIVE or self._frontier_weighable())
                     and time - self._checked_at >= self.params.reselect_period)
         selecting = self._mapped_at is not None and self._selection_due()
         mapped = (not self.external and not checking and not selecting
@@ -222,8 +224,9 @@ class Explorer:
         if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
             return self.finish("reached")
         if self.state == FRONTIER:
-            if self._goal_in_sight(robot, beams, pose) or (
-                    not self._frontier_committed and len(self.store.open_indices())):
+            if checking:
+                self._checked_at = time
+            if self._goal_in_sight(robot, beams, pose) or self._leave_frontier(checking, robot):
                 self.frontier_path, self._frontier_committed = None, False
                 self.state = SELECT
             else:
@@ -378,6 +381,31 @@ class Explorer:
         if index is not None:
             self.store.state[index] = state
 
+    def _frontier_weighable(self):
+        """Following a path to a frontier (not an escape's) with a candidate open: the
+        periodic check weighs the two."""
+        return (self.state == FRONTIER and not self._frontier_committed
+                and self.frontier_path is not None and len(self.store.open_indices()) > 0)
+
+    def _leave_frontier(self, checking, robot):
+        """Whether to leave a frontier for the candidates: at once when an open candidate
+        appears and no path is being followed; while a path is followed, when the
+        periodic check finds a candidate clearly cheaper (``switch_ratio``) than the
+        frontier, both costed by the heuristic. Leaving at the first open candidate had
+        taken the car park's robot from 2 m short of the goal room's door back across
+        the hall for a candidate 8 m from the goal (our choice)."""
+        if self._frontier_committed or not len(self.store.open_indices()):
+            return False
+        if self.frontier_path is None:
+            return True
+        if not checking:
+            return False
+        idx = self.store.open_indices()
+        points = np.vstack([self.store.xy[idx], self.frontier_path[-1]])
+        costs = point_costs(self.params.selection, points, self.store, robot, self.goal,
+                            self.grid, self.blacklist)
+        return costs[:-1].min() < self.params.selection.switch_ratio * costs[-1]
+
     def _selection_due(self):
         """Whether the next :meth:`_select` ranks candidates: in ``select``, or looking
         round with a candidate open."""
@@ -438,10 +466,14 @@ class Explorer:
             if arrived or overdue or stalled:  # mapped, or cannot be reached: never again
                 self._frontier_excluded.append(target.copy())
                 path = None
-                if self._frontier_committed:  # the escape is over: back to the candidates
-                    self.frontier_path, self._frontier_committed = None, False
-                    self.state = SELECT
+                if self._frontier_committed and not arrived:  # the escape failed: back
+                    self.frontier_path, self._frontier_committed = None, False  # to the
+                    self.state = SELECT  # candidates
                     return None
+                # An escape that arrived goes on from frontier to frontier while no
+                # candidate is clearly cheaper (see _leave_frontier): at the car park's
+                # goal room the candidates had led back across the hall.
+                self._frontier_committed = False
         if path is None and self._frontier_failing_since is not None and \
                 time - self._frontier_planned < fp.replan_period:
             return Decision(LOOK_AROUND, turn=1.0)  # turn and look while waiting to retry
@@ -455,8 +487,10 @@ class Explorer:
                 self._vacated_since = time
             elif time - self._vacated_since >= fp.vacated_give_up:
                 return self.finish("unreachable")  # only through walls, for too long
-            if new is None and self._frontier_committed:  # the escape has nowhere to go:
-                self.frontier_path, self._frontier_committed = None, False  # candidates
+            if new is None and (self._frontier_committed or len(self.store.open_indices())):
+                # An escape with nowhere to go, or no frontier with a candidate open:
+                # back to the candidates (never unreachable with one open).
+                self.frontier_path, self._frontier_committed = None, False
                 self.state = SELECT
                 return None
             if new is None:

@@ -81,13 +81,20 @@ def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=(
     """Heuristic cost of the candidates ``indices`` of ``store`` (lower is better).
 
     Args:
-        robot_xy, goal_xy: odom-frame positions, m.
-        grid: :class:`~cae_explore.mapping.OccupancyGrid` (odom frame) or None.
+        robot_xy, goal_xy: map-frame positions, m.
+        grid: :class:`~cae_explore.mapping.OccupancyGrid` (map frame) or None.
         blacklist: ``[(x, y, radius), ...]`` areas given up on.
     Returns:
         ``(len(indices),)`` float costs, m.
     """
-    c = store.xy[indices]
+    return point_costs(params, store.xy[indices], store, robot_xy, goal_xy, grid, blacklist)
+
+
+def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=()):
+    """The heuristic cost of local goals at ``xy`` ``(K, 2)`` (map frame, m), stored or
+    not (a frontier's, to weigh against the candidates'), ``store`` giving the visited
+    and failed places; the rest as :func:`candidate_costs`. Returns ``(K,)`` m."""
+    c = np.asarray(xy, np.float64).reshape(-1, 2)
     if len(c) == 0:  # nothing open (the status and candidate topics ask anyway)
         return np.zeros(0)
     d_rc = np.hypot(*(c - robot_xy).T)

@@ -1,0 +1,82 @@
+"""While following a path to a frontier, the explorer weighs the open candidates against
+the frontier by the same heuristic, and leaves the frontier only for a clearly cheaper one;
+with no frontier left and a candidate open it goes back to the candidates, never
+``unreachable``.
+
+The map: a corridor known up to an L-bend (y 1-3 m, then north at x 6-8 m, unknown
+beyond y 6 m), the goal 14 m beyond the bend, the robot 3 m into the corridor.
+"""
+import math
+
+import numpy as np
+
+from cae_explore.mapping import GridParams, OccupancyGrid
+from cae_explore.perception import check_scan
+from cae_explore.planning import Explorer, ExplorerParams
+from cae_explore.planning.frontier import plan_to_frontier
+
+ROBOT, GOAL = np.array([3.0, 2.0]), np.array([7.0, 20.0])
+
+
+def l_bend_grid(closed=False):
+    grid = OccupancyGrid(GridParams(resolution=0.1), origin=(0.0, 0.0), size=(10.0, 10.0))
+    free = np.zeros((100, 100), bool)
+    free[10:30, 0:80] = True
+    free[30:60, 60:80] = True
+    walls = np.zeros_like(free)
+    walls[9, 0:81] = walls[30, 0:60] = walls[9:61, 80] = walls[30:61, 59] = True
+    walls[10:30, 0] = True  # the corridor's back end
+    if closed:  # the bend's far end walled too: no frontier anywhere
+        walls[60, 59:81] = True
+    grid.logodds[free] = -5.0
+    grid.logodds[walls] = 5.0
+    grid.observed[free | walls] = True
+    grid._data = None
+    return grid
+
+
+def following_a_frontier(candidate_xy, closed=False):
+    """An explorer following a path to the bend's frontier, one candidate open."""
+    explorer = Explorer(GOAL, ExplorerParams())
+    explorer.grid = l_bend_grid()
+    path = plan_to_frontier(explorer.grid, ROBOT, GOAL, explorer.params.frontier)
+    assert path is not None and path[-1][1] > 5.5
+    if closed:
+        explorer.grid = l_bend_grid(closed=True)
+    explorer.state, explorer.frontier_path = "frontier", path
+    explorer._frontier_since = explorer._frontier_moved = 0.0
+    explorer._frontier_anchor = ROBOT.copy()
+    explorer.store.add([candidate_xy], 0, 0.0)
+    return explorer
+
+
+def scan():
+    # Corridor walls 1 m either side, 181 beams over the front half.
+    angle = np.linspace(-math.pi / 2, math.pi / 2, 181)
+    ranges = np.minimum(1.0 / np.maximum(np.abs(np.sin(angle)), 1e-3), 5.0)
+    return check_scan(-math.pi / 2, math.pi / 180, 0.05, 5.6, ranges)
+
+
+def test_a_candidate_back_down_the_corridor_does_not_take_the_robot_off_the_frontier():
+    explorer = following_a_frontier([0.6, 2.0])
+    decision = explorer.update(10.0, (*ROBOT, 0.0), scan())  # the periodic check is due
+    assert decision.state == "frontier" and explorer.state == "frontier"
+    assert len(explorer.store.open_indices()) == 1
+
+
+def test_a_clearly_cheaper_candidate_takes_the_robot_off_the_frontier():
+    explorer = following_a_frontier([7.0, 10.0])  # up the bend, 4 m nearer the goal
+    candidate = int(explorer.store.ids[-1])
+    decision = explorer.update(10.0, (*ROBOT, 0.0), scan())
+    assert decision.state == "drive" and explorer.waypoint_id == candidate
+    assert explorer.frontier_path is None
+
+
+def test_no_frontier_left_with_a_candidate_open_goes_back_to_the_candidates():
+    explorer = following_a_frontier([0.6, 2.0], closed=True)
+    explorer._checked_at = 10.0  # no check due: the plan is what finds the frontier gone
+    explorer.update(10.0, (*ROBOT, 0.0), scan())
+    assert explorer.state == "select" and explorer.outcome is None
+    decision = explorer.update(10.1, (*ROBOT, 0.0), scan())
+    assert decision.state == "drive" and explorer.outcome is None
+
