@@ -107,7 +107,8 @@ def main():
         p50, p99 = np.percentile(ms, 50), np.percentile(ms, 99)
         print(f"explorer update, 1081-beam scans, cafeteria, scan matching "
               f"{'on ' if matching else 'off'}: p50 {p50:.2f} ms, p99 {p99:.2f} ms over "
-              f"{len(ms)} updates (least of {args.repeats} timings each) = {p99 / 25.0:.0%} of the 25 ms between UTM-30LX scans "
+              f"{len(ms)} updates (least of {args.repeats} timings each) = "
+              f"{p99 / 25.0:.0%} of the 25 ms between UTM-30LX scans "
               f"(target p99 <= 5 ms: {'met' if p99 <= 5.0 else 'MISSED'})")
     on, off = runs[True], runs[False]
     print(f"scan matching costs {np.median(on) - np.median(off):.2f} ms per update at the "

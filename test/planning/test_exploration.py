@@ -140,3 +140,28 @@ def test_frontier_pooling_equals_the_block_reduction():
         assert factor == f
         assert np.array_equal(occupied, (blocks >= 50).any(axis=(1, 3)))
         assert np.array_equal(unknown, (blocks < 0).all(axis=(1, 3)))
+
+
+def test_the_frontier_carrot_round_a_wall_tip_is_one_the_robot_can_drive_straight_to():
+    """A path that turns back round a wall's tip: 2 m along it lies behind the tip; with
+    the map the carrot is the farthest point the straight way to which keeps the robot's
+    radius off the wall."""
+    import numpy as np
+
+    from cae_explore.mapping import GridParams, OccupancyGrid
+    from cae_explore.planning.frontier import _clear_way, carrot
+    grid = OccupancyGrid(GridParams(resolution=0.05), origin=(0.0, 0.0), size=(6.0, 6.0))
+    grid.logodds[0:60, 60] = 5.0  # a wall at x = 3.0 m from y = 0 up to its tip at y = 3 m
+    grid.observed[0:60, 60] = True
+    grid._data = None
+    up = np.column_stack([np.full(9, 2.5), np.linspace(2.0, 3.6, 9)])   # up the left side
+    down = np.column_stack([np.full(9, 3.5), np.linspace(3.6, 2.0, 9)])  # down the right
+    path = np.vstack([up, [[3.0, 3.6]], down])
+    robot = np.array([2.5, 3.0])
+    plain = carrot(path, robot, 2.0)
+    assert plain[0] > 3.0 and not _clear_way(grid, robot, plain, 0.177)  # grazes the tip
+    seen = carrot(path, robot, 2.0, grid, 0.177)
+    assert _clear_way(grid, robot, seen, 0.177)
+    assert seen[0] > 3.0 and seen[1] > plain[1]  # past the tip, not as far down its side
+    # With nothing in the way the two agree.
+    assert np.allclose(carrot(up, robot, 2.0, grid, 0.177), carrot(up, robot, 2.0))

@@ -151,6 +151,8 @@ class Explorer:
         self.waypoint_id = None  # store id, or None when the waypoint is the goal
         self.outcome = None
         self.blacklist = []
+        self._goal_blocked = []  # (x, y, radius): areas where driving straight to the goal
+        # ended in a local optimum (the goal is not taken as in sight there)
         self.trajectory = []
         self.distance = 0.0  # m driven, by odometry
         self._odom_xy = None  # the odometry's position at the last update
@@ -350,6 +352,8 @@ class Explorer:
         """Local optimum: blacklist this area, fail the waypoint, backtrack."""
         r = self.params.blacklist_radius
         self.blacklist.append((robot[0], robot[1], r))
+        if self.waypoint is not None and np.array_equal(self.waypoint, self.goal):
+            self._goal_blocked.append((robot[0], robot[1], r))
         self.store.fail_area(robot, r)
         self._set_waypoint_state(FAILED)
         self._last_progress = time
@@ -510,7 +514,8 @@ class Explorer:
             path = new
         self.frontier_path = path
         self.state = FRONTIER
-        self.waypoint, self.waypoint_id = carrot(path, robot, fp.lookahead), None
+        self.waypoint = carrot(path, robot, fp.lookahead, self.grid, fp.robot_radius)
+        self.waypoint_id = None
         return Decision(FRONTIER, waypoint=self.waypoint.copy())
 
     def _begin_drive(self, time):
@@ -527,6 +532,11 @@ class Explorer:
         hold the robot against it for 200 s)."""
         d = float(np.hypot(*(self.goal - robot)))
         if d > self.params.goal_sight_range:
+            return False
+        # Where driving straight at it already failed: the way looked free to the scan,
+        # not to the robot (on the TurtleBot3 world, between two pillars, the robot stood
+        # frozen and escaped 30 times in 600 s, each escape undone by the goal in sight).
+        if any(math.hypot(robot[0] - x, robot[1] - y) < r for x, y, r in self._goal_blocked):
             return False
         local = to_local(pose, self.goal) - beams.origin
         bearing = math.atan2(local[1], local[0])

@@ -45,7 +45,8 @@ class FrontierParams:
         min_distance: frontiers nearer the robot than this are not chosen.
         exclusion_radius: frontiers this near an excluded point are not chosen.
         lookahead: the waypoint is this far along the path (the carrot the controller
-            drives to).
+            drives to), or nearer where the straight way there would pass an occupied
+            cell within robot_radius (round a wall's tip).
         replan_period: s between plans while following a path.
         stall_distance, stall_time (s): a frontier is given up on when the robot has not
             moved stall_distance in stall_time while following the path to it.
@@ -135,13 +136,43 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     return centres[trace_path(pred, start, target)]
 
 
-def carrot(path, robot_xy, lookahead):
-    """The point ``lookahead`` m along ``path`` past its point nearest the robot."""
+def carrot(path, robot_xy, lookahead, grid=None, clearance=0.0):
+    """The point ``lookahead`` m along ``path`` past its point nearest the robot; with
+    ``grid`` (an :class:`~cae_explore.mapping.OccupancyGrid`), the farthest path point up
+    to there whose straight way from the robot keeps ``clearance`` m from every occupied
+    cell (else the next path point). Round a wall's tip the point 1.2 m on lies behind
+    the tip: a controller heading straight at it drove into the tip and stalled there."""
     nearest = int(np.argmin(np.hypot(*(path - robot_xy).T)))
     steps = np.hypot(*np.diff(path[nearest:], axis=0).T)
     along = np.concatenate([[0.0], np.cumsum(steps)])
-    k = int(np.searchsorted(along, lookahead))
-    return path[min(nearest + k, len(path) - 1)].copy()
+    last = min(nearest + int(np.searchsorted(along, lookahead)), len(path) - 1)
+    if grid is not None:
+        for k in range(last, nearest + 1, -1):
+            if _clear_way(grid, robot_xy, path[k], clearance):
+                return path[k].copy()
+        last = min(nearest + 1, len(path) - 1)
+    return path[last].copy()
+
+
+def _clear_way(grid, start, end, clearance):
+    """Whether the segment ``start`` -> ``end`` (m) keeps ``clearance`` m from the centres
+    of the grid's occupied cells (those within the segment's box grown by it)."""
+    res = grid.resolution
+    lo = np.floor((np.minimum(start, end) - clearance - res - grid.origin) / res).astype(int)
+    hi = np.ceil((np.maximum(start, end) + clearance + res - grid.origin) / res).astype(int)
+    h, w = grid.logodds.shape
+    x0, y0 = max(lo[0], 0), max(lo[1], 0)
+    x1, y1 = min(hi[0], w), min(hi[1], h)
+    if x0 >= x1 or y0 >= y1:
+        return True
+    iy, ix = np.nonzero(grid.logodds[y0:y1, x0:x1] >= grid.params.occupied_logodds)
+    if len(iy) == 0:
+        return True
+    cells = grid.origin + (np.column_stack([ix + x0, iy + y0]) + 0.5) * res
+    seg = np.asarray(end, np.float64) - start
+    t = np.clip((cells - start) @ seg / max(float(seg @ seg), 1e-12), 0.0, 1.0)
+    gap = np.hypot(*(cells - (start + t[:, None] * seg)).T)
+    return bool(gap.min() > clearance)
 
 
 def _touches(mask):
