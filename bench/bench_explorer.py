@@ -6,16 +6,11 @@
 2. Time of one full explorer update (scan check, points, scan matching, clustering, store,
    selection, map update) for 1081-beam UTM-30LX scans in the cafeteria, with scan
    matching off and on over the same scans: p50 and p99, against the 25 ms a UTM-30LX
-   leaves between scans. Target: p99 <= 5 ms with matching on. Each update is timed
-   ``--repeats`` times from the same state (on copies of the explorer, the last on the
-   explorer itself) and the least kept: on a shared virtual machine single updates
-   were seen to take up to 1.5x as long from one run to the next, which is the host's
-   scheduling, not the update's cost (timeit's reasoning for its minimum).
+   leaves between scans. Target: p99 <= 5 ms with matching on.
 
 Run: tools/env.sh python bench/bench_explorer.py [--seconds S]
 """
 import argparse
-import copy
 import os
 import sys
 import time
@@ -52,24 +47,9 @@ def candidates_per_scan(world_name, seconds):
     return {k: float(np.mean(v)) for k, v in counts.items()}, len(counts["cae"])
 
 
-def timed_update(explorer, scan, odom, when, repeats):
-    """Seconds of the least of ``repeats`` runs of one update (check_scan included) from
-    ``explorer``'s state; the last run updates ``explorer`` itself."""
-    best = float("inf")
-    for k in range(repeats):
-        target = explorer if k == repeats - 1 else copy.deepcopy(explorer)
-        start = time.perf_counter()
-        beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min,
-                           scan.range_max, scan.ranges, scan.angle_max)
-        target.update(when, (odom.x, odom.y, odom.yaw), beams)
-        best = min(best, time.perf_counter() - start)
-    return best
-
-
-def update_times(steps, repeats=3):
+def update_times(steps):
     """``{matching: (N,) ms}``: one explorer update with scan matching off and on, on the
-    very same scans (two explorers fed in turn, alternating which goes first), each the
-    least of ``repeats`` timings from the same state."""
+    very same scans (two explorers fed in turn, alternating which goes first)."""
     world = load_world(REPO / "worlds" / "cafeteria.yaml")
     sim = Simulator(world, laser=PROFILES["utm30lx"])
     rng = np.random.default_rng(0)
@@ -82,8 +62,11 @@ def update_times(steps, repeats=3):
         while result.collision is None and len(times[True]) < steps:
             scan, odom = result.scan, result.odom
             for matching in ((False, True) if len(times[True]) % 2 else (True, False)):
-                times[matching].append(timed_update(explorers[matching], scan, odom,
-                                                    result.time, repeats))
+                start = time.perf_counter()
+                beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min,
+                                   scan.range_max, scan.ranges, scan.angle_max)
+                explorers[matching].update(result.time, (odom.x, odom.y, odom.yaw), beams)
+                times[matching].append(time.perf_counter() - start)
             result = sim.step(rng.uniform(0.0, 0.5), rng.uniform(-0.8, 0.8), 0.1)
     return {m: np.array(t) * 1e3 for m, t in times.items()}
 
@@ -93,22 +76,17 @@ def main():
     parser.add_argument("--seconds", type=float, default=120.0,
                         help="simulated seconds of exploration per world for the counts")
     parser.add_argument("--updates", type=int, default=1000)
-    parser.add_argument("--repeats", type=int, default=3,
-                        help="timings of each update from the same state; the least is kept")
     args = parser.parse_args()
-    if args.updates < 100 or args.repeats < 1:
-        parser.error("--updates must be at least 100 (a p99) and --repeats at least 1")
     for name in ("corridor", "cafeteria", "car_park"):
         means, scans = candidates_per_scan(name, args.seconds)
         print(f"{name:10s} candidates per scan over {scans} scans: CAE {means['cae']:.2f}, "
               f"GDAE {means['gdae']:.2f} (CAE/GDAE = {means['cae'] / max(means['gdae'], 1e-9):.2f})")
-    runs = update_times(args.updates, args.repeats)
+    runs = update_times(args.updates)
     for matching, ms in runs.items():
         p50, p99 = np.percentile(ms, 50), np.percentile(ms, 99)
         print(f"explorer update, 1081-beam scans, cafeteria, scan matching "
               f"{'on ' if matching else 'off'}: p50 {p50:.2f} ms, p99 {p99:.2f} ms over "
-              f"{len(ms)} updates (least of {args.repeats} timings each) = "
-              f"{p99 / 25.0:.0%} of the 25 ms between UTM-30LX scans "
+              f"{len(ms)} updates = {p99 / 25.0:.0%} of the 25 ms between UTM-30LX scans "
               f"(target p99 <= 5 ms: {'met' if p99 <= 5.0 else 'MISSED'})")
     on, off = runs[True], runs[False]
     print(f"scan matching costs {np.median(on) - np.median(off):.2f} ms per update at the "
