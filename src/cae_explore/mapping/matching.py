@@ -353,12 +353,13 @@ def nearest_walls(grid, xy, radius):
     flat = (cell[:, 1] * w + cell[:, 0])[:, None] + (dy * w + dx)[None, :]
     edge = ((cell[:, 0] < r) | (cell[:, 0] >= w - r) | (cell[:, 1] < r)
             | (cell[:, 1] >= h - r))
-    if edge.any():
+    any_edge = bool(edge.any())
+    if any_edge:
         cx, cy = cell[edge, :1] + dx, cell[edge, 1:] + dy
         inside = (cx >= 0) & (cx < w) & (cy >= 0) & (cy < h)
         flat[edge] = np.where(inside, cy * w + cx, 0)
     occupied = grid.logodds.reshape(-1).take(flat) >= grid.params.occupied_logodds
-    if edge.any():
+    if any_edge:
         occupied[edge] &= inside
     owner, which = np.nonzero(occupied)  # owner ascending: one run per point
     walls = np.zeros_like(xy)

@@ -37,6 +37,7 @@ with a SLAM node's map and ``map -> odom`` (:meth:`Explorer.use_slam`) the explo
 those and builds no map of its own.
 Thresholds are our choice unless said (GDAE's published values are the starting points).
 """
+import functools
 import math
 from dataclasses import dataclass, field, replace
 
@@ -225,10 +226,14 @@ class Explorer:
 
         if np.hypot(*(self.goal - robot)) <= self.params.goal_tolerance:
             return self.finish("reached")
+        # Worked out once per scan, when first asked (an escape, which changes it, comes
+        # before any ask in the same scan).
+        goal_in_sight = functools.lru_cache(maxsize=None)(
+            lambda: self._goal_in_sight(robot, beams, pose))
         if self.state == FRONTIER:
             if checking:
                 self._checked_at = time
-            if self._goal_in_sight(robot, beams, pose) or self._leave_frontier(checking, robot):
+            if goal_in_sight() or self._leave_frontier(checking, robot):
                 self.frontier_path, self._frontier_committed = None, False
                 self.state = SELECT
             else:
@@ -243,17 +248,17 @@ class Explorer:
             self._checked_at = time
             if self._cheaper_exists(robot):
                 self.state = SELECT
-        if mapped and self._selection_due() and not self._goal_in_sight(robot, beams, pose):
+        if mapped and self._selection_due() and not goal_in_sight():
             return self._deferred()  # the next scan ranks the candidates (see above)
         if self.state in (SELECT, LOOK_AROUND):
-            self._select(time, robot, beams, to_odom, pose)
+            self._select(time, robot, goal_in_sight())
         if self.state == FRONTIER:
             decision = self._follow_frontier(time, robot)
             if decision is not None:
                 return decision
-            if mapped and not self._goal_in_sight(robot, beams, pose):
+            if mapped and self._selection_due() and not goal_in_sight():
                 return self._deferred()
-            self._select(time, robot, beams, to_odom, pose)
+            self._select(time, robot, goal_in_sight())
             if self.state == FRONTIER:  # nothing open: the last resort takes over
                 return self._follow_frontier(time, robot)
         if self.state == LOOK_AROUND:
@@ -398,13 +403,13 @@ class Explorer:
         frontier, both costed by the heuristic. Leaving at the first open candidate had
         taken the car park's robot from 2 m short of the goal room's door back across
         the hall for a candidate 8 m from the goal (our choice)."""
-        if self._frontier_committed or not len(self.store.open_indices()):
+        idx = self.store.open_indices()
+        if self._frontier_committed or not len(idx):
             return False
         if self.frontier_path is None:
             return True
         if not checking:
             return False
-        idx = self.store.open_indices()
         points = np.vstack([self.store.xy[idx], self.frontier_path[-1]])
         costs = point_costs(self.params.selection, points, self.store, robot, self.goal,
                             self.grid, self.blacklist)
@@ -435,8 +440,8 @@ class Explorer:
         mine = costs[idx == index]
         return len(mine) == 1 and costs.min() < self.params.selection.switch_ratio * mine[0]
 
-    def _select(self, time, robot, beams, to_odom, pose):
-        if self._goal_in_sight(robot, beams, pose):
+    def _select(self, time, robot, goal_in_sight):
+        if goal_in_sight:
             self.waypoint, self.waypoint_id = self.goal.copy(), None
             self._begin_drive(time)
             return
@@ -535,7 +540,7 @@ class Explorer:
             return False
         # Where driving straight at it already failed: the way looked free to the scan,
         # not to the robot (on the TurtleBot3 world, between two pillars, the robot stood
-        # frozen and escaped 30 times in 600 s, each escape undone by the goal in sight).
+        # frozen and escaped about 30 times in 600 s, each escape undone by the goal in sight).
         if any(math.hypot(robot[0] - x, robot[1] - y) < r for x, y, r in self._goal_blocked):
             return False
         local = to_local(pose, self.goal) - beams.origin

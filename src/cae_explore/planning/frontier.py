@@ -33,6 +33,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from ..params import check_bool, check_number
 from ..robot import TURTLEBOT2
+from ..sim.geometry import nearest_on_segments
 from .graph import cell_centres, grid_graph, pool_blocks, trace_path
 
 
@@ -147,32 +148,40 @@ def carrot(path, robot_xy, lookahead, grid=None, clearance=0.0):
     along = np.concatenate([[0.0], np.cumsum(steps)])
     last = min(nearest + int(np.searchsorted(along, lookahead)), len(path) - 1)
     if grid is not None:
+        walls = _occupied_near(grid, np.vstack([robot_xy, path[nearest:last + 1]]), clearance)
         for k in range(last, nearest + 1, -1):
-            if _clear_way(grid, robot_xy, path[k], clearance):
+            if _clear_way(grid, robot_xy, path[k], clearance, walls):
                 return path[k].copy()
         last = min(nearest + 1, len(path) - 1)
     return path[last].copy()
 
 
-def _clear_way(grid, start, end, clearance):
+def _clear_way(grid, start, end, clearance, walls=None):
     """Whether the segment ``start`` -> ``end`` (m) keeps ``clearance`` m from the centres
-    of the grid's occupied cells (those within the segment's box grown by it)."""
+    of the grid's occupied cells (``walls``: those near it, :func:`_occupied_near`, if
+    already gathered)."""
+    if walls is None:
+        walls = _occupied_near(grid, np.array([start, end], np.float64), clearance)
+    if len(walls) == 0:
+        return True
+    way = np.array([[start[0], start[1], end[0], end[1]]], np.float64)
+    return bool(nearest_on_segments(walls, way)[0].min() > clearance)
+
+
+def _occupied_near(grid, points, margin):
+    """``(M, 2)`` centres (m) of the grid's occupied cells in the box round ``points``
+    ``(K, 2)`` grown by ``margin`` m and a cell: every cell within ``margin`` of a segment
+    between two of the points."""
     res = grid.resolution
-    lo = np.floor((np.minimum(start, end) - clearance - res - grid.origin) / res).astype(int)
-    hi = np.ceil((np.maximum(start, end) + clearance + res - grid.origin) / res).astype(int)
+    lo = np.floor((points.min(axis=0) - margin - res - grid.origin) / res).astype(int)
+    hi = np.ceil((points.max(axis=0) + margin + res - grid.origin) / res).astype(int)
     h, w = grid.logodds.shape
     x0, y0 = max(lo[0], 0), max(lo[1], 0)
     x1, y1 = min(hi[0], w), min(hi[1], h)
     if x0 >= x1 or y0 >= y1:
-        return True
+        return np.zeros((0, 2))
     iy, ix = np.nonzero(grid.logodds[y0:y1, x0:x1] >= grid.params.occupied_logodds)
-    if len(iy) == 0:
-        return True
-    cells = grid.origin + (np.column_stack([ix + x0, iy + y0]) + 0.5) * res
-    seg = np.asarray(end, np.float64) - start
-    t = np.clip((cells - start) @ seg / max(float(seg @ seg), 1e-12), 0.0, 1.0)
-    gap = np.hypot(*(cells - (start + t[:, None] * seg)).T)
-    return bool(gap.min() > clearance)
+    return grid.origin + (np.column_stack([ix + x0, iy + y0]) + 0.5) * res
 
 
 def _touches(mask):
