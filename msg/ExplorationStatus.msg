@@ -14,3 +14,9 @@ float32 map_area           # m^2 of known cells
 float32 turn               # rad/s to turn on the spot while there is no waypoint (look_around)
 uint32 matches             # scans matched to the map (map_source internal)
 uint32 matches_refused     # matches refused (too few points, a poor fit, a jump): odometry kept
+float32 since_progress     # s since the map distance to the goal, the known area or the best
+                           # open candidate's cost last improved (the stall watch)
+float32 longest_no_progress # s, the longest such time in this run so far
+uint32 stalls              # stalls so far, each answered by a recovery step
+string recovery            # the last step: switch | frontier | back_off | blacklist ("" none)
+string recovery_outcome    # running | progress | stalled (the next step followed); "" none

@@ -46,6 +46,7 @@ frozen_spread: 0.16         # m: std of x and y below this = frozen (GDAE)
 blacklist_radius: 1.5       # m round the robot given up on at a local optimum
 look_around_time: 8.0       # s turning on the spot when no candidate is open
 waypoint_timeout: 60.0      # s on one waypoint before giving up on it
+back_off_distance: 2.0      # m back along the robot's track: the recovery ladder's back_off
 map_update_distance: 0.0    # m moved since the last map update that triggers one
 map_update_angle: 0.0       # rad turned since then that triggers one
 map_update_period: 0.0      # s since then that triggers one (0, 0, 0: every scan)
@@ -115,12 +116,18 @@ frontier:                   # last resort before "unreachable": a path over the 
   min_distance: 1.0         # m: nearer frontiers are not chosen
   exclusion_radius: 1.5     # m round frontiers reached or given up on
   lookahead: 1.2            # m along the path: the waypoint
+  carrot_min: 0.5           # m: a nearer waypoint moves on along the path (the driver stops within 0.3 m)
   replan_period: 2.0        # s
   stall_distance: 0.3       # m: not moved this far ...
   stall_time: 10.0          # s ... in this long: the frontier is given up on
   give_up_after: 20.0       # s of plans finding no frontier (turning between) before "unreachable"
   through_vacated: true     # nothing reachable: plan again through occupied cells once seen free
   vacated_give_up: 60.0     # s of plans finding frontiers only through those before "unreachable"
+progress:                   # the stall watch: no progress for window s takes the next recovery
+  window: 60.0              #   step (switch, frontier, back_off, blacklist), s
+  distance_step: 0.5        # m the map distance to the goal (or a frontier's path) must shrink
+  area_step: 2.0            # m^2 the known area must grow
+  cost_step: 0.5            # m the best candidate's cost (without its robot distance) must fall
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8,
 #             distance: map, map_cell: 0.2, map_clearance: 0.257, unreachable_cost: 100.0}

@@ -17,6 +17,9 @@ safety_reaction_time: 0.2 # s of motion before braking starts, [0, 5]
 safety_stale_after: 0.15  # s (wall clock): scan or odometry older than this zeroes cmd_vel within one
                           #   20 ms watchdog tick; must exceed the laser's scan period, (0, 10]
 safety_escape_turn: 0.8   # rad/s turned toward the freer side when blocked, [0, 20]
+safety_back_off_after: 2.0  # s asked to drive and blocked before a wedged robot backs off, (0, 60]
+safety_back_off_speed: 0.1  # m/s of that backing, straight (0: never back), [0, 1]
+safety_back_off_time: 1.5   # s of it, [0, 10]
 # The time-to-collision shield before the safety layer (cae_explore.safety.Shield):
 shield: true              # pass the policy's commands through the shield first
 shield_horizon: 3.0       # s people are predicted ahead at constant velocity, (0, 20]

@@ -152,6 +152,8 @@ class PolicyNodeParams:
         safety_stale_after: s (wall clock); scan or odometry older than this zeroes cmd_vel within one
             20 ms watchdog tick; must exceed the laser's scan period.
         safety_escape_turn: rad/s turned toward the freer side when blocked.
+        safety_back_off_after, safety_back_off_speed, safety_back_off_time: s blocked
+            before a wedged robot backs off, m/s and s of its backing (0 m/s: never).
         shield: pass the policy's commands through the time-to-collision shield
             (:class:`~cae_explore.safety.Shield`, on the explorer's ``people``) first.
         shield_horizon: s people are predicted ahead at constant velocity.
@@ -175,6 +177,9 @@ class PolicyNodeParams:
     safety_reaction_time: float = SafetyParams.reaction_time
     safety_stale_after: float = SafetyParams.stale_after
     safety_escape_turn: float = SafetyParams.escape_turn
+    safety_back_off_after: float = SafetyParams.back_off_after
+    safety_back_off_speed: float = SafetyParams.back_off_speed
+    safety_back_off_time: float = SafetyParams.back_off_time
     shield: bool = True
     shield_horizon: float = ShieldParams.horizon
     shield_person_margin: float = ShieldParams.person_margin
@@ -206,7 +211,10 @@ class PolicyNodeParams:
         return SafetyParams.for_robot(robot, margin=self.safety_margin,
                                       reaction_time=self.safety_reaction_time,
                                       stale_after=self.safety_stale_after,
-                                      escape_turn=self.safety_escape_turn)
+                                      escape_turn=self.safety_escape_turn,
+                                      back_off_after=self.safety_back_off_after,
+                                      back_off_speed=self.safety_back_off_speed,
+                                      back_off_time=self.safety_back_off_time)
 
     def shield_params(self, robot, v_max=math.inf, w_max=math.inf):
         """The :class:`ShieldParams` for ``robot`` and a controller of these limits (m/s,

@@ -41,6 +41,8 @@ class TrialResult:
     wall_s: float
     pose_error_m: float = float("nan")  # RMS of the map-frame pose's position error over
     # the run's steps against the ground truth (absolute trajectory error), m
+    stalls: int = 0  # stalls the explorer's progress watch answered with a recovery step
+    longest_no_progress_s: float = 0.0  # the longest time without progress, s
 
 
 def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600.0, dt=0.1,
@@ -163,7 +165,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         min_clearance_m=round(min_clear, 3) if math.isfinite(min_clear) else float("nan"),
         wall_s=round(wallclock.perf_counter() - wall0, 3),
         pose_error_m=round(math.sqrt(squared_error / error_steps), 4) if error_steps
-        else float("nan"))
+        else float("nan"), stalls=len(explorer.recoveries),
+        longest_no_progress_s=round(explorer.stall_report(result.time)[1], 1))
     if writer is not None:
         writer.write_map(result.time, explorer.grid)
         writer.write_candidates(result.time, explorer.store)

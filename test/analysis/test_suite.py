@@ -25,8 +25,12 @@ def test_trials_are_scored_against_the_truth_and_the_baseline():
     assert cae["wrongly_declared"] == 1 and cae["timeouts"] == 1 and cae["collisions"] == 1
     assert cae["median_ratio"] == pytest.approx(2.0)  # 22 m against the baseline's 11 m
     assert score(results, MANIFEST)[("cae", "sealed_room")]["declared"] == 1
-    assert "| cae | all | 4 | 1/2 | 1/2 | 1 | 1 | 1 | 2.00 | 2.00 |" in suite_table(results,
-                                                                                  MANIFEST)
+    assert "| cae | all | 4 | 1/2 | 1/2 | 1 | 1 | 1 | 2.00 | 2.00 | - |" in suite_table(
+        results, MANIFEST)  # (rows from before the progress watch: not measured)
+    results[2]["longest_no_progress_s"], results[4]["longest_no_progress_s"] = "35.5", "80.2"
+    results[0]["longest_no_progress_s"] = "nan"  # (the baseline has no watch)
+    assert score(results, MANIFEST)[("cae", "all")]["longest_no_progress"] == pytest.approx(80.2)
+    assert "| 2.00 | 2.00 | 80 |" in suite_table(results, MANIFEST)
 
 
 def test_a_world_outside_the_suite_is_named():

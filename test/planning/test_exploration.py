@@ -165,3 +165,27 @@ def test_the_frontier_carrot_round_a_wall_tip_is_one_the_robot_can_drive_straigh
     assert seen[0] > 3.0 and seen[1] > plain[1]  # past the tip, not as far down its side
     # With nothing in the way the two agree.
     assert np.allclose(carrot(up, robot, 2.0, grid, 0.177), carrot(up, robot, 2.0))
+
+
+def test_a_robot_pressed_against_a_wall_tip_gets_a_carrot_it_will_drive_to():
+    """0.1 m from the tip (nearer than its radius): the carrot keeps the robot's own
+    distance from the wall instead of the radius, and is never nearer than ``least``
+    (the policy driver stops within 0.3 m of its local goal)."""
+    import numpy as np
+
+    from cae_explore.mapping import GridParams, OccupancyGrid
+    from cae_explore.planning.frontier import carrot
+    grid = OccupancyGrid(GridParams(resolution=0.05), origin=(0.0, 0.0), size=(6.0, 6.0))
+    grid.logodds[0:60, 60] = 5.0  # a wall at x = 3.0 m up to its tip at y = 3 m
+    grid.observed[0:60, 60] = True
+    grid._data = None
+    robot = np.array([2.9, 2.9])  # beside the tip, 0.1 m off the wall's cells
+    up = np.column_stack([np.full(6, 2.9), np.linspace(2.9, 3.4, 6)])
+    over = np.column_stack([np.linspace(3.0, 3.5, 6), np.full(6, 3.4)])
+    down = np.column_stack([np.full(6, 3.5), np.linspace(3.2, 2.2, 6)])
+    path = np.vstack([up, over, down])
+    point = carrot(path, robot, 1.2, grid, 0.177, least=0.5)
+    assert np.hypot(*(point - robot)) >= 0.5
+    assert point[1] >= 3.3  # up over the tip, not through it
+    # Without ``least`` a short lookahead leaves it within the driver's 0.3 m tolerance.
+    assert np.hypot(*(carrot(path, robot, 0.2, grid, 0.177) - robot)) < 0.3

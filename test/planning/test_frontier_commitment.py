@@ -1,7 +1,8 @@
 """While following a path to a frontier, the explorer weighs the open candidates against
 the frontier by the same heuristic, and leaves the frontier only for a clearly cheaper one;
-with no frontier left and a candidate open it goes back to the candidates, never
-``unreachable``.
+with no frontier left and a candidate open it goes back to the candidates. ``unreachable``
+only when the map says so: frontiers given up on are tried again first, and a goal the
+map cuts off is declared with candidates still open.
 
 The map: a corridor known up to an L-bend (y 1-3 m, then north at x 6-8 m, unknown
 beyond y 6 m), the goal 14 m beyond the bend, the robot 3 m into the corridor.
@@ -80,3 +81,39 @@ def test_no_frontier_left_with_a_candidate_open_goes_back_to_the_candidates():
     decision = explorer.update(10.1, (*ROBOT, 0.0), scan())
     assert decision.state == "drive" and explorer.outcome is None
 
+
+
+def test_frontiers_given_up_on_are_tried_again_before_unreachable_once_per_progress():
+    explorer = Explorer(GOAL, ExplorerParams())
+    explorer.grid = l_bend_grid()
+    fp = explorer.params.frontier
+    bend = plan_to_frontier(explorer.grid, ROBOT, GOAL, fp)[-1]
+    explorer.state, explorer._frontier_excluded = "frontier", [bend.copy()]
+    t, decision = 0.0, None
+    while t <= fp.give_up_after + 3 * fp.replan_period and explorer.outcome is None:
+        decision = explorer._follow_frontier(t, ROBOT)  # (no candidate open)
+        t += 0.1
+    assert explorer.outcome is None and decision.state == "frontier"
+    assert explorer._frontier_excluded == [] and explorer.frontier_path is not None
+    assert np.hypot(*(explorer.frontier_path[-1] - bend)) < fp.exclusion_radius
+    # Given up on again with no progress since: now the run ends.
+    explorer._frontier_excluded, explorer.frontier_path = [bend.copy()], None
+    start = t
+    while t <= start + fp.give_up_after + 3 * fp.replan_period and explorer.outcome is None:
+        explorer._follow_frontier(t, ROBOT)
+        t += 0.1
+    assert explorer.outcome == "unreachable"
+
+
+def test_a_goal_the_map_cuts_off_is_unreachable_with_candidates_still_open():
+    """The L-bend walled shut: no way over the map reaches the goal, no frontier is left;
+    the candidate open in the corridor does not keep the run going."""
+    explorer = following_a_frontier([0.6, 2.0], closed=True)
+    fp = explorer.params.frontier
+    t = 10.0
+    while explorer.outcome is None and t < 10.0 + 3 * fp.give_up_after:
+        explorer.update(t, (*ROBOT, 0.0), scan())
+        t += 0.1
+    assert explorer.outcome == "unreachable"
+    assert t - 10.0 >= fp.give_up_after
+    assert len(explorer.store.open_indices()) >= 1

@@ -92,3 +92,38 @@ def test_parameters_are_checked():
         SafetyParams(stale_after=0.0)
     with pytest.raises(ParameterError, match="safety.margin"):
         SafetyParams(margin=-0.1)
+
+
+def test_a_robot_wedged_against_a_wall_backs_off_then_the_controller_has_it_again():
+    """Asked to drive and blocked for back_off_after s with no drive between (creeping and
+    turning do not count), the layer backs the robot straight off for back_off_time."""
+    layer = SafetyLayer()
+    tip = np.array([[0.2, 0.05], [0.22, -0.05]])  # a wall's tip right in front
+    commands = [(0.01 if k % 2 else 0.3, 1.0 if k % 2 else 0.0) for k in range(40)]
+    out = [layer.filter(10.0 + 0.1 * k, v, w, tip, 10.0 + 0.1 * k, 10.0 + 0.1 * k)
+           for k, (v, w) in enumerate(commands)]
+    backing = [k for k, (v, _) in enumerate(out) if v < -1e-9]
+    p = SafetyParams()
+    assert backing and backing[0] * 0.1 >= p.back_off_after - 1e-9
+    assert all(out[k] == (-p.back_off_speed, 0.0) for k in backing)
+    assert layer.last_reason in ("blocked", "backing off")
+    assert len(backing) == pytest.approx(p.back_off_time / 0.1, abs=1)
+    assert out[-1][0] >= -1e-9  # after the back-off: the controller's (blocked) command again
+
+
+def test_no_back_off_when_behind_is_blocked_or_the_robot_drove_meanwhile():
+    p = SafetyParams()
+    boxed = np.array([[0.2, 0.0], [-0.2, 0.0]])  # a wall in front and one behind
+    layer = SafetyLayer()
+    out = [layer.filter(10.0 + 0.1 * k, 0.3, 0.0, boxed, 10.0 + 0.1 * k, 10.0 + 0.1 * k)
+           for k in range(40)]
+    assert all(v == 0.0 for v, _ in out)
+    # Blocked now and then, driving freely between: never wedged.
+    layer, tip = SafetyLayer(), np.array([[0.2, 0.0]])
+    for k in range(40):
+        points = tip if k % 10 < 5 else np.zeros((0, 2))
+        v, _ = layer.filter(10.0 + 0.1 * k, 0.3, 0.0, points, 10.0 + 0.1 * k, 10.0 + 0.1 * k)
+        assert v >= 0.0
+    with pytest.raises(ParameterError, match="safety.back_off_after"):
+        SafetyParams(back_off_after=0.0)
+    assert p.back_off_speed * p.back_off_time <= 0.3  # at most nav2's BackUp distance

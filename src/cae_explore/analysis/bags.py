@@ -51,6 +51,13 @@ def typestore():
     return store
 
 
+def stall_fields(explorer, time_s):
+    """The ExplorationStatus fields of the explorer's stall watch at ``time_s``, as a dict."""
+    since, longest, stalls, recovery, outcome = explorer.stall_report(time_s)
+    return {"since_progress": float(since), "longest_no_progress": float(longest),
+            "stalls": int(stalls), "recovery": recovery, "recovery_outcome": outcome}
+
+
 class RunBagWriter:
     """Writes a headless run's odometry and status as a ROS 1 bag."""
 
@@ -117,7 +124,7 @@ class RunBagWriter:
             matches_refused=int(sum(explorer.matcher.refused.values())),
             candidates_open=int(len(explorer.store.open_indices())),
             map_area=float(explorer.grid.known_area()),
-            turn=float(turn) if wp is None else 0.0)
+            turn=float(turn) if wp is None else 0.0, **stall_fields(explorer, time_s))
         self._write(self.status, time_s, msg)
 
     def write_contact(self, time_s, collision, position):
@@ -262,7 +269,10 @@ def read_bag(path):
            "collisions": _contacts(topics, contacts, truth, peds, end, outcome,
                                    float(info.get("robot_radius", TURTLEBOT2.radius))),
            "min_clearance_m": float("nan"),
-           "wall_s": float("nan"), "pose_error_m": float("nan")}  # (no map pose in bags)
+           "wall_s": float("nan"), "pose_error_m": float("nan"),  # (no map pose in bags)
+           # (A bag recorded before the stall watch has neither.)
+           "stalls": int(getattr(status, "stalls", -1)),
+           "longest_no_progress_s": round(float(getattr(status, "longest_no_progress", "nan")), 1)}
     built = None
     if grid is not None and grid.info.width * grid.info.height == len(grid.data) > 0:
         built = (np.asarray(grid.data, np.int8).reshape(grid.info.height, grid.info.width),

@@ -4,11 +4,14 @@
 reached and the shortest way's length; ``results.csv`` (``cae-explore bench``) holds the
 trials. Per method: the share of reachable trials reached, of unreachable ones declared
 ``unreachable`` (and how many of the reachable ones were declared so: wrongly), time-outs,
-collisions, and the distance driven over the Dijkstra baseline's on the same world (its
+collisions, the distance driven over the Dijkstra baseline's on the same world (its
 mean over its reached trials; the shortest way's length where the baseline did not run or
-reach), median and worst over the reached trials; then the same per kind of world.
+reach), median and worst over the reached trials, and the longest time any trial went
+without progress (the explorer's progress watch; ``-`` where not measured); then the same
+per kind of world.
 """
 import csv
+import math
 import statistics
 from collections import defaultdict
 
@@ -47,6 +50,10 @@ def score(results, manifest):
         sealed = [t for t in trials if not int(truth[t["world"]]["reachable"])]
         ratios = [float(t["distance_m"]) / reference(t["world"])
                   for t in reachable if t["outcome"] == "reached"]
+        # (Rows from before the watch, and the baseline's, have none: NaN or missing.)
+        stalls = [float(t["longest_no_progress_s"]) for t in trials
+                  if t.get("longest_no_progress_s") not in (None, "")]
+        stalls = [v for v in stalls if math.isfinite(v)]
         table[key] = {
             "trials": len(trials),
             "reachable": len(reachable),
@@ -58,6 +65,7 @@ def score(results, manifest):
             "collisions": sum(int(t["collisions"]) > 0 for t in trials),
             "median_ratio": statistics.median(ratios) if ratios else float("nan"),
             "worst_ratio": max(ratios) if ratios else float("nan"),
+            "longest_no_progress": max(stalls) if stalls else float("nan"),
         }
     return table
 
@@ -67,8 +75,8 @@ def suite_table(results, manifest):
     table = score(results, manifest)
     head = ("| method | kind | trials | reachable reached | unreachable declared | "
             "wrongly unreachable | time-outs | collisions | distance / Dijkstra's, median | "
-            "worst |")
-    lines = [head, "|" + "---|" * 10]
+            "worst | longest without progress, s |")
+    lines = [head, "|" + "---|" * 11]
     kinds = sorted({k for _, k in table} - {"all"})
     for method in sorted({m for m, _ in table}):
         for kind in ["all"] + kinds:
@@ -77,7 +85,9 @@ def suite_table(results, manifest):
                 continue
             reached = f"{s['reached']}/{s['reachable']}" if s["reachable"] else "-"
             declared = f"{s['declared']}/{s['unreachable']}" if s["unreachable"] else "-"
+            longest = s["longest_no_progress"]
+            longest = f"{longest:.0f}" if math.isfinite(longest) else "-"
             lines.append(f"| {method} | {kind} | {s['trials']} | {reached} | {declared} | "
                          f"{s['wrongly_declared']} | {s['timeouts']} | {s['collisions']} | "
-                         f"{s['median_ratio']:.2f} | {s['worst_ratio']:.2f} |")
+                         f"{s['median_ratio']:.2f} | {s['worst_ratio']:.2f} | {longest} |")
     return "\n".join(lines) + "\n"

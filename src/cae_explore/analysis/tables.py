@@ -6,17 +6,19 @@ from collections import defaultdict
 import numpy as np
 
 FIELDS = ["world", "method", "seed", "outcome", "reached", "time_s", "distance_m", "candidates",
-          "map_area_m2", "collisions", "min_clearance_m", "wall_s", "pose_error_m"]
+          "map_area_m2", "collisions", "min_clearance_m", "wall_s", "pose_error_m", "stalls",
+          "longest_no_progress_s"]
+# Measured later than the rest: a row from a table made before may lack them (NaN).
+LATER_FIELDS = ("pose_error_m", "stalls", "longest_no_progress_s")
 
 
 def write_results(rows, path):
-    """Write trial rows (dicts with FIELDS; ``pose_error_m`` may be missing, from a table
-    made before it was measured: NaN) as CSV."""
+    """Write trial rows (dicts with FIELDS; those of LATER_FIELDS may be missing) as CSV."""
     with open(path, "w", newline="") as f:
         writer = csv.DictWriter(f, FIELDS)
         writer.writeheader()
         for row in rows:
-            writer.writerow({k: row.get(k, float("nan")) if k == "pose_error_m" else row[k]
+            writer.writerow({k: row.get(k, float("nan")) if k in LATER_FIELDS else row[k]
                              for k in FIELDS})
 
 

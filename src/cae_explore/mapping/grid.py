@@ -104,6 +104,7 @@ class OccupancyGrid:
         self.hit_sum = np.zeros((h, w, 2), np.float32)
         self.hit_count = np.zeros((h, w), np.float32)
         self._data = None  # to_msg_data() of the current contents, built on demand
+        self._known_cells = None  # its count of known cells, counted on demand
         self._mark = None  # per-cell scratch of update(), all zero between calls
 
     @property
@@ -187,21 +188,29 @@ class OccupancyGrid:
         """``(N, 2)`` mean hit positions of the cells ``(iy, ix)`` ``(N,)`` each, m: where
         in each cell the scans saw the surface (the cell's centre if none did)."""
         iy, ix = np.asarray(iy, np.int64), np.asarray(ix, np.int64)
-        cells = iy * self.logodds.shape[1] + ix  # flat takes: a match asks for thousands
+        return self.wall_points_of(iy * self.logodds.shape[1] + ix)
+
+    def wall_points_of(self, cells):
+        """:meth:`wall_points` of the cells of flat indices ``cells`` ``(N,)`` (row-major
+        into ``(H, W)``): flat takes, as a match asks for thousands."""
+        cells = np.asarray(cells, np.int64)
         count = self.hit_count.reshape(-1).take(cells)
         out = self.hit_sum.reshape(-1, 2).take(cells, axis=0) / np.maximum(count, 1.0)[:, None]
         none = count == 0
         if none.any():
-            out[none] = self.origin + (np.column_stack([ix[none], iy[none]]) + 0.5) * self.resolution
+            iy, ix = np.divmod(cells[none], self.logodds.shape[1])
+            out[none] = self.origin + (np.column_stack([ix, iy]) + 0.5) * self.resolution
         return out
 
     def logodds_at(self, xy):
         """``(N,)`` log-odds of the cells of the points ``xy`` ``(N, 2)`` (m); 0 (unknown)
         off the grid."""
         iy, ix, inside = self._cells(xy)
-        out = np.zeros(len(inside))
-        out[inside] = self.logodds[iy[inside], ix[inside]]
-        return out
+        if self.logodds.size == 0:
+            return np.zeros(len(inside))
+        # (Flat takes, every point at once: people detection asks for a whole scan.)
+        cells = np.where(inside, iy * self.logodds.shape[1] + ix, 0)
+        return np.where(inside, self.logodds.reshape(-1).take(cells), 0.0).astype(np.float64)
 
     def observed_at(self, xy):
         """``(N,)`` bool: whether the cell of each point ``xy`` ``(N, 2)`` (m) has been seen
@@ -224,6 +233,18 @@ class OccupancyGrid:
         h, w = self.logodds.shape
         ix = ((x - self.origin[0]) / self.resolution).astype(np.int64)
         iy = ((y - self.origin[1]) / self.resolution).astype(np.int64)
+        if clip:
+            np.minimum(np.maximum(ix, 0, out=ix), w - 1, out=ix)
+            np.minimum(np.maximum(iy, 0, out=iy), h - 1, out=iy)
+        iy *= w
+        iy += ix
+        return iy
+
+    def _cell_index(self, col, row, clip=True):
+        """:meth:`_flat_index` of points already in cell units from the origin, ``(N,)``
+        each (the column and row as floats)."""
+        h, w = self.logodds.shape
+        ix, iy = col.astype(np.int64), row.astype(np.int64)
         if clip:
             np.minimum(np.maximum(ix, 0, out=ix), w - 1, out=ix)
             np.minimum(np.maximum(iy, 0, out=iy), h - 1, out=iy)
@@ -267,13 +288,20 @@ class OccupancyGrid:
         keep = reach > 0
         if not keep.all():
             dx, dy, length, reach = dx[keep], dy[keep], length[keep], reach[keep]
-        n = np.floor(reach / res).astype(np.int64) + 2  # k * res for k <= reach / res, and reach
+        # In cell units from here (the samples are the most numerous arrays of an update:
+        # every scale and shift done per ray, not per sample).
+        reach = reach / res
+        n = np.floor(reach).astype(np.int64) + 2  # k cells for k <= reach, and reach
         owner = np.arange(len(n)).repeat(n)
-        k = np.arange(len(owner))
+        k = np.arange(len(owner), dtype=np.float64)
         k -= (n.cumsum() - n).repeat(n)
-        along = np.minimum(k * res, reach.take(owner))
-        frac = along / np.maximum(length, 1e-12).take(owner)
-        return self._flat_index(ox + frac * dx.take(owner), oy + frac * dy.take(owner), clip)
+        along = np.minimum(k, reach.take(owner), out=k)
+        length = np.maximum(length, 1e-12)
+        col = along * (dx / length).take(owner)
+        col += (ox - self.origin[0]) / res
+        row = along * (dy / length).take(owner)
+        row += (oy - self.origin[1]) / res
+        return self._cell_index(col, row, clip)
 
     def _grow(self, x, y):
         """Enlarge the grid (keeping its contents) so that every point ``x, y`` (m) fits."""
@@ -311,12 +339,19 @@ class OccupancyGrid:
             out = np.full(self.logodds.shape, -1, np.int8)
             out[self.observed & (self.logodds <= self.params.free_threshold_logodds)] = 0
             out[self.observed & (self.logodds >= self.params.occupied_logodds)] = 100
-            self._data = out
+            self._data, self._known_cells = out, None
         return self._data
 
-    def known_area(self):
-        """Known area in m^2: (free + occupied cells) x resolution^2, as the paper counts."""
-        return float(np.count_nonzero(self.to_msg_data() != -1)) * self.resolution ** 2
+    def known_area(self, current_only=False):
+        """Known area in m^2: (free + occupied cells) x resolution^2, as the paper counts.
+        ``current_only``: None unless the export (:meth:`to_msg_data`) is current, when
+        the area costs nothing (else it costs building the export)."""
+        if current_only and (self._data is None or self._data.shape != self.logodds.shape):
+            return None
+        data = self.to_msg_data()
+        if self._known_cells is None:
+            self._known_cells = int(np.count_nonzero(data != -1))
+        return float(self._known_cells) * self.resolution ** 2
 
     def value_at(self, xy):
         """OccupancyGrid values (-1, 0, 100) at world points ``(P, 2)``; -1 off the grid."""
@@ -378,7 +413,7 @@ class OccupancyGrid:
         grid.was_free = free.copy()
         grid.hit_sum = np.zeros(free.shape + (2,), np.float32)
         grid.hit_count = np.zeros(free.shape, np.float32)
-        grid._data = None
+        grid._data = grid._known_cells = None
         return grid
 
 

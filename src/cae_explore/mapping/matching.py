@@ -38,6 +38,7 @@ none); they were set with the TurtleBot2 odometry profile
 (:data:`cae_explore.sim.robot.TURTLEBOT2_ODOMETRY`) on the corridor and cafeteria worlds,
 seeds 0-4, and last on the corridor's seeds 100-104 (``experiments/scan_matching/``).
 """
+import functools
 import math
 from dataclasses import dataclass
 
@@ -316,8 +317,11 @@ def scan_normals(points, index, span, neighbours=4, max_flatness=0.5):
         return normals, valid
     # Window sums of x, y, xx, xy, yy over [i - k, i + k] from cumulative sums.
     x, y = points[:, 0], points[:, 1]
-    cum = np.zeros((n + 1, 5))
-    np.cumsum(np.column_stack([x, y, x * x, x * y, y * y]), axis=0, out=cum[1:])
+    cum = np.empty((5, n + 1))  # (rows: one cumulative sum each, filled in place)
+    cum[:, 0] = 0.0
+    for row, values in enumerate((x, y, x * x, x * y, y * y)):
+        np.cumsum(values, out=cum[row, 1:])
+    cum = cum.T
     i = index[valid]
     sums = (cum[i + k + 1] - cum[i - k]) / (2 * k + 1)
     mx, my = sums[:, 0], sums[:, 1]
@@ -334,6 +338,15 @@ def scan_normals(points, index, span, neighbours=4, max_flatness=0.5):
     return normals, valid
 
 
+@functools.lru_cache(maxsize=8)
+def _disc(r):
+    """``(dx, dy)`` ``(K,)`` int: the cell offsets within ``r + 0.5`` cells of a cell (made
+    once per radius: a match asks every scan)."""
+    dy, dx = np.mgrid[-r:r + 1, -r:r + 1]
+    keep = np.hypot(dx, dy) <= r + 0.5
+    return dx[keep], dy[keep]
+
+
 def nearest_walls(grid, xy, radius):
     """``(walls (N, 2), found (N,))``: for each point ``xy`` ``(N, 2)`` (m), where the scans
     saw the wall (:meth:`OccupancyGrid.wall_points`) in the nearest occupied cell within
@@ -343,9 +356,7 @@ def nearest_walls(grid, xy, radius):
     the map: a match pairs a hundred or two hits."""
     res = grid.resolution
     r = int(math.ceil(radius / res))
-    dy, dx = np.mgrid[-r:r + 1, -r:r + 1]
-    keep = np.hypot(dx, dy) <= r + 0.5
-    dx, dy = dx[keep], dy[keep]
+    dx, dy = _disc(r)
     h, w = grid.logodds.shape
     cell = np.floor((xy - grid.origin) / res).astype(np.int64)
     # (N, K) flat indices of the candidate cells; points whose disc crosses the grid's
@@ -366,15 +377,16 @@ def nearest_walls(grid, xy, radius):
     found = np.zeros(len(xy), bool)
     if len(owner) == 0:
         return walls, found
-    cells = flat[owner, which]
-    points = grid.wall_points(cells // w, cells % w)
-    d2 = np.sum((points - xy[owner]) ** 2, axis=1)
+    points = grid.wall_points_of(flat[owner, which])
+    gap = points - xy.take(owner, axis=0)
+    d2 = gap[:, 0] * gap[:, 0] + gap[:, 1] * gap[:, 1]
     # Each point's nearest: the least d2 of its run (a reduceat, not a sort, as the runs
     # are contiguous), the run's first entry at that least.
-    new_run = np.r_[True, owner[1:] != owner[:-1]]
+    new_run = np.concatenate(([True], owner[1:] != owner[:-1]))
     least = np.minimum.reduceat(d2, np.flatnonzero(new_run))
     best = np.flatnonzero(d2 == least[np.cumsum(new_run) - 1])
-    best = best[np.r_[True, owner[best][1:] != owner[best][:-1]]]
+    first = owner.take(best)
+    best = best[np.concatenate(([True], first[1:] != first[:-1]))]
     best = best[d2[best] <= radius * radius]
     walls[owner[best]] = points[best]
     found[owner[best]] = True

@@ -116,6 +116,11 @@ class DijkstraFollower:
         self.state, self.outcome, self.waypoint = DRIVE, None, None
         self.trajectory, self.distance, self._progress = [], 0.0, 0
         self.blacklist = []
+        self.recoveries = []  # (no stall watch: it follows a path planned on the true map)
+
+    def stall_report(self, time):
+        """As the explorer's; not measured (NaN times)."""
+        return math.nan, math.nan, 0, "", ""
 
     def update(self, time, odom_pose, beams):
         if self.state == DONE:

@@ -49,12 +49,16 @@ from ..mapping.matching import MatchParams, ScanMatcher
 from ..params import check_choice, check_number
 from ..perception import ClusterParams, PoiParams, cluster_candidates, gdae_points
 from ..perception.people import PeopleParams, detect_people
-from .frontier import FrontierParams, carrot, plan_to_frontier, plan_to_frontier_through
+from .frontier import (FrontierParams, carrot, plan_to_frontier, plan_to_frontier_through,
+                       plan_to_goal)
 from .position_window import PositionWindow
 from .selection import SelectionParams, candidate_costs, point_costs
+from .progress import ProgressMonitor, ProgressParams
 from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 
 SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
+# The recovery ladder from a stall (see Explorer._recover), one rung per stall in a row.
+RECOVERY_STEPS = ("switch", "frontier", "back_off", "blacklist")
 MATCH_PEOPLE = PeopleParams()  # person-sized segments, as the tracker finds them
 
 
@@ -73,6 +77,11 @@ class ExplorerParams:
         blacklist_radius: radius of the area given up on at a local optimum.
         look_around_time: how long to turn on the spot when no candidate is open.
         waypoint_timeout: give up on one waypoint after this long (GDAE: 700 steps).
+        progress: the stall watch (:class:`~.progress.ProgressParams`): no progress in the
+            map distance to the goal, the known area or the best candidate's cost for its
+            window, whatever the robot does, takes the next step of the recovery ladder.
+        back_off_distance: the ladder's ``back_off`` drives back along the robot's own
+            track to its last point this far from the robot, m (our choice).
         map_update_distance, map_update_angle (rad), map_update_period: a scan goes into
             the map only when the robot has moved or turned this much, or this long has
             passed, since the last one that did (gmapping's linearUpdate, angularUpdate
@@ -95,6 +104,7 @@ class ExplorerParams:
     blacklist_radius: float = 1.5
     look_around_time: float = 8.0
     waypoint_timeout: float = 60.0
+    back_off_distance: float = 2.0
     map_update_distance: float = 0.0
     map_update_angle: float = 0.0
     map_update_period: float = 0.0
@@ -105,12 +115,14 @@ class ExplorerParams:
     grid: GridParams = field(default_factory=GridParams)
     matching: MatchParams = field(default_factory=MatchParams)
     frontier: FrontierParams = field(default_factory=FrontierParams)
+    progress: ProgressParams = field(default_factory=ProgressParams)
 
     def __post_init__(self):
         check_choice("explorer.method", self.method, {"cae", "gdae"})
         for name in ("goal_tolerance", "reach_radius", "goal_sight_range", "reselect_period",
                      "progress_timeout", "progress_delta", "frozen_window", "frozen_spread",
-                     "blacklist_radius", "look_around_time", "waypoint_timeout"):
+                     "blacklist_radius", "look_around_time", "waypoint_timeout",
+                     "back_off_distance"):
             check_number(f"explorer.{name}", getattr(self, name), 0, 1e6, low_open=True)
         check_number("explorer.map_update_distance", self.map_update_distance, 0, 10, "m")
         check_number("explorer.map_update_angle", self.map_update_angle, 0, math.pi, "rad")
@@ -134,6 +146,13 @@ class Decision:
     waypoint: object = None
     turn: float = 0.0
     outcome: str = None
+
+
+def path_left(path, xy):
+    """m of the path ``(K, 2)`` left from its vertex nearest ``xy`` ``(2,)`` to its end."""
+    path = np.asarray(path, np.float64)
+    nearest = int(np.argmin(np.hypot(*(path - xy).T)))
+    return float(np.hypot(*np.diff(path[nearest:], axis=0).T).sum())
 
 
 class Explorer:
@@ -167,6 +186,12 @@ class Explorer:
         self._mapped_at = None         # (time, x, y, yaw) of the last scan put in the map
         self.frontier_path = None      # (K, 2) while following a path to a frontier
         self._frontier_excluded = []   # frontier targets reached or given up on
+        self._frontier_arrived = []  # those of them reached: looked at from up close, and
+        # still frontiers, they are no way on (never forgotten, see _forget_exclusions)
+        self._forgot_at = None  # time the exclusions were last forgotten (None: never)
+        self._path_to_goal = False  # the path followed leads to the goal, not a frontier
+        self._sealed_since = None  # time since which no way over the map reaches the goal
+        self._sealed_checked = -math.inf  # time of the last frontier plan checking that
         self._frontier_planned = self._frontier_since = -math.inf
         self._frontier_committed = False  # escaping a local optimum: follow to the end
         self._frontier_failing_since = None  # time of the first of the plans in a row that
@@ -175,6 +200,10 @@ class Explorer:
         # a frontier only through once-free occupied cells (None: the last plan did not)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
         self._costs_memo = None  # (key, map data, costs) of the last open_costs call
+        self.progress = None  # ProgressMonitor, from the first update
+        self._measured = {}  # progress measures taken since the last update's watch
+        self.recoveries = []  # [time s, step, outcome]: each recovery step from a stall;
+        # outcome None while it runs, then "progress" or "stalled" (the next step taken)
 
     # ------------------------------------------------------------------ public
 
@@ -191,6 +220,11 @@ class Explorer:
         if self.state == DONE:
             return Decision(DONE, outcome=self.outcome)
         hits = beams.points()
+        # The known area, for the stall watch, while the last scans' export is current
+        # (before this scan goes into the map): then it costs nothing.
+        area = self.grid.known_area(current_only=True)
+        if area is not None:
+            self._measured["known_area"] = area
         # One heavy job per scan: an update that ranks the candidates (the map distances,
         # about 2-4 ms), to check for a cheaper one or to select, uses its scan for nothing
         # else (no match, about 2 ms, no map update; a check takes no new candidates
@@ -230,11 +264,15 @@ class Explorer:
         # before any ask in the same scan).
         goal_in_sight = functools.lru_cache(maxsize=None)(
             lambda: self._goal_in_sight(robot, beams, pose))
+        if self._watch_progress(time):
+            self._recover(time, robot)
+        if self._map_says_unreachable(time, robot):
+            return self.finish("unreachable")
         if self.state == FRONTIER:
             if checking:
                 self._checked_at = time
             if goal_in_sight() or self._leave_frontier(checking, robot):
-                self.frontier_path, self._frontier_committed = None, False
+                self._drop_path()
                 self.state = SELECT
             else:
                 decision = self._follow_frontier(time, robot)
@@ -282,10 +320,89 @@ class Explorer:
                self.store.state.tobytes(), len(self.blacklist))
         memo = self._costs_memo
         if memo is None or memo[0] != key or memo[1] is not data:
-            costs = candidate_costs(self.params.selection, self.store, idx, robot, self.goal,
-                                    self.grid, self.blacklist)
+            ranking = candidate_costs(self.params.selection, self.store, idx, robot,
+                                      self.goal, self.grid, self.blacklist, detail=True)
+            costs = ranking.costs
             self._costs_memo = memo = (key, data, costs)
+            # (The best candidate's cost without its robot distance: driving toward any
+            # candidate is no progress.)
+            self._measured.update(goal_distance=ranking.to_goal, best_cost=float(
+                (costs - ranking.near).min()) if len(costs) else None)
         return idx, memo[2]
+
+    def stall_report(self, time):
+        """``(since_progress s, longest_no_progress s, stalls, recovery, recovery_outcome)``
+        for the status (zeros and "" before the first update and without stalls)."""
+        if self.progress is None:
+            return 0.0, 0.0, 0, "", ""
+        since = self.progress.since_progress(time)
+        last = self.recoveries[-1] if self.recoveries else ["", "", ""]
+        return (since, max(self.progress.longest_gap, since), len(self.recoveries), last[1],
+                "" if not self.recoveries else (last[2] or "running"))
+
+    def _watch_progress(self, time):
+        """Take the progress measures at hand (those of the last scans' rankings, and
+        the known area of the last export); returns whether the robot is stalled (no
+        measure improved for the window)."""
+        if self.progress is None:
+            self.progress = ProgressMonitor(self.params.progress, time)
+        measures, self._measured = self._measured, {}
+        to_goal = measures.get("goal_distance")
+        if to_goal is not None:
+            sealed = not math.isfinite(to_goal)
+            self._sealed_since = (self._sealed_since if self._sealed_since is not None
+                                  else time) if sealed else None
+        if self.state == FRONTIER and self.frontier_path is not None:
+            path = self.frontier_path
+            # (Keyed by the frontier's metre cell: a re-plan moves it by centimetres.)
+            measures["frontier"] = (tuple(np.round(path[-1]).astype(int)),
+                                    path_left(path, self.pose[:2]))
+        last = self.recoveries[-1] if self.recoveries else None
+        if self.progress.observe(time, **measures) and last is not None and last[2] is None:
+            last[2] = "progress"
+        return self.progress.stalled(time, since=-math.inf if last is None else last[0])
+
+    def _recover(self, time, robot):
+        """A stall: the next step of the ladder (the first after progress). A frontier
+        being followed is given up on (excluded) whatever the step. ``switch``: the
+        waypoint fails, and select anew; ``frontier``: blacklist round the robot and follow the map to the
+        frontier that best leads to the goal (an escape); ``back_off``: drive back along
+        the robot's own track (``back_off_distance``), then select; ``blacklist``: a
+        twice as wide area round the robot is given up on, and select. (Frontiers given
+        up on are tried again only before ``unreachable``: :meth:`_forget_exclusions`.)"""
+        last = self.recoveries[-1] if self.recoveries else None
+        if last is not None and last[2] is None:
+            last[2] = "stalled"
+        climb = last is not None and last[2] == "stalled"
+        step = RECOVERY_STEPS[(RECOVERY_STEPS.index(last[1]) + 1) % len(RECOVERY_STEPS)
+                              if climb else 0]
+        self.recoveries.append([float(time), step, None])
+        self._history.clear()
+        if self.state == FRONTIER and self.frontier_path is not None:
+            self._frontier_excluded.append(self.frontier_path[-1].copy())
+        self._drop_path()
+        if step == "frontier":
+            self._escape(time, robot)
+            return
+        if step == "back_off":
+            self.waypoint, self.waypoint_id = self._track_back(robot), None
+            self._begin_drive(time)
+            return
+        self._set_waypoint_state(FAILED)
+        if step == "blacklist":
+            r = 2.0 * self.params.blacklist_radius
+            self.blacklist.append((robot[0], robot[1], r))
+            self.store.fail_area(robot, r)
+        self.state = SELECT
+
+    def _track_back(self, robot):
+        """``(2,)`` the last point of the robot's track at least ``back_off_distance``
+        from it (the first point when none is), m."""
+        reach = self.params.back_off_distance
+        for _, x, y in reversed(self.trajectory):
+            if math.hypot(x - robot[0], y - robot[1]) >= reach:
+                return np.array([x, y])
+        return np.array(self.trajectory[0][1:])
 
     def _match(self, time, odom_pose, beams, hits):
         """The scan-matched map pose, from the hits that are not on people: a person
@@ -371,7 +488,7 @@ class Explorer:
                                 self._frontier_excluded)
         if path is not None:
             self.state, self._frontier_committed = FRONTIER, True
-            self.frontier_path = path
+            self.frontier_path, self._path_to_goal = path, False
             self._frontier_since = self._frontier_planned = self._frontier_moved = time
             self._frontier_anchor = robot.copy()
 
@@ -465,7 +582,7 @@ class Explorer:
         escape never ends the run."""
         p, fp = self.params, self.params.frontier
         path = self.frontier_path
-        if path is not None:
+        if path is not None and not self._path_to_goal:
             target = path[-1]
             arrived = np.hypot(*(target - robot)) < p.reach_radius
             if np.hypot(*(robot - self._frontier_anchor)) > fp.stall_distance:
@@ -474,10 +591,12 @@ class Explorer:
             overdue = time - self._frontier_since > p.waypoint_timeout
             if arrived or overdue or stalled:  # mapped, or cannot be reached: never again
                 self._frontier_excluded.append(target.copy())
+                if arrived:
+                    self._frontier_arrived.append(target.copy())
                 path = None
                 if self._frontier_committed and not arrived:  # the escape failed: back
-                    self.frontier_path, self._frontier_committed = None, False  # to the
-                    self.state = SELECT  # candidates
+                    self._drop_path()  # to the candidates
+                    self.state = SELECT
                     return None
                 # An escape that arrived goes on from frontier to frontier while no
                 # candidate is clearly cheaper (see _leave_frontier): at the car park's
@@ -487,19 +606,24 @@ class Explorer:
                 time - self._frontier_planned < fp.replan_period:
             return Decision(LOOK_AROUND, turn=1.0)  # turn and look while waiting to retry
         if path is None or time - self._frontier_planned >= fp.replan_period:
-            new, vacated = plan_to_frontier_through(self.grid, robot, self.goal, fp,
-                                                    self._frontier_excluded)
+            if self._path_to_goal:  # (the goal's way found before unreachable: see _way_on)
+                new, vacated = self._plan_to_goal(robot), False
+            else:
+                new, vacated = plan_to_frontier_through(self.grid, robot, self.goal, fp,
+                                                        self._frontier_excluded)
             self._frontier_planned = time
             if not vacated:
                 self._vacated_since = None
             elif self._vacated_since is None:
                 self._vacated_since = time
             elif time - self._vacated_since >= fp.vacated_give_up:
-                return self.finish("unreachable")  # only through walls, for too long
+                if not self._way_on(time, robot):
+                    return self.finish("unreachable")  # only through walls, for too long
+                new = self.frontier_path
             if new is None and (self._frontier_committed or len(self.store.open_indices())):
                 # An escape with nowhere to go, or no frontier with a candidate open:
                 # back to the candidates (never unreachable with one open).
-                self.frontier_path, self._frontier_committed = None, False
+                self._drop_path()
                 self.state = SELECT
                 return None
             if new is None:
@@ -511,7 +635,9 @@ class Explorer:
                 if time - self._frontier_failing_since < fp.give_up_after:
                     self.state = FRONTIER
                     return Decision(LOOK_AROUND, turn=1.0)
-                return self.finish("unreachable")
+                if not self._way_on(time, robot):
+                    return self.finish("unreachable")
+                new = self.frontier_path
             self._frontier_failing_since = None
             if path is None or np.hypot(*(new[-1] - path[-1])) > fp.exclusion_radius:
                 self._frontier_since = time  # a new target: its own time allowance
@@ -519,9 +645,84 @@ class Explorer:
             path = new
         self.frontier_path = path
         self.state = FRONTIER
-        self.waypoint = carrot(path, robot, fp.lookahead, self.grid, fp.robot_radius)
+        self.waypoint = carrot(path, robot, fp.lookahead, self.grid, fp.robot_radius,
+                               fp.carrot_min)
         self.waypoint_id = None
         return Decision(FRONTIER, waypoint=self.waypoint.copy())
+
+    def _map_says_unreachable(self, time, robot):
+        """Whether the built map shows the goal cut off: for ``frontier.give_up_after``
+        every ranking found no way from the robot to the goal over the map (unknown cells
+        passable, at the rankings' coarse cell), and at the frontier plans' finer cell
+        neither a frontier (the frontiers given up on forgotten) nor the goal can be
+        reached (checked each ``frontier.replan_period`` meanwhile; in a small world all
+        mapped, a robot between pillars had no way at the coarse cell). In a sealed room
+        the candidates inside had kept the robot circling it for up to 450 s."""
+        fp = self.params.frontier
+        if self._sealed_since is None or time - self._sealed_since < fp.give_up_after:
+            return False
+        if time - self._sealed_checked < fp.replan_period:
+            return False
+        self._sealed_checked = time
+        return (plan_to_frontier(self.grid, robot, self.goal, fp, self._frontier_arrived) is None
+                and plan_to_goal(self.grid, robot, self.goal, fp,
+                                 self.params.goal_tolerance) is None)
+
+    def _way_on(self, time, robot):
+        """Before ``unreachable`` (no frontier left): whether the map still shows a way on,
+        which is then taken: a frontier given up on, tried again
+        (:meth:`_forget_exclusions`), or the goal itself over the known free cells (a
+        small world all mapped, the goal in it: the candidates were used up before the
+        robot got there)."""
+        if self._forget_exclusions(time, robot):
+            return True
+        path = self._plan_to_goal(robot)
+        if path is None or len(path) < 2:
+            return False
+        self._follow_path(time, robot, path, to_goal=True)
+        self._frontier_failing_since = self._vacated_since = None
+        return True
+
+    def _plan_to_goal(self, robot):
+        """A path over the known free cells to within half the goal tolerance of the goal
+        (the driver stops 0.3 m short of its carrot: still within the tolerance), or None."""
+        return plan_to_goal(self.grid, robot, self.goal, self.params.frontier,
+                            0.5 * self.params.goal_tolerance)
+
+    def _drop_path(self):
+        """No path followed any more (back to the candidates, or a new plan to come)."""
+        self.frontier_path, self._frontier_committed, self._path_to_goal = None, False, False
+
+    def _follow_path(self, time, robot, path, to_goal=False):
+        """Follow ``path`` ``(K, 2)`` from now on (the frontier state's follower), to a
+        frontier or, ``to_goal``, to the goal (re-planned so, and never excluded)."""
+        self._path_to_goal = to_goal
+        self.frontier_path = path
+        self._frontier_since = self._frontier_planned = self._frontier_moved = time
+        self._frontier_anchor = robot.copy()
+
+    def _forget_exclusions(self, time, robot):
+        """Before ``unreachable``: whether the map still has a frontier once the frontiers
+        given up on (stalled or overdue, not those reached) are forgotten, which then are
+        (and the path to it is taken). Given up on is not for good: a frontier stalled at
+        a wall's tip on the way was the only way out of a maze, and the goal was declared
+        unreachable with it open. A frontier reached and still one (a corner of a sealed
+        box no beam reaches) stays excluded. Once per progress: forgetting again with no
+        progress since the last time ends the run."""
+        if len(self._frontier_excluded) == len(self._frontier_arrived):
+            return False
+        progressed = -math.inf if self.progress is None else self.progress.last_progress
+        if self._forgot_at is not None and progressed <= self._forgot_at:
+            return False
+        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
+                                self._frontier_arrived)
+        if path is None:
+            return False
+        self._frontier_excluded = [p.copy() for p in self._frontier_arrived]
+        self._forgot_at = time
+        self._frontier_failing_since = self._vacated_since = None
+        self._follow_path(time, robot, path)
+        return True
 
     def _begin_drive(self, time):
         if self.state == LOOK_AROUND:

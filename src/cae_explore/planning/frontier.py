@@ -48,6 +48,11 @@ class FrontierParams:
         lookahead: the waypoint is this far along the path (the carrot the controller
             drives to), or nearer where the straight way there would pass an occupied
             cell within robot_radius (round a wall's tip).
+        carrot_min: a carrot nearer the robot than this is moved on along the path to a
+            point at least this far, clear way or not: the policy driver stops within
+            0.3 m of its local goal (``policy.goal_tolerance``), and a robot pressed
+            against a maze's wall tip with its carrot 0.29 m away stood for 40 s, until
+            the frontier was given up on. Our choice.
         replan_period: s between plans while following a path.
         stall_distance, stall_time (s): a frontier is given up on when the robot has not
             moved stall_distance in stall_time while following the path to it.
@@ -69,6 +74,7 @@ class FrontierParams:
     min_distance: float = 1.0
     exclusion_radius: float = 1.5
     lookahead: float = 1.2
+    carrot_min: float = 0.5
     replan_period: float = 2.0
     stall_distance: float = 0.3
     stall_time: float = 10.0
@@ -82,7 +88,7 @@ class FrontierParams:
                      "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
         for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius",
-                     "give_up_after", "vacated_give_up"):
+                     "give_up_after", "vacated_give_up", "carrot_min"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
 
 
@@ -105,8 +111,33 @@ def plan_to_frontier_through(grid, robot_xy, goal_xy, params=FrontierParams(), e
     return path, False
 
 
-def _plan(data, grid, robot_xy, goal_xy, params, excluded):
-    """Steps 1-3 on the OccupancyGrid-style ``data`` ``(H, W)`` laid out as ``grid``."""
+def plan_to_goal(grid, robot_xy, goal_xy, params=FrontierParams(), within=1.0):
+    """The path ``(K, 2)`` over the built map's known free cells (traversable as for the
+    frontier plans) from the robot to the reachable cell nearest the goal within
+    ``within`` m of it (m, map frame), or None."""
+    cells = _traversable(grid.to_msg_data(), grid, params)
+    if cells is None:
+        return None
+    traversable, unknown, centres, res = cells
+    start = _nearest_traversable(traversable, centres, robot_xy)
+    if start is None:
+        return None
+    gap = np.hypot(*(centres - goal_xy).T)
+    near = np.flatnonzero(traversable.ravel() & (gap <= within))
+    if len(near) == 0:
+        return None
+    lengths, pred = dijkstra(grid_graph(traversable, res), directed=False, indices=start,
+                             return_predecessors=True)
+    near = near[np.isfinite(lengths[near])]
+    if len(near) == 0:
+        return None
+    return centres[trace_path(pred, start, near[int(np.argmin(gap[near]))])]
+
+
+def _traversable(data, grid, params):
+    """``(traversable, unknown, centres, res)`` of the pooled map (planning cells ``(ny,
+    nx)`` bool each, their centres ``(ny * nx, 2)`` m, the cell m), or None for an empty
+    map: free cells farther than ``robot_radius + inflation`` from an occupied one."""
     cells = pool_blocks(data, max(1, int(round(params.resolution / grid.resolution))))
     if cells is None:
         return None
@@ -115,8 +146,16 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     free = ~occupied & ~unknown
     clearance = distance_transform_edt(~occupied) * res
     traversable = free & (clearance > params.robot_radius + params.inflation)
+    return traversable, unknown, cell_centres(grid.origin, res, ny, nx), res
+
+
+def _plan(data, grid, robot_xy, goal_xy, params, excluded):
+    """Steps 1-3 on the OccupancyGrid-style ``data`` ``(H, W)`` laid out as ``grid``."""
+    cells = _traversable(data, grid, params)
+    if cells is None:
+        return None
+    traversable, unknown, centres, res = cells
     frontier = traversable & _touches(unknown)
-    centres = cell_centres(grid.origin, res, ny, nx)
     start = _nearest_traversable(traversable, centres, robot_xy)
     if start is None or not frontier.any():
         return None
@@ -137,22 +176,35 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     return centres[trace_path(pred, start, target)]
 
 
-def carrot(path, robot_xy, lookahead, grid=None, clearance=0.0):
+def carrot(path, robot_xy, lookahead, grid=None, clearance=0.0, least=0.0):
     """The point ``lookahead`` m along ``path`` past its point nearest the robot; with
     ``grid`` (an :class:`~cae_explore.mapping.OccupancyGrid`), the farthest path point up
     to there whose straight way from the robot keeps ``clearance`` m from every occupied
     cell (else the next path point). Round a wall's tip the point 1.2 m on lies behind
-    the tip: a controller heading straight at it drove into the tip and stalled there."""
+    the tip: a controller heading straight at it drove into the tip and stalled there.
+    A robot already nearer an occupied cell than ``clearance`` (pressed against a tip)
+    keeps its own distance instead: with the full clearance no way from it was clear,
+    the carrot stayed a path cell ahead, and the policy stood before it (a maze's robot
+    for 40 s, until the frontier was given up on). A carrot nearer than ``least`` m is
+    the first path point on at least that far from the robot (the path's end if none)."""
     nearest = int(np.argmin(np.hypot(*(path - robot_xy).T)))
     steps = np.hypot(*np.diff(path[nearest:], axis=0).T)
     along = np.concatenate([[0.0], np.cumsum(steps)])
     last = min(nearest + int(np.searchsorted(along, lookahead)), len(path) - 1)
     if grid is not None:
         walls = _occupied_near(grid, np.vstack([robot_xy, path[nearest:last + 1]]), clearance)
+        if len(walls):
+            own = float(np.sqrt(np.min(np.sum((walls - robot_xy) ** 2, axis=1))))
+            clearance = min(clearance, own - 0.01)  # (a centimetre: not its very start)
+        chosen = min(nearest + 1, len(path) - 1)
         for k in range(last, nearest + 1, -1):
             if _clear_way(grid, robot_xy, path[k], clearance, walls):
-                return path[k].copy()
-        last = min(nearest + 1, len(path) - 1)
+                chosen = k
+                break
+        last = chosen
+    if np.hypot(*(path[last] - robot_xy)) < least:
+        far = np.flatnonzero(np.hypot(*(path[last:] - robot_xy).T) >= least)
+        last = last + int(far[0]) if len(far) else len(path) - 1
     return path[last].copy()
 
 

@@ -21,6 +21,7 @@ All weights are our choice unless said (GDAE's l1 = 5 m, l2 = 10 m).
 """
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -77,37 +78,64 @@ class SelectionParams:
         check_number("selection.switch_ratio", self.switch_ratio, 0, 1, low_open=True)
 
 
-def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=()):
+class Ranking(NamedTuple):
+    """The costs of local goals and what they are made of, for the stall watch.
+
+    Attributes:
+        costs: ``(K,)`` heuristic costs, m.
+        near: ``(K,)`` the part of each cost that the robot's distance to the goal makes,
+            m (what driving toward any of them lowers).
+        to_goal: the robot's distance to the goal, m: over the map where the heuristic
+            measures over it (the same Dijkstra), else straight.
+    """
+
+    costs: np.ndarray
+    near: np.ndarray
+    to_goal: float
+
+
+def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=(),
+                    detail=False):
     """Heuristic cost of the candidates ``indices`` of ``store`` (lower is better).
 
     Args:
         robot_xy, goal_xy: map-frame positions, m.
         grid: :class:`~cae_explore.mapping.OccupancyGrid` (map frame) or None.
         blacklist: ``[(x, y, radius), ...]`` areas given up on.
+        detail: return a :class:`Ranking` instead.
     Returns:
         ``(len(indices),)`` float costs, m.
     """
-    return point_costs(params, store.xy[indices], store, robot_xy, goal_xy, grid, blacklist)
+    return point_costs(params, store.xy[indices], store, robot_xy, goal_xy, grid, blacklist,
+                       detail)
 
 
-def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=()):
+def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=(), detail=False):
     """The heuristic cost of local goals at ``xy`` ``(K, 2)`` (map frame, m), stored or
     not (a frontier's, to weigh against the candidates'), ``store`` giving the visited
-    and failed places; the rest as :func:`candidate_costs`. Returns ``(K,)`` m."""
+    and failed places; the rest as :func:`candidate_costs`. Returns ``(K,)`` m, or with
+    ``detail`` a :class:`Ranking`."""
     c = np.asarray(xy, np.float64).reshape(-1, 2)
+    to_goal = float(np.hypot(*(np.asarray(goal_xy) - robot_xy)))
     if len(c) == 0:  # nothing open (the status and candidate topics ask anyway)
-        return np.zeros(0)
+        return Ranking(np.zeros(0), np.zeros(0), to_goal) if detail else np.zeros(0)
     d_rc = np.hypot(*(c - robot_xy).T)
     d_cg = np.hypot(*(c - goal_xy).T)
     if params.heuristic == "gdae":
         l1, l2 = params.l1, params.l2
         near = np.tanh(np.exp((d_rc / l1) ** 2) / math.exp((l2 / l1) ** 2)) * l2
         info = np.minimum(50.0, np.exp(_window_values(grid, c, 7, gdae=True)))
-        return near + d_cg + info
+        cost = near + d_cg + info
+        return Ranking(cost, near, to_goal) if detail else cost
     if params.distance == "map" and grid is not None:
-        over_map = distances_to_goal(grid, goal_xy, c, params.map_cell, params.map_clearance)
+        # (The robot's own distance from the same Dijkstra, when asked.)
+        asked = np.vstack([c, np.reshape(robot_xy, (1, 2))]) if detail else c
+        over_map = distances_to_goal(grid, goal_xy, asked, params.map_cell, params.map_clearance)
+        if detail:
+            over_map, to_goal = over_map[:-1], float(over_map[-1])
         d_cg = np.where(np.isfinite(over_map), over_map, d_cg + params.unreachable_cost)
-    cost = d_cg + params.w_robot * d_rc
+    near = params.w_robot * d_rc
+    cost = d_cg + near
     if grid is not None:
         half = max(1, int(round(params.window / grid.resolution)))
         cost -= params.w_unknown * _window_values(grid, c, half, gdae=False)
@@ -119,7 +147,7 @@ def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=()):
     for x, y, radius in blacklist:
         inside = np.hypot(c[:, 0] - x, c[:, 1] - y) < radius
         cost += np.where(inside, params.failed_penalty * 3, 0.0)
-    return cost
+    return Ranking(cost, near, to_goal) if detail else cost
 
 
 def _window_values(grid, xy, half, gdae):

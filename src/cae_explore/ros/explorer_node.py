@@ -68,6 +68,7 @@ class ExplorerNode:
         self.poses = self._pose_history()
         self.goal_time = None
         self.last_state = None    # the last decision's state (transitions are logged)
+        self.logged_recoveries = 0  # the explorer's recovery steps logged so far
         self.lag_reported = False  # a scan skipped for want of odometry at its stamp was said
         self.ended_after = None   # s of ROS time from the goal to the end of the run
         self.tf_buffer = tf2_ros.Buffer()
@@ -157,6 +158,7 @@ class ExplorerNode:
         self.tracker.reset()  # its map is new: tracks are judged on it
         self.goal_time = rospy.get_time()
         self.last_state = None
+        self.logged_recoveries = 0
         self.ended_after = None
         self.turn = 0.0
 
@@ -343,6 +345,15 @@ class ExplorerNode:
             rospy.loginfo("cae_explorer: %s -> %s at (%.2f, %.2f)%s" % (
                 self.last_state, decision.state, pose[0], pose[1], where))
             self.last_state = decision.state
+        recoveries = self.explorer.recoveries
+        if len(recoveries) > self.logged_recoveries:  # a stall: no progress for the window
+            started, step, _ = recoveries[-1]
+            earlier = recoveries[-2][2] if len(recoveries) > 1 else None
+            rospy.logwarn("cae_explorer: no progress for %.0f s at (%.2f, %.2f): recovery "
+                          "step %s%s" % (self.explorer.params.progress.window, pose[0], pose[1],
+                                         step, "" if earlier is None else
+                                         " (the one before: %s)" % earlier))
+            self.logged_recoveries = len(recoveries)
         self.turn = decision.turn if decision.waypoint is None else 0.0
         if decision.waypoint is not None:  # (a driver by odometry follows it there)
             self.pub_waypoint.publish(convert.pose_stamped(
@@ -422,6 +433,8 @@ class ExplorerNode:
                 msg.matches = ex.matcher.matched
                 msg.matches_refused = sum(ex.matcher.refused.values())
                 msg.turn = self.turn
+                (msg.since_progress, msg.longest_no_progress, msg.stalls, msg.recovery,
+                 msg.recovery_outcome) = ex.stall_report(rospy.get_time())
         self.pub_status.publish(msg)
 
     def publish_candidates(self):

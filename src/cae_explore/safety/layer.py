@@ -12,6 +12,11 @@ do now:
    forward (or backward) speed is cut to zero. A disc turning on the spot touches nothing new, so the
    turn is kept, and when the controller asked for almost none the layer turns toward the
    freer side (``escape_turn``) so that the robot turns away instead of freezing.
+   **Wedged**: when the controller has asked to drive and been blocked for
+   ``back_off_after`` s with no unblocked drive (``DRIVING``) between, the robot backs off straight at
+   ``back_off_speed`` for ``back_off_time`` (as long as backing is not blocked itself),
+   then the controller has it again. A robot pressed against a maze's wall tip turned to
+   and fro, blocked both ways, until the explorer gave up on the way past the tip.
 4. **Limits**: ``|v| <= v_max``, ``|w| <= w_max``, and the change since the previous
    command within ``a_max`` and ``alpha_max`` (stops are never delayed by them).
 
@@ -27,6 +32,9 @@ from ..params import check_number
 from ..robot import TURTLEBOT2
 
 
+DRIVING = 0.05  # m/s: an unblocked command at least this fast ends a wedge (see the doc)
+
+
 @dataclass(frozen=True)
 class SafetyParams:
     """Attributes:
@@ -34,6 +42,9 @@ class SafetyParams:
         reaction_time: s of motion added to the braking time (one scan period and latency).
         stale_after: s; scan or odometry older than this stops the robot.
         escape_turn: rad/s turned toward the freer side when blocked and not turning.
+        back_off_after (s), back_off_speed (m/s), back_off_time (s): the wedged robot's
+            back-off (see the module doc; 0.1 m/s for 1.5 s backs 0.15 m, less than
+            nav2's BackUp recovery's 0.3 m: the laser may not see behind). Our choice.
         v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): Kobuki's limits.
     """
 
@@ -42,6 +53,9 @@ class SafetyParams:
     reaction_time: float = 0.2
     stale_after: float = 0.15
     escape_turn: float = 0.8
+    back_off_after: float = 2.0
+    back_off_speed: float = 0.1
+    back_off_time: float = 1.5
     v_max: float = TURTLEBOT2.v_max
     w_max: float = TURTLEBOT2.w_max
     a_max: float = TURTLEBOT2.a_max
@@ -60,6 +74,9 @@ class SafetyParams:
         check_number("safety.reaction_time", self.reaction_time, 0, 5, "s")
         check_number("safety.stale_after", self.stale_after, 0, 10, "s", low_open=True)
         check_number("safety.escape_turn", self.escape_turn, 0, 20, "rad/s")
+        check_number("safety.back_off_after", self.back_off_after, 0, 60, "s", low_open=True)
+        check_number("safety.back_off_speed", self.back_off_speed, 0, 1, "m/s")
+        check_number("safety.back_off_time", self.back_off_time, 0, 10, "s")
         check_number("safety.v_max", self.v_max, 0, 10, "m/s", low_open=True)
         check_number("safety.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
         check_number("safety.a_max", self.a_max, 0, 100, "m/s^2", low_open=True)
@@ -70,7 +87,7 @@ class SafetyLayer:
     """State between commands: the previous output and its time.
 
     ``last_reason`` says why the last command was changed: ``None``, ``"stale"``,
-    ``"not finite"`` or ``"blocked"`` (for throttled log messages).
+    ``"not finite"``, ``"blocked"`` or ``"backing off"`` (for throttled log messages).
     """
 
     def __init__(self, params=SafetyParams()):
@@ -78,6 +95,8 @@ class SafetyLayer:
         self.previous = (0.0, 0.0)
         self.sent_at = None
         self.last_reason = None
+        self._driven_at = None  # when a drive last went unblocked (or the first command)
+        self._backing_until = None  # s: backing off until then (None: not backing)
 
     def filter(self, now, v, w, points, scan_time, odom_time):
         """The command to send now.
@@ -102,14 +121,35 @@ class SafetyLayer:
             return self._stop(now, "not finite")
         v = min(max(v, -p.v_max), p.v_max)
         w = min(max(w, -p.w_max), p.w_max)
+        if self._driven_at is None:
+            self._driven_at = now
+        back = -p.back_off_speed
+        if self._backing_until is not None:
+            if now < self._backing_until and back != 0.0 and not self.blocked(back, 0.0, points):
+                return self._back_off(now)
+            self._backing_until, self._driven_at = None, now
         v, w = self._limit_rates(now, v, w)
         if v != 0.0 and self.blocked(v, w, points):
+            if (v > 0.0 and back != 0.0 and now - self._driven_at >= p.back_off_after
+                    and not self.blocked(back, 0.0, points)):
+                self._backing_until = now + p.back_off_time
+                return self._back_off(now)
             self.last_reason = "blocked"
             if abs(w) < 0.5 * p.escape_turn:
                 w = p.escape_turn * self._freer_side(points)
             v = 0.0
+        elif abs(v) >= DRIVING or w == 0.0:  # (a creep or a turn on the spot is no drive)
+            self._driven_at = now
         self.previous, self.sent_at = (v, w), now
         return v, w
+
+    def _back_off(self, now):
+        """The wedged robot's command: straight back at back_off_speed (the rate limits
+        are not applied: it starts from a stand)."""
+        self.last_reason = "backing off"
+        command = (-self.params.back_off_speed, 0.0)
+        self.previous, self.sent_at = command, now
+        return command
 
     def blocked(self, v, w, points):
         """Whether a hit lies within reach of the path the robot sweeps while it reacts
