@@ -271,7 +271,7 @@ class Explorer:
         if self.state == FRONTIER:
             if checking:
                 self._checked_at = time
-            if goal_in_sight() or self._leave_frontier(checking, robot):
+            if (goal_in_sight() and not self._path_to_goal) or self._leave_frontier(checking, robot):
                 self._drop_path()
                 self.state = SELECT
             else:
@@ -365,8 +365,11 @@ class Explorer:
     def _recover(self, time, robot):
         """A stall: the next step of the ladder (the first after progress). A frontier
         being followed is given up on (excluded) whatever the step. ``switch``: the
-        waypoint fails, and select anew; ``frontier``: blacklist round the robot and follow the map to the
-        frontier that best leads to the goal (an escape); ``back_off``: drive back along
+        waypoint fails, and the robot follows a path over the known free cells to the goal
+        if there is one (a small world all mapped, the goal behind pillars: 95-145 s
+        without progress among used-up candidates), else selects anew; ``frontier``:
+        blacklist round the robot and follow the map to the frontier that best leads to
+        the goal (an escape); ``back_off``: drive back along
         the robot's own track (``back_off_distance``), then select; ``blacklist``: a
         twice as wide area round the robot is given up on, and select. (Frontiers given
         up on are tried again only before ``unreachable``: :meth:`_forget_exclusions`.)"""
@@ -389,6 +392,11 @@ class Explorer:
             self._begin_drive(time)
             return
         self._set_waypoint_state(FAILED)
+        to_goal = self._plan_to_goal(robot) if step == "switch" else None
+        if to_goal is not None and len(to_goal) >= 2:  # the goal over known free cells
+            self.state = FRONTIER
+            self._follow_path(time, robot, to_goal, to_goal=True)
+            return
         if step == "blacklist":
             r = 2.0 * self.params.blacklist_radius
             self.blacklist.append((robot[0], robot[1], r))
@@ -521,8 +529,8 @@ class Explorer:
         taken the car park's robot from 2 m short of the goal room's door back across
         the hall for a candidate 8 m from the goal (our choice)."""
         idx = self.store.open_indices()
-        if self._frontier_committed or not len(idx):
-            return False
+        if self._frontier_committed or self._path_to_goal or not len(idx):
+            return False  # (on the goal's own way over the map: no candidate is better)
         if self.frontier_path is None:
             return True
         if not checking:
