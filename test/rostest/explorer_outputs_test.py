@@ -71,6 +71,10 @@ class ExplorerOutputsTest(unittest.TestCase):
         self.assertEqual(status.outcome, "reached")
         self.assertGreater(status.distance_travelled, 7.0)
         self.assertGreater(status.map_area, 10.0)
+        # The progress watch's report: measured, and no stall on the way to the U-trap's goal.
+        self.assertGreater(status.longest_no_progress, 0.0)
+        self.assertLess(status.longest_no_progress, status.elapsed + 1.0)
+        self.assertEqual((status.stalls, status.recovery, status.recovery_outcome), (0, "", ""))
 
 
 if __name__ == "__main__":
