@@ -230,15 +230,8 @@ class OccupancyGrid:
 
         Truncation equals floor for the points on the grid, and both clip to 0 below it.
         ``clip=False`` is for points known to lie on the grid, a cell or more from its edge."""
-        h, w = self.logodds.shape
-        ix = ((x - self.origin[0]) / self.resolution).astype(np.int64)
-        iy = ((y - self.origin[1]) / self.resolution).astype(np.int64)
-        if clip:
-            np.minimum(np.maximum(ix, 0, out=ix), w - 1, out=ix)
-            np.minimum(np.maximum(iy, 0, out=iy), h - 1, out=iy)
-        iy *= w
-        iy += ix
-        return iy
+        return self._cell_index((x - self.origin[0]) / self.resolution,
+                                (y - self.origin[1]) / self.resolution, clip)
 
     def _cell_index(self, col, row, clip=True):
         """:meth:`_flat_index` of points already in cell units from the origin, ``(N,)``

@@ -348,10 +348,10 @@ class Explorer:
             self.progress = ProgressMonitor(self.params.progress, time)
         measures, self._measured = self._measured, {}
         to_goal = measures.get("goal_distance")
-        if to_goal is not None:
-            sealed = not math.isfinite(to_goal)
-            self._sealed_since = (self._sealed_since if self._sealed_since is not None
-                                  else time) if sealed else None
+        if to_goal is not None and math.isfinite(to_goal):
+            self._sealed_since = None
+        elif to_goal is not None and self._sealed_since is None:
+            self._sealed_since = time
         if self.state == FRONTIER and self.frontier_path is not None:
             path = self.frontier_path
             # (Keyed by the frontier's metre cell: a re-plan moves it by centimetres.)
@@ -369,10 +369,10 @@ class Explorer:
         if there is one (a small world all mapped, the goal behind pillars: 95-145 s
         without progress among used-up candidates), else selects anew; ``frontier``:
         blacklist round the robot and follow the map to the frontier that best leads to
-        the goal (an escape); ``back_off``: drive back along
-        the robot's own track (``back_off_distance``), then select; ``blacklist``: a
-        twice as wide area round the robot is given up on, and select. (Frontiers given
-        up on are tried again only before ``unreachable``: :meth:`_forget_exclusions`.)"""
+        the goal (an escape); ``back_off``: drive back along the robot's own track
+        (``back_off_distance``), then select; ``blacklist``: a twice as wide area round
+        the robot is given up on, and select. (Frontiers given up on are tried again
+        only before ``unreachable``: :meth:`_forget_exclusions`.)"""
         last = self.recoveries[-1] if self.recoveries else None
         if last is not None and last[2] is None:
             last[2] = "stalled"
@@ -496,9 +496,7 @@ class Explorer:
                                 self._frontier_excluded)
         if path is not None:
             self.state, self._frontier_committed = FRONTIER, True
-            self.frontier_path, self._path_to_goal = path, False
-            self._frontier_since = self._frontier_planned = self._frontier_moved = time
-            self._frontier_anchor = robot.copy()
+            self._follow_path(time, robot, path)
 
     def _must_reselect(self, time, robot):
         if np.hypot(*(self.waypoint - robot)) < self.params.reach_radius:
@@ -682,12 +680,11 @@ class Explorer:
         (:meth:`_forget_exclusions`), or the goal itself over the known free cells (a
         small world all mapped, the goal in it: the candidates were used up before the
         robot got there)."""
-        if self._forget_exclusions(time, robot):
-            return True
-        path = self._plan_to_goal(robot)
-        if path is None or len(path) < 2:
-            return False
-        self._follow_path(time, robot, path, to_goal=True)
+        if not self._forget_exclusions(time, robot):
+            path = self._plan_to_goal(robot)
+            if path is None or len(path) < 2:
+                return False
+            self._follow_path(time, robot, path, to_goal=True)
         self._frontier_failing_since = self._vacated_since = None
         return True
 
@@ -728,7 +725,6 @@ class Explorer:
             return False
         self._frontier_excluded = [p.copy() for p in self._frontier_arrived]
         self._forgot_at = time
-        self._frontier_failing_since = self._vacated_since = None
         self._follow_path(time, robot, path)
         return True
 
