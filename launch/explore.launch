@@ -63,7 +63,8 @@
     <param name="bag" value="$(arg bag)"/>
     <rosparam param="topics">[/odom, /scan, /base_pose_ground_truth, /pedestrians, /map,
       /cae_explorer/status, /cae_explorer/candidates, /cae_explorer/waypoint, /cmd_vel,
-      /cae_explore/run_info, /contacts, /cae_explorer/people, /cae_explorer/trajectory]</rosparam>
+      /cae_explore/run_info, /contacts, /cae_explorer/people, /cae_explorer/people_unseen,
+      /cae_explorer/trajectory]</rosparam>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -15,5 +15,6 @@
     <remap from="waypoint" to="cae_explorer/waypoint"/>
     <remap from="status" to="cae_explorer/status"/>
     <remap from="people" to="cae_explorer/people"/>
+    <remap from="people_unseen" to="cae_explorer/people_unseen"/>
   </node>
 </launch>

@@ -70,7 +70,7 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
             now = env.steps * env.dt
             v, w = scale_action(actor(obs), limits)
             points = env.beams.points()
-            people = true_people(env) if source == "truth" else people_now(env.people,
+            people = true_people(env) if source == "truth" else people_now(env.hazards,
                                                                            env.result.time)
             v, w = shield.command(v, w, env.odom_pose, points, people, layer.previous)
             v, w = layer.filter(now, v, w, points, now, now)

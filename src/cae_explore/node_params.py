@@ -162,6 +162,8 @@ class PolicyNodeParams:
         shield_turn_at_walls: also predict that a person walking into a wall turns back.
         shield_wall_clearance: m before a laser hit at which such a person turns.
         shield_back_off_speed: m/s of the shield's backing-off (0: never back).
+        shield_walking_speed: m/s a slower walking person may speed up to (0: never).
+        shield_min_person_radius: m a person's body is taken at least.
         shield_people_max_age: s (ROS time); people messages older than this are not used
             (the tracker stopped: the shield then passes commands unchanged).
     """
@@ -187,6 +189,8 @@ class PolicyNodeParams:
     shield_turn_at_walls: bool = ShieldParams.turn_at_walls
     shield_wall_clearance: float = ShieldParams.wall_clearance
     shield_back_off_speed: float = ShieldParams.back_off_speed
+    shield_walking_speed: float = ShieldParams.walking_speed
+    shield_min_person_radius: float = ShieldParams.min_person_radius
     shield_people_max_age: float = 1.0
 
     def __post_init__(self):
@@ -224,7 +228,9 @@ class PolicyNodeParams:
                                       static_margin=self.shield_static_margin,
                                       turn_at_walls=self.shield_turn_at_walls,
                                       wall_clearance=self.shield_wall_clearance,
-                                      back_off_speed=self.shield_back_off_speed)
+                                      back_off_speed=self.shield_back_off_speed,
+                                      walking_speed=self.shield_walking_speed,
+                                      min_person_radius=self.shield_min_person_radius)
 
 
 @dataclass(frozen=True)

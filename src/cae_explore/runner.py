@@ -144,9 +144,9 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
         v, w = decision_command(decision.waypoint, decision.turn,
                                 lambda waypoint: drive_to(waypoint, pose, beams, result.time))
         if guard is not None:  # (after the explorer's update: its map has this scan)
-            people = tracker.update(result.time, detect_people(beams, pose, tracker.params,
-                                                               explorer.grid))
-            v, w = guard.command(v, w, pose, beams.points(), people_now(people, result.time))
+            tracker.update(result.time, detect_people(beams, pose, tracker.params, explorer.grid))
+            v, w = guard.command(v, w, pose, beams.points(),
+                                 people_now(tracker.hazards(result.time), result.time))
         v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
         truth = to_local(start_pose, (result.ground_truth.x, result.ground_truth.y))
         squared_error += float((pose[0] - truth[0]) ** 2 + (pose[1] - truth[1]) ** 2)

@@ -138,3 +138,95 @@ def test_a_person_out_of_the_lasers_view_is_kept_longer():
         ahead.update(0.1 * k, detections((1.0 + 0.1 * k, 0.0)))
     ahead.update(1.6, unseen())
     assert ahead.tracks == []
+
+
+def test_a_segment_cut_by_the_edge_of_the_view_or_by_a_nearer_hit_is_partial():
+    edge = math.radians(134)  # the scan's last beam is at 135 degrees
+    found = detect_people(scan_of([(3 * math.cos(edge), 3 * math.sin(edge), 0.25),
+                                   (3.0, 0.0, 0.25)]), (0.0, 0.0, 0.0))
+    by_bearing = np.degrees(np.arctan2(found.xy[:, 1], found.xy[:, 0]))
+    assert len(found.xy) == 2
+    assert list(found.partial[np.argsort(by_bearing)]) == [False, True]
+    # a pole in front of one side of a body hides part of it
+    hidden = detect_people(scan_of([(3.0, 0.0, 0.25), (1.5, 0.16, 0.05)]), (0.0, 0.0, 0.0))
+    body = np.flatnonzero(np.hypot(*(hidden.xy - [3.0, 0.0]).T) < 0.4)
+    assert len(body) == 1 and hidden.partial[body[0]]
+
+
+def test_a_partial_detection_moves_a_track_less_than_a_whole_one():
+    def walked(partial):
+        tracker = PeopleTracker()
+        for k in range(20):  # 1 m/s along x, then the centre slides 0.2 m sideways
+            t = 0.1 * k
+            xy = np.array([[1.0 + t, 0.0 if k < 15 else 0.2]])
+            found = Detections(xy, np.full(1, 0.25), np.zeros(1, bool), np.zeros(1, bool),
+                               partial=np.full(1, partial and k >= 15))
+            tracker.update(t, found)
+        return tracker.tracks[0]
+    # the whole detections are followed sideways; the partial ones less
+    assert walked(False).position[1] > 0.15
+    assert walked(True).position[1] < 0.8 * walked(False).position[1]
+    assert walked(True).radius == pytest.approx(0.25)
+
+
+def empty_view(pose=(0.0, 0.0, 0.0)):
+    """An empty 270-degree scan from ``pose``: nothing behind the robot is seen."""
+    return Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
+                      scan_of([]), pose)
+
+
+def lost_behind(params):
+    """A tracker that saw a person walk away behind the robot at 1 m/s and lost them."""
+    tracker = PeopleTracker(params)
+    for k in range(10):
+        tracker.update(0.1 * k, detections((-1.0 - 0.1 * k, 0.0)))
+    tracker.update(3.0, empty_view())  # past max_coast_unseen: the track is gone
+    return tracker
+
+
+def test_a_person_lost_out_of_view_may_have_turned_back():
+    params = PeopleParams(max_coast=0.5, max_coast_unseen=2.0, remember_unseen=6.0,
+                          unseen_step=0.5, unseen_spread=0.0)
+    tracker = lost_behind(params)
+    assert tracker.tracks == [] and len(tracker.lost) == 1
+    hypotheses = tracker.unseen(3.0)  # last seen at (-1.9, 0) at 0.9 s
+    assert hypotheses and all(h.velocity[0] == pytest.approx(1.0, abs=0.1) for h in hypotheses)
+    # turned 0.5 s after: back at -1.9 - 0.5 + 1.6; never turned: at -1.9 - 2.1; all on the
+    # line between (turned at once, they would be 0.2 m in front of the robot, in view: gone)
+    xs = sorted(h.position[0] for h in hypotheses)
+    assert xs[-1] == pytest.approx(-0.8, abs=0.1) and xs[0] > -4.1
+    assert all(abs(h.position[1]) < 0.1 for h in hypotheses)
+    assert [h.position[0] for h in tracker.hazards(3.0)] == [
+        h.position[0] for h in tracker.people() + hypotheses]
+    assert tracker.unseen(0.9 + 6.1) != [] and tracker.update(7.1, empty_view()) == []
+    assert tracker.lost == []  # remembered for remember_unseen only
+
+
+def test_hypotheses_the_laser_sees_through_are_dropped():
+    params = PeopleParams(max_coast=0.5, max_coast_unseen=2.0, remember_unseen=6.0)
+    tracker = lost_behind(params)
+    # the robot turns round: the line behind it is in view and empty
+    tracker.update(3.1, empty_view((0.0, 0.0, math.pi)))
+    assert tracker.lost == [] and tracker.unseen(3.1) == []
+    # a person found again where a hypothesis was ends that person's hypotheses
+    again = lost_behind(params)
+    for k in range(5):
+        again.update(3.1 + 0.1 * k, detections((-0.5 + 0.1 * k, 0.0), dynamic=True))
+    assert again.people() and again.lost == []
+
+
+def test_the_hypotheses_spread_with_time_and_are_off_by_default_zero():
+    tracker = lost_behind(PeopleParams(max_coast=0.5, max_coast_unseen=2.0,
+                                       unseen_spread=0.05))
+    early, late = tracker.unseen(3.0)[0].radius, tracker.unseen(5.0)[0].radius
+    assert late - early == pytest.approx(0.1)
+    assert lost_behind(PeopleParams(remember_unseen=0.0)).lost == []
+    with pytest.raises(CaeError, match="people.unseen_step"):
+        PeopleParams(unseen_step=0.0)
+
+
+def test_a_point_hidden_behind_a_nearer_hit_is_not_visible():
+    view = Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
+                      scan_of([(2.0, 0.0, 0.3)]), (0.0, 0.0, 0.0))
+    assert list(view.visible([[1.0, 0.0], [4.0, 0.0], [0.0, 4.0], [-4.0, 0.0]])) == [
+        True, False, True, False]

@@ -127,6 +127,32 @@ def test_a_standing_robot_keeps_clear_of_a_person_turning_at_a_wall():
     assert gap > 0.0
 
 
+def test_a_slow_person_may_speed_up_into_the_robots_way():
+    # A person who has just turned, walking at 0.3 m/s toward the line the robot drives
+    # along, 2 m from it: at 0.3 m/s they stay clear for the horizon; speeding up to a walk,
+    # they cross it 1 m ahead of the robot's start as the robot gets there.
+    slow = person(1.0, 2.0, 0.0, -0.3)
+    assert Shield(ShieldParams(walking_speed=0.0)).command(
+        0.5, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), slow) == (0.5, 0.0)
+    shield = Shield()
+    assert shield.command(0.5, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), slow) != (0.5, 0.0)
+    assert shield.last_reason == "people"
+    # Walking away from the robot's way, they can speed up as they like.
+    leaving = person(1.0, 2.0, 0.0, 0.3)
+    assert shield.command(0.5, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), leaving) == (0.5, 0.0)
+
+
+def test_a_robot_keeps_off_a_person_out_of_view_who_may_come_back():
+    # The tracker's hypotheses of a person lost behind the robot: the robot standing in
+    # their way is moved off it, with them walking at it from behind.
+    from cae_explore.perception.people import UnseenPerson
+    behind = [UnseenPerson(0, np.array([-1.0, 0.0]), np.array([1.0, 0.0]), 0.25, 5.0, 3.0)]
+    shield = Shield()
+    assert shield.command(0.0, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)),
+                          people_now(behind, 5.0)) != (0.0, 0.0)
+    assert shield.last_reason == "people"
+
+
 def test_it_never_sends_a_non_finite_command():
     shield = Shield()
     v, w = shield.command(float("nan"), 0.2, (0.0, 0.0, 0.0), np.zeros((0, 2)), People.none())
@@ -150,3 +176,7 @@ def test_parameters_are_checked():
         ShieldParams(horizon=0.0)
     with pytest.raises(ParameterError, match="shield.back_off_speed"):
         ShieldParams(back_off_speed=5.0)
+    with pytest.raises(ParameterError, match="shield.walking_speed"):
+        ShieldParams(walking_speed=-1.0)
+    with pytest.raises(ParameterError, match="shield.person_accel"):
+        ShieldParams(person_accel=0.0)

@@ -10,13 +10,17 @@ points' mean, along the ray, by pi/4 of its radius (the mean depth of a disc's n
 seen at an even lateral spacing), and its radius is half the width. With the explorer's
 map, a segment mostly on cells hit scan after scan (``static_logodds``) is marked
 ``static``; one mostly on cells the map holds free is marked ``dynamic`` (something came
-where there was nothing).
+where there was nothing). A segment that ends at the edge of the laser's field of view, or
+beside a nearer hit that hides part of it, is ``partial``: its centre slides as the person
+walks out of view or behind something.
 
 **Tracking** (:class:`PeopleTracker`). One constant-velocity Kalman filter per track in
 the odom frame (state ``x, y, vx, vy``; white-noise acceleration ``accel_std``), detections
 assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``) on the
-distance to each track's prediction, gated at ``gate``. A detection left over starts a
-tentative track; a track is reported once it has ``confirm_hits`` detections and is a
+distance to each track's prediction, gated at ``gate``. A partial detection moves its track
+as a measurement of noise ``partial_std``, not ``measurement_std``: its centre slides, and
+taken at face value it made a person leaving the field of view seem to veer along its edge.
+A detection left over starts a tentative track; a track is reported once it has ``confirm_hits`` detections and is a
 person: it is dynamic (one of its detections lay on free cells), or it has moved
 (``min_travel`` from where it was first seen, faster than ``moving_speed``) while most of
 its recent detections were not static; once a person, it stays one while it lives (people
@@ -24,6 +28,16 @@ stop to let others pass, and turn round). So a wall corner or a table edge whose
 the robot moves (an occlusion boundary) is not a person, and a person standing still on
 cells the map has come to hold occupied is found again as soon as it walks. A track
 without a detection for ``max_coast`` s dies (``max_coast_unseen`` out of the laser's view).
+
+**People out of view** (:meth:`PeopleTracker.unseen`). A person whose track dies out of the
+laser's view (behind the robot, say) is not gone: people walk back the way they came, and a
+robot that cannot see behind it was walked into from behind by a person who had turned
+round. So for ``remember_unseen`` s the tracker keeps hypotheses of that person having
+turned back at each of a set of times (every ``unseen_step`` s since they were last seen),
+walking back at their speed; a hypothesis whose position comes into the laser's view with
+no detection near it is dropped (the person is not there), and all of a person's are
+dropped when a track is near one. The shield keeps clear of these as of people; they are
+not tracks, and nothing else uses them.
 
 The filter is our own (twenty lines of numpy) rather than filterpy's: the nodes run on the
 distribution's Python with its packages only, and filterpy is not among them. The values
@@ -50,6 +64,8 @@ class PeopleParams:
         gate: m from a track's predicted position within which a detection can be it.
         accel_std: m/s^2, the filter's white-noise acceleration (people start, turn, stop).
         measurement_std: m, the detections' position noise.
+        partial_std: m, the position noise of a partial detection (cut by the edge of the
+            field of view or by a nearer hit): about a person's radius.
         initial_speed_std: m/s, a new track's velocity uncertainty.
         confirm_hits: detections before a track is reported.
         max_coast: s a track lives on without a detection where the laser looks.
@@ -57,6 +73,11 @@ class PeopleParams:
             prediction lies out of the laser's view (behind the robot, beyond its range):
             a person who walked round the robot is still there, and the shield must still
             see them.
+        remember_unseen: s a person lost out of view is still thought to be about (0: not).
+        unseen_step: s between the times at which such a person may have turned back.
+        unseen_spread: m/s by which such a hypothesis's radius grows with the time since the
+            person was last seen (their heading was known to a few degrees, and they need
+            not walk straight).
         moving_speed, min_travel: m/s and m; a track this fast that has gone this far from
             where it was first seen is a person (segments of walls and furniture jitter,
             but stay).
@@ -79,10 +100,14 @@ class PeopleParams:
     gate: float = 0.8
     accel_std: float = 2.0
     measurement_std: float = 0.08
+    partial_std: float = 0.25
     initial_speed_std: float = 1.0
     confirm_hits: int = 3
     max_coast: float = 0.6
     max_coast_unseen: float = 2.0
+    remember_unseen: float = 12.0
+    unseen_step: float = 0.5
+    unseen_spread: float = 0.03
     moving_speed: float = 0.25
     min_travel: float = 0.3
     static_logodds: float = 3.0
@@ -99,11 +124,15 @@ class PeopleParams:
         check_number("people.gate", self.gate, 0, 10, "m", low_open=True)
         check_number("people.accel_std", self.accel_std, 0, 50, "m/s^2", low_open=True)
         check_number("people.measurement_std", self.measurement_std, 0, 2, "m", low_open=True)
+        check_number("people.partial_std", self.partial_std, 0, 2, "m", low_open=True)
         check_number("people.initial_speed_std", self.initial_speed_std, 0, 10, "m/s",
                      low_open=True)
         check_int("people.confirm_hits", self.confirm_hits, 1, 100)
         check_number("people.max_coast", self.max_coast, 0, 10, "s", low_open=True)
         check_number("people.max_coast_unseen", self.max_coast_unseen, self.max_coast, 30, "s")
+        check_number("people.remember_unseen", self.remember_unseen, 0, 120, "s")
+        check_number("people.unseen_step", self.unseen_step, 0.05, 10, "s")
+        check_number("people.unseen_spread", self.unseen_spread, 0, 1, "m/s")
         check_number("people.moving_speed", self.moving_speed, 0, 10, "m/s")
         check_number("people.min_travel", self.min_travel, 0, 10, "m")
         check_number("people.static_logodds", self.static_logodds, 0, 100)
@@ -119,7 +148,8 @@ class Detections:
     on cells the map has hit scan after scan); ``beams`` and ``pose``: the scan and the
     robot's odom pose they came from (None: everywhere is in view); ``person_hits``:
     ``(H,)`` bool over ``beams.points()``, the hits of person-sized segments that are not
-    static (None: not worked out), which scan matching leaves out."""
+    static (None: not worked out), which scan matching leaves out; ``partial`` ``(K,)`` bool,
+    cut by the field of view's edge or hidden in part by a nearer hit (None: none)."""
 
     xy: np.ndarray
     radius: np.ndarray
@@ -128,6 +158,7 @@ class Detections:
     beams: object = None
     pose: tuple = None
     person_hits: np.ndarray = None
+    partial: np.ndarray = None
 
     def in_view(self, xy):
         """``(N,)`` bool: whether the laser could have seen the odom-frame points ``xy``
@@ -141,6 +172,22 @@ class Detections:
                      - math.pi).min(axis=1)
         step = np.abs(np.diff(self.beams.angle[:2])) if len(self.beams.angle) > 1 else [0.1]
         return (np.hypot(rel[:, 0], rel[:, 1]) <= self.beams.range_max) & (off <= 2 * step[0])
+
+    def visible(self, xy, radius=0.0):
+        """``(N,)`` bool: whether the laser saw the odom-frame points ``xy`` ``(N, 2)``: in
+        view, and the beam nearest their bearing reached within ``radius`` m of them or went
+        on past (nothing nearer hid them). Invalid beams see nothing."""
+        xy = np.asarray(xy, np.float64).reshape(-1, 2)
+        view = self.in_view(xy)
+        if self.beams is None or not view.any():
+            return view
+        rel = to_local(self.pose, xy) - self.beams.origin
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        angle = self.beams.angle
+        k = np.clip(np.searchsorted(angle, bearing), 1, len(angle) - 1)
+        k = np.where(np.abs(angle[k - 1] - bearing) < np.abs(angle[k] - bearing), k - 1, k)
+        reach = np.where(self.beams.open[k], np.inf, self.beams.range[k])  # NaN: invalid
+        return view & (reach >= np.hypot(rel[:, 0], rel[:, 1]) - radius)
 
 
 def detect_people(beams, pose, params=PeopleParams(), grid=None):
@@ -176,6 +223,7 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
     along = mean[keep] / np.maximum(mean_range[keep], 1e-9)[:, None]
     centre = mean[keep] + (math.pi / 4) * radius[:, None] * along + beams.origin
     xy = to_parent(pose, centre)
+    partial = _partial_segments(beams, index, starts[keep], ends[keep] - 1, params)
     dynamic = static = np.zeros(len(xy), bool)
     seg_of = np.repeat(np.arange(len(starts)), count)  # each hit's segment
     person_segment = keep.copy()
@@ -192,8 +240,29 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
         # the map's was_free is not used, as grazing rays clear the edges of small obstacles)
         dynamic = share(logodds <= grid.params.free_threshold_logodds)[keep] >= 0.5
         person_segment &= ~static_segment
-    return Detections(xy, radius, dynamic, static, beams, pose, person_segment[seg_of])
+    return Detections(xy, radius, dynamic, static, beams, pose, person_segment[seg_of],
+                      partial)
 
+
+def _partial_segments(beams, index, first, last, params):
+    """``(S,)`` bool: whether each segment, its first and last hits ``first``, ``last``
+    (positions in ``index``, the hit beams' indices), ends at the edge of the field of view
+    (a scan short of the full circle) or beside a beam whose hit is nearer by more than
+    ``segment_gap`` (something in front hides part of it)."""
+    n = len(beams.angle)
+    step = np.abs(np.diff(beams.angle[:2]))[0] if n > 1 else 0.0
+    full_circle = n > 1 and (2 * math.pi - (beams.angle[-1] - beams.angle[0])) <= 2 * step
+    begin, end = index[first], index[last]
+
+    def hidden(beam, neighbour):
+        inside = (neighbour >= 0) & (neighbour < n)
+        if full_circle:
+            neighbour, inside = neighbour % n, np.ones(len(beam), bool)
+        other = np.where(inside, neighbour, 0)
+        nearer = beams.hit[other] & (beams.range[other] < beams.range[beam] - params.segment_gap)
+        return ~inside | (inside & nearer)
+
+    return hidden(begin, begin - 1) | hidden(end, end + 1)
 
 class Track:
     """One person: ``id``; ``state`` ``(4,)`` ``x, y, vx, vy`` (m, m/s, odom frame);
@@ -212,6 +281,7 @@ class Track:
         self.reported = False  # found to be a person once
         self.born_at = np.array(xy, np.float64)  # where it was first seen, m
         self.born = time  # s
+        self.whole = (self.state.copy(), time)  # state and time of the last whole detection
 
     @property
     def position(self):
@@ -257,8 +327,10 @@ def predict(states, covariances, dt, accel_std):
 
 def correct(states, covariances, xy, measurement_std):
     """Kalman update of ``states`` ``(M, 4)`` and ``covariances`` ``(M, 4, 4)`` with
-    position measurements ``xy`` ``(M, 2)`` m of noise ``measurement_std`` m (``H = [I 0]``)."""
-    s = covariances[:, :2, :2] + measurement_std ** 2 * np.eye(2)  # H P H^T + R
+    position measurements ``xy`` ``(M, 2)`` m of noise ``measurement_std`` m, one for all or
+    ``(M,)`` (``H = [I 0]``)."""
+    r2 = np.broadcast_to(np.asarray(measurement_std, np.float64) ** 2, (len(states),))
+    s = covariances[:, :2, :2] + r2[:, None, None] * np.eye(2)  # H P H^T + R
     gain = covariances[:, :, :2] @ np.linalg.inv(s)  # (M, 4, 2)
     states = states + np.einsum("nij,nj->ni", gain, xy - states[:, :2])
     covariances = covariances - gain @ covariances[:, :2, :]
@@ -272,6 +344,7 @@ class PeopleTracker:
         self.params = params
         self.tracks = []
         self.next_id = 0
+        self.lost = []  # LostPerson, people whose tracks died out of view
 
     def update(self, time, detections):
         """Take one scan's :class:`Detections` at ``time`` (s); returns :meth:`people`."""
@@ -290,15 +363,22 @@ class PeopleTracker:
             rows, cols = linear_sum_assignment(np.where(cost <= p.gate, cost, 1e6))
             ok = cost[rows, cols] <= p.gate
             rows, cols = rows[ok], cols[ok]
+            partial = (np.zeros(len(detections.xy), bool) if detections.partial is None
+                       else detections.partial)
             if len(rows):
+                noise = np.where(partial[cols], p.partial_std, p.measurement_std)
                 new_states, new_covs = correct(states[rows], covs[rows], detections.xy[cols],
-                                               p.measurement_std)
+                                               noise)
                 for r, c, state, cov in zip(rows, cols, new_states, new_covs):
                     track = self.tracks[r]
                     track.state, track.covariance = state, cov
-                    track.observed(detections.radius[c], detections.dynamic[c],
-                                   detections.static[c], p, steps[r])
-                used[cols] = True
+                    # a partial segment's width is not the person's
+                    radius = track.radius if partial[c] else detections.radius[c]
+                    if not partial[c]:
+                        track.whole = (state.copy(), time)
+                    track.observed(radius, detections.dynamic[c], detections.static[c], p,
+                                   steps[r])
+            used[cols] = True
         for k in np.flatnonzero(~used):  # a detection left over starts a track
             self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
                                      detections.dynamic[k], detections.static[k], p))
@@ -308,9 +388,50 @@ class PeopleTracker:
                    and p.max_coast < time - t.seen_at <= p.max_coast_unseen]
         keep = {id(t) for t, hidden in zip(
             overdue, ~detections.in_view([t.position for t in overdue])) if hidden}
+        dropped = [t for t in self.tracks if time - t.seen_at > p.max_coast and id(t) not in keep]
+        hidden = ~detections.in_view([t.position for t in dropped])
+        if p.remember_unseen > 0.0:
+            self.lost += [LostPerson(t, p) for t, out in zip(dropped, hidden)
+                          if out and t.reported]
         self.tracks = [t for t in self.tracks
                        if time - t.seen_at <= p.max_coast or id(t) in keep]
-        return self.people()
+        people = self.people()
+        self._forget_lost(time, detections, people)
+        return people
+
+    def _forget_lost(self, time, detections, people):
+        """Drop the hypotheses of lost people that the scan shows are not there."""
+        p = self.params
+        found = np.array([t.position for t in people]).reshape(-1, 2)
+        seen = np.asarray(detections.xy, np.float64).reshape(-1, 2)
+        kept = []
+        for lost in self.lost:
+            if time - lost.seen_at > p.remember_unseen:
+                continue
+            xy = lost.positions(time)
+            if len(found) and (np.hypot(*(xy[:, None] - found[None]).T) <= p.gate).any():
+                continue  # tracked again
+            near = (np.hypot(*(xy[:, None] - seen[None]).T) <= p.gate).any(axis=0) \
+                if len(seen) else np.zeros(len(xy), bool)
+            lost.alive &= ~(detections.visible(xy, lost.radius) & ~near)
+            if lost.alive.any():
+                kept.append(lost)
+        self.lost = kept
+
+    def hazards(self, time):
+        """What a shield keeps clear of at ``time`` (s): :meth:`people` and :meth:`unseen`."""
+        return self.people() + self.unseen(time)
+
+    def unseen(self, time):
+        """The lost people's live hypotheses at ``time`` (s), as :class:`UnseenPerson`: each
+        at the position and velocity it would have now, having turned back."""
+        out = []
+        for lost in self.lost:
+            xy, velocity = lost.positions(time), -lost.velocity
+            radius = lost.radius + self.params.unseen_spread * (time - lost.seen_at)
+            for k in np.flatnonzero(lost.alive & (lost.turns <= time - lost.seen_at)):
+                out.append(UnseenPerson(lost.id, xy[k], velocity, radius, time, lost.seen_at))
+        return out
 
     def people(self):
         """The confirmed tracks that are people, oldest first: not recently static, and
@@ -326,3 +447,47 @@ class PeopleTracker:
 
     def reset(self):
         self.tracks = []
+        self.lost = []
+
+
+class LostPerson:
+    """A person whose track died out of view: where and how fast they were last seen
+    (``position``, ``velocity``, odom frame, at ``seen_at`` s), ``radius``, and the times
+    ``turns`` ``(K,)`` (s after ``seen_at``) at which they may have turned back, with
+    ``alive`` ``(K,)`` the hypotheses not yet ruled out."""
+
+    def __init__(self, track, params):
+        # from its last whole detection: partial ones, at the edge of the view, slide
+        state, self.seen_at = track.whole
+        self.id = track.id
+        self.position, self.velocity = state[:2].copy(), state[2:].copy()
+        self.radius = track.radius
+        self.turns = np.arange(0.0, params.remember_unseen + 1e-9, params.unseen_step)
+        self.alive = np.ones(len(self.turns), bool)
+
+    def positions(self, time):
+        """``(K, 2)`` where each hypothesis puts the person at ``time`` s: on at
+        ``velocity`` to its turn, then back (not yet turned: still on)."""
+        since = time - self.seen_at
+        out = np.minimum(self.turns, since)
+        back = since - out
+        return self.position[None] + (out - back)[:, None] * self.velocity[None]
+
+
+@dataclass
+class UnseenPerson:
+    """One hypothesis of a person out of view (``id`` their lost track's), with a track's
+    fields: ``position`` m, ``velocity`` m/s (odom frame), ``radius`` m, ``time`` s (of the
+    state), ``born`` s (when the person was last seen); ``covariance`` ``(4, 4)`` is zero,
+    as the hypotheses stand for the spread instead."""
+
+    id: int
+    position: np.ndarray
+    velocity: np.ndarray
+    radius: float
+    time: float
+    born: float
+
+    @property
+    def covariance(self):
+        return np.zeros((4, 4))

@@ -126,6 +126,12 @@ class NavigationEnv(gym.Env):
         """The tracker's people after the last observation (``[]`` without a tracker)."""
         return self.tracker.people() if self.tracker is not None else []
 
+    @property
+    def hazards(self):
+        """The tracker's people and its hypotheses of people out of view, for a shield
+        (``[]`` without a tracker)."""
+        return self.tracker.hazards(self.result.time) if self.tracker is not None else []
+
     # ---------------------------------------------------------------- internals
 
     def _observe(self, result):

@@ -70,7 +70,7 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=E
                 points = env.beams.points()
                 if guard is not None:
                     v, w = guard.command(v, w, env.odom_pose, points,
-                                         people_now(env.people, env.result.time), layer.previous)
+                                         people_now(env.hazards, env.result.time), layer.previous)
                 v, w = layer.filter(now, v, w, points, now, now)
                 obs, _, terminated, truncated, info = env.drive(v, w)
             else:

@@ -9,7 +9,8 @@ ROS time starts a new run (histories cleared). While the explorer
 has no waypoint it turns on the spot at the status's ``turn``, as the headless runner does
 (:func:`cae_explore.command.decision_command`). Every command passes the time-to-collision
 :class:`~cae_explore.safety.Shield` (``~shield*``: the people on ``people``, the explorer's
-``~people``, and a margin from the scan's hits) and then the
+``~people``, and on ``people_unseen``, its hypotheses of people out of view, and a margin
+from the scan's hits) and then the
 :class:`~cae_explore.safety.SafetyLayer` (``~safety_*``: stale sensors within
 ``~safety_stale_after``, obstacles in the driving direction, limits). Refuses to start on
 a missing or mismatched model, an unknown parameter or one out of range. Parameters: the
@@ -52,6 +53,7 @@ class PolicyNode:
         rospy.Subscriber("status", ExplorationStatus, self.on_status, queue_size=1)
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
         rospy.Subscriber("people", People, self.on_people, queue_size=1)
+        rospy.Subscriber("people_unseen", People, self.on_people_unseen, queue_size=1)
         self.watchdog_timer = WallTimer(0.02, self.watchdog, "cae_policy watchdog")
         rospy.loginfo("cae_policy: model %s (%s)", self.p.model,
                       self.actor.meta.get("layout", "")[:40])
@@ -63,6 +65,7 @@ class PolicyNode:
         limits = self.actor.observation  # the policy's own speed limits
         self.shield = Shield(self.p.shield_params(self.robot, limits.v_max, limits.w_max))
         self.people, self.people_time = [], None  # the explorer's newest, and its stamp (s)
+        self.unseen, self.unseen_time = [], None  # its people out of view, and their stamp
         self.goal = None
         self.cleared_at = None  # s, ROS time: the explorer's last status with no waypoint
         self.turn = 0.0  # rad/s the explorer turns on the spot while it has no waypoint
@@ -92,6 +95,12 @@ class PolicyNode:
         with self.lock:
             self.people = [convert.TrackedFromMsg(person, time) for person in msg.people]
             self.people_time = time
+
+    def on_people_unseen(self, msg):
+        time = msg.header.stamp.to_sec()
+        with self.lock:
+            self.unseen = [convert.TrackedFromMsg(person, time) for person in msg.people]
+            self.unseen_time = time
 
     def on_status(self, msg):
         with self.lock:
@@ -132,10 +141,11 @@ class PolicyNode:
                 self.goal, self.turn,
                 lambda waypoint: self.driver.command(now, beams, now, pose, odom_time, waypoint))
         if self.p.shield and pose is not None:
-            recent = (self.people_time is not None
-                      and 0.0 <= now - self.people_time <= self.p.shield_people_max_age)
-            v, w = self.shield.command(v, w, pose, beams.points(),
-                                       people_now(self.people if recent else [], now),
+            def recent(stamp):
+                return stamp is not None and 0.0 <= now - stamp <= self.p.shield_people_max_age
+            people = ((self.people if recent(self.people_time) else [])
+                      + (self.unseen if recent(self.unseen_time) else []))
+            v, w = self.shield.command(v, w, pose, beams.points(), people_now(people, now),
                                        self.safety.previous)
         return self.safety.filter(now, v, w, beams.points(), now, odom_time)
 

@@ -12,7 +12,10 @@ once is judged by what it would do), against
   plus ``person_margin``) falls below zero within ``horizon``. People do not walk through
   walls: when a scan hit lies on a person's way ahead, they may also turn back
   ``wall_clearance`` before it, and that path is checked too (walkers who turned at the end
-  of a hall walked into robots that the straight prediction had let stand in their way);
+  of a hall walked into robots that the straight prediction had let stand in their way).
+  A person slower than ``walking_speed`` may speed up to it (one who has just turned is
+  slow for a moment), and that path is checked too. The people passed in may include the
+  tracker's hypotheses of people out of view (:meth:`~cae_explore.perception.people.PeopleTracker.hazards`);
 * **static points**: the scan's hits (people's included), held still; a replacement is
   unsafe when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s.
 
@@ -53,13 +56,19 @@ class ShieldParams:
         time_step: s between the poses of a rolled-out command.
         person_margin: m kept between the robot and a person, beyond both radii.
         min_person_radius: m; a track's radius is taken at least this (the laser sees
-            a leg or the near side of a body).
+            a leg or the near side of a body; a body is about 0.25 m round).
         static_margin: m an evasion keeps between the robot and a scan hit.
         turn_at_walls: also predict that a person whose straight path runs into a wall
             turns back there.
         wall_clearance: m between a person's edge and a scan hit at which they turn back
             (our choice, as the paper has no shield: the best of 0-0.3 m on env2's
             validation seeds, experiments/shield_contacts).
+        walking_speed: m/s; a moving person slower than this is also predicted to speed
+            up to it along their heading (a person who has just turned or started
+            walking is slow for a moment; 0: never). Our choice, with
+            ``min_person_radius``: the best of 1.0-1.4 m/s and 0.15-0.25 m on env1's and
+            env2's validation seeds (a brisk walk is 1.4 m/s).
+        person_accel: m/s^2 at which such a person speeds up.
         back_off_speed: m/s of the backing-off commands (0: never back off).
         speed_steps, turn_steps: how many forward speeds in ``(0, v_max]`` and turn rates
             in ``(0, w_max]`` (each way) make the command set, besides the controller's
@@ -76,10 +85,12 @@ class ShieldParams:
     static_horizon: float = 0.8
     time_step: float = 0.1
     person_margin: float = 0.15
-    min_person_radius: float = 0.15
+    min_person_radius: float = 0.25
     static_margin: float = 0.05
     turn_at_walls: bool = True
     wall_clearance: float = 0.2
+    walking_speed: float = 1.4
+    person_accel: float = 1.5
     back_off_speed: float = 0.1
     speed_steps: int = 4
     turn_steps: int = 3
@@ -111,6 +122,8 @@ class ShieldParams:
         check_number("shield.static_margin", self.static_margin, 0, 2, "m")
         check_bool("shield.turn_at_walls", self.turn_at_walls)
         check_number("shield.wall_clearance", self.wall_clearance, 0, 2, "m")
+        check_number("shield.walking_speed", self.walking_speed, 0, 5, "m/s")
+        check_number("shield.person_accel", self.person_accel, 0, 20, "m/s^2", low_open=True)
         check_number("shield.back_off_speed", self.back_off_speed, 0, self.v_max, "m/s")
         check_int("shield.speed_steps", self.speed_steps, 1, 20)
         check_int("shield.turn_steps", self.turn_steps, 1, 20)
@@ -264,10 +277,16 @@ class Shield:
         vel = people.velocity @ np.array([[c, -s], [s, c]])  # odom -> robot frame
         ahead = xy[None, :, :] + self.times[:, None, None] * vel[None, :, :]  # (T, P, 2)
         radius = np.maximum(people.radius, p.min_person_radius)
+        paths, radii = [ahead], [radius]
         if p.turn_at_walls:
             turned, who = self._turned_back(xy, vel, radius, points)
-            ahead = np.concatenate([ahead, turned], axis=1)
-            radius = np.concatenate([radius, radius[who]])
+            paths.append(turned)
+            radii.append(radius[who])
+        if p.walking_speed > 0.0:
+            faster, who = self._sped_up(xy, vel)
+            paths.append(faster)
+            radii.append(radius[who])
+        ahead, radius = np.concatenate(paths, axis=1), np.concatenate(radii)
         reach = p.robot_radius + radius + p.person_margin
         d = np.hypot(path[:, :, None, 0] - ahead[None, :, :, 0],
                      path[:, :, None, 1] - ahead[None, :, :, 1])  # (C, T, P)
@@ -297,11 +316,37 @@ class Shield:
         turn_time = np.maximum(walk, 0.0) / speed[moving]
         turns = turn_time < self.times[-1]
         who, turn_time = moving[turns], turn_time[turns]
-        # where they walk: on to the turn, then back the way they came
+        # where they walk: on to the turn, then back the way they came (at their speed:
+        # speeding up to walking_speed after the turn too was worse on env2's validation
+        # seeds, experiments/shield_contacts)
         out = np.minimum(self.times[:, None], turn_time[None, :])  # (T, Q)
         back = self.times[:, None] - out
         turned = xy[None, who] + (out - back)[:, :, None] * vel[None, who]
         return turned, who
+
+    def _speeding_up(self, s0, t):
+        """``(T, Q)`` m walked in ``t`` s by people starting at ``s0`` ``(1, Q)`` m/s, who
+        speed up at ``person_accel`` to ``walking_speed`` (0: stay at ``s0``)."""
+        p = self.params
+        if p.walking_speed <= 0.0:
+            return s0 * t
+        top = np.maximum(s0, p.walking_speed)
+        rising = np.minimum(t, (top - s0) / p.person_accel)  # s speeding up
+        return s0 * rising + 0.5 * p.person_accel * rising ** 2 + top * (t - rising)
+
+    def _sped_up(self, xy, vel):
+        """``(T, Q, 2)`` the paths of the ``Q`` moving people (at ``xy``, walking at
+        ``vel``, both ``(P, 2)`` in the robot frame) slower than ``walking_speed``, speeding
+        up to it along their heading at ``person_accel``, and ``(Q,)`` which people they
+        are."""
+        p = self.params
+        speed = np.hypot(vel[:, 0], vel[:, 1])
+        who = np.flatnonzero((speed > 0.1) & (speed < p.walking_speed))
+        if len(who) == 0:
+            return np.zeros((len(self.times), 0, 2)), who
+        walked = self._speeding_up(speed[who][None, :], self.times[:, None])  # (T, Q) m
+        heading = vel[who] / speed[who, None]
+        return xy[None, who] + walked[:, :, None] * heading[None], who
 
     def _static_contact(self, path, points):
         """``(C,)`` s to each command's first intrusion within ``static_margin`` of a hit."""
