@@ -20,8 +20,8 @@ assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``) 
 distance to each track's prediction, gated at ``gate``. A partial detection moves its track
 as a measurement of noise ``partial_std``, not ``measurement_std``: its centre slides, and
 taken at face value it made a person leaving the field of view seem to veer along its edge.
-A detection left over starts a tentative track; a track is reported once it has ``confirm_hits`` detections and is a
-person: it is dynamic (one of its detections lay on free cells), or it has moved
+A detection left over starts a tentative track; a track is reported once it has
+``confirm_hits`` detections and is a person: it is dynamic (one of its detections lay on free cells), or it has moved
 (``min_travel`` from where it was first seen, faster than ``moving_speed``) while most of
 its recent detections were not static; once a person, it stays one while it lives (people
 stop to let others pass, and turn round). So a wall corner or a table edge whose segment slides as
