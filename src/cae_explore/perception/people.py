@@ -15,19 +15,20 @@ beside a nearer hit that hides part of it, is ``partial``: its centre slides as 
 walks out of view or behind something.
 
 **Tracking** (:class:`PeopleTracker`). One constant-velocity Kalman filter per track in
-the odom frame (state ``x, y, vx, vy``; white-noise acceleration ``accel_std``), detections
-assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``) on the
-distance to each track's prediction, gated at ``gate``. A partial detection moves its track
-as a measurement of noise ``partial_std``, not ``measurement_std``: its centre slides, and
-taken at face value it made a person leaving the field of view seem to veer along its edge.
-A detection left over starts a tentative track; a track is reported once it has
-``confirm_hits`` detections and is a person: it is dynamic (one of its detections lay on free cells), or it has moved
-(``min_travel`` from where it was first seen, faster than ``moving_speed``) while most of
-its recent detections were not static; once a person, it stays one while it lives (people
-stop to let others pass, and turn round). So a wall corner or a table edge whose segment slides as
-the robot moves (an occlusion boundary) is not a person, and a person standing still on
-cells the map has come to hold occupied is found again as soon as it walks. A track
-without a detection for ``max_coast`` s dies (``max_coast_unseen`` out of the laser's view).
+the odom frame (state ``x, y, vx, vy``; white-noise acceleration ``accel_std``),
+detections assigned to tracks by an optimal assignment (scipy's ``linear_sum_assignment``)
+on the distance to each track's prediction, gated at ``gate``. A partial detection moves
+its track as a measurement of noise ``partial_std``, not ``measurement_std``: its centre
+slides, and taken at face value it made a person leaving the field of view seem to veer
+along its edge. A detection left over starts a tentative track; a track is reported once
+it has ``confirm_hits`` detections and is a person: it is dynamic (one of its detections
+lay on free cells), or it has moved (``min_travel`` from where it was first seen, faster
+than ``moving_speed``) while most of its recent detections were not static; once a person,
+it stays one while it lives (people stop to let others pass, and turn round). So a wall
+corner or a table edge whose segment slides as the robot moves (an occlusion boundary) is
+not a person, and a person standing still on cells the map has come to hold occupied is
+found again as soon as it walks. A track without a detection for ``max_coast`` s dies
+(``max_coast_unseen`` out of the laser's view).
 
 **People out of view** (:meth:`PeopleTracker.unseen`). A person whose track dies out of the
 laser's view (behind the robot, say) is not gone: people walk back the way they came, and a
