@@ -3,7 +3,9 @@ simulator's true people, and what each contact looked like.
 
 Runs a model through the shield and the safety layer, as ``eval-avoid --shield on`` does,
 with the shield fed either the laser tracker's people (``--people tracker``, what ships) or
-the simulator's people moved into the odom frame (``--people truth``, evaluation only).
+the simulator's people moved into the odom frame (``--people truth``, evaluation only), or
+only those of them the laser sees at each scan (``--people truth-in-view``: what a perfect
+tracker without memory would give).
 Each contact is put in one class, from the walker who made it:
 
 * ``behind``: the walker was more than 120 deg off the robot's heading (the URG-04LX sees
@@ -24,7 +26,7 @@ from collections import Counter
 import numpy as np
 import yaml
 
-from cae_explore.perception.people import PeopleParams
+from cae_explore.perception.people import Detections, PeopleParams
 from cae_explore.policy.actor import NumpyActor
 from cae_explore.policy.env import NavigationEnv
 from cae_explore.policy.evaluate import UNSEEN_SEED, pedestrian_gaps
@@ -55,11 +57,12 @@ def classify(history):
     return "other"
 
 
-def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300):
+def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300,
+        tracker_settings=None):
     actor = NumpyActor.load(model)
     limits = actor.observation
-    env = NavigationEnv(world, observation=actor.observation, people=PeopleParams(),
-                        max_steps=max_steps)
+    env = NavigationEnv(world, observation=actor.observation,
+                        people=PeopleParams(**(tracker_settings or {})), max_steps=max_steps)
     events, classes = Counter(), Counter()
     for k in range(episodes):
         obs, _ = env.reset(seed=first_seed + k)
@@ -70,8 +73,15 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
             now = env.steps * env.dt
             v, w = scale_action(actor(obs), limits)
             points = env.beams.points()
-            people = true_people(env) if source == "truth" else people_now(env.hazards,
-                                                                           env.result.time)
+            if source == "tracker":
+                people = people_now(env.hazards, env.result.time)
+            else:
+                people = true_people(env)
+                if source == "truth-in-view":  # only those the laser sees now
+                    seen = Detections(people.xy, people.radius, people.radius > 0,
+                                      people.radius < 0, env.beams, env.odom_pose)
+                    keep = seen.visible(people.xy, 0.3)
+                    people = People(people.xy[keep], people.velocity[keep], people.radius[keep])
             v, w = shield.command(v, w, env.odom_pose, points, people, layer.previous)
             v, w = layer.filter(now, v, w, points, now, now)
             obs, _, terminated, truncated, info = env.drive(v, w)
@@ -98,15 +108,20 @@ def main():
                         help="episode k runs seed FIRST_SEED + k (default: eval-avoid's test "
                              "seeds; choose parameters on others)")
     parser.add_argument("--max-steps", type=int, default=300, help="0.1 s steps per episode")
-    parser.add_argument("--people", choices=("tracker", "truth"), default="tracker")
+    parser.add_argument("--people", choices=("tracker", "truth", "truth-in-view"),
+                        default="tracker")
     parser.add_argument("--set", nargs="*", default=[], metavar="FIELD=VALUE",
                         help="ShieldParams fields, as YAML values (turn_at_walls=false)")
+    parser.add_argument("--tracker-set", nargs="*", default=[], metavar="FIELD=VALUE",
+                        help="PeopleParams fields, as YAML values (confirm_hits=2)")
     args = parser.parse_args()
-    settings = {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in args.set)}
-    events, classes = run(args.model, args.world, args.episodes, args.people, settings,
-                          args.first_seed, args.max_steps)
+    def fields(items):
+        return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in items)}
+    events, classes = run(args.model, args.world, args.episodes, args.people, fields(args.set),
+                          args.first_seed, args.max_steps, fields(args.tracker_set))
     n = sum(events.values())
-    print(f"{args.model} {args.world} people={args.people} {' '.join(args.set)} episodes={n} "
+    settings = ' '.join(args.set + args.tracker_set)
+    print(f"{args.model} {args.world} people={args.people} {settings} episodes={n} "
           + " ".join(f"{e}={events[e] / n:.2f}" for e in ("goal", "collision", "timeout"))
           + " contacts: " + " ".join(f"{c}={classes[c]}" for c in ("behind", "turned", "other")))
 
