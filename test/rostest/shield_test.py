@@ -5,8 +5,10 @@ Watches the simulator's ground truth (``base_pose_ground_truth``, ``pedestrians`
 ``/cmd_vel`` and the explorer's ``~people`` until the explorer's outcome (or
 ``~sim_time_limit`` s of simulated time), then asserts: the outcome is ``reached``; the
 gap between the robot's and each person's disc stayed above zero at every message of
-``pedestrians``; every command was finite; and the tracker reported the person coming at
-the robot (a track moving toward -x faster than 0.5 m/s).
+``pedestrians``; every command was finite; the tracker reported the person coming at
+the robot (a track moving toward -x faster than 0.5 m/s); and once the person had walked
+past, out of the laser's view behind the robot, the explorer published hypotheses of them
+on ``~people_unseen`` (in the odom frame, walking back toward +x).
 """
 import math
 import threading
@@ -29,11 +31,13 @@ class ShieldTest(unittest.TestCase):
         self.min_gap = math.inf
         self.commands, self.bad_commands = 0, []
         self.oncoming = 0
+        self.unseen_messages, self.unseen_back, self.unseen_frames = 0, 0, set()
         self.status = None
         rospy.Subscriber("base_pose_ground_truth", Odometry, self.on_truth)
         rospy.Subscriber("pedestrians", PedestrianArray, self.on_pedestrians)
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd)
         rospy.Subscriber("cae_explorer/people", People, self.on_people)
+        rospy.Subscriber("cae_explorer/people_unseen", People, self.on_unseen)
         rospy.Subscriber("cae_explorer/status", ExplorationStatus, self.on_status)
 
     def on_truth(self, msg):
@@ -59,6 +63,12 @@ class ShieldTest(unittest.TestCase):
         with self.lock:
             self.oncoming += sum(1 for p in msg.people if p.velocity.x < -0.5)
 
+    def on_unseen(self, msg):
+        with self.lock:
+            self.unseen_messages += 1
+            self.unseen_frames.add(msg.header.frame_id)
+            self.unseen_back += sum(1 for p in msg.people if p.velocity.x > 0.5)
+
     def on_status(self, msg):
         with self.lock:
             self.status = msg
@@ -75,15 +85,20 @@ class ShieldTest(unittest.TestCase):
         with self.lock:
             status, gap = self.status, self.min_gap
             commands, bad, oncoming = self.commands, list(self.bad_commands), self.oncoming
+            unseen, back, frames = self.unseen_messages, self.unseen_back, self.unseen_frames
         print("shield: outcome %r after %.1f s, smallest gap %.3f m, %d commands, %d oncoming "
-              "track reports" % (status and status.outcome, status and status.elapsed, gap,
-                                 commands, oncoming))
+              "track reports, %d people_unseen messages with %d hypotheses walking back"
+              % (status and status.outcome, status and status.elapsed, gap, commands, oncoming,
+                 unseen, back))
         self.assertIsNotNone(status, "no explorer status")
         self.assertEqual(status.outcome, "reached")
         self.assertGreater(gap, 0.0, "the person touched the robot")
         self.assertGreater(commands, 100)
         self.assertEqual(bad, [], "non-finite commands on /cmd_vel")
         self.assertGreater(oncoming, 0, "the tracker never reported the person walking at it")
+        self.assertGreater(unseen, 100, "~people_unseen is not published once per scan")
+        self.assertEqual(frames, {"odom"})
+        self.assertGreater(back, 0, "no hypothesis of the person who walked out of view")
 
 
 if __name__ == "__main__":

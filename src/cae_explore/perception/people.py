@@ -167,12 +167,10 @@ class Detections:
         xy = np.asarray(xy, np.float64).reshape(-1, 2)
         if self.beams is None:
             return np.ones(len(xy), bool)
-        rel = to_local(self.pose, xy) - self.beams.origin
-        bearing = np.arctan2(rel[:, 1], rel[:, 0])
-        off = np.abs((self.beams.angle[None, :] - bearing[:, None] + math.pi) % (2 * math.pi)
-                     - math.pi).min(axis=1)
-        step = np.abs(np.diff(self.beams.angle[:2])) if len(self.beams.angle) > 1 else [0.1]
-        return (np.hypot(rel[:, 0], rel[:, 1]) <= self.beams.range_max) & (off <= 2 * step[0])
+        distance, off, _ = self._nearest_beam(xy)
+        angle = self.beams.angle
+        step = abs(angle[1] - angle[0]) if len(angle) > 1 else 0.1
+        return (distance <= self.beams.range_max) & (off <= 2 * step)
 
     def visible(self, xy, radius=0.0):
         """``(N,)`` bool: whether the laser saw the odom-frame points ``xy`` ``(N, 2)``: in
@@ -182,13 +180,25 @@ class Detections:
         view = self.in_view(xy)
         if self.beams is None or not view.any():
             return view
+        distance, _, k = self._nearest_beam(xy)
+        reach = np.where(self.beams.open[k], np.inf, self.beams.range[k])  # NaN: invalid
+        return view & (reach >= distance - radius)
+
+    def _nearest_beam(self, xy):
+        """For odom-frame points ``xy`` ``(N, 2)``: their distance from the laser (m), the
+        angle to the nearest beam (rad) and that beam's index, each ``(N,)``. (The beams
+        are sorted by angle: a search, not a comparison with every beam.)"""
         rel = to_local(self.pose, xy) - self.beams.origin
         bearing = np.arctan2(rel[:, 1], rel[:, 0])
         angle = self.beams.angle
-        k = np.clip(np.searchsorted(angle, bearing), 1, len(angle) - 1)
-        k = np.where(np.abs(angle[k - 1] - bearing) < np.abs(angle[k] - bearing), k - 1, k)
-        reach = np.where(self.beams.open[k], np.inf, self.beams.range[k])  # NaN: invalid
-        return view & (reach >= np.hypot(rel[:, 0], rel[:, 1]) - radius)
+        above = np.searchsorted(angle, bearing) % len(angle)
+        below = (above - 1) % len(angle)  # (either side, round the circle)
+
+        def apart(k):
+            return np.abs((angle[k] - bearing + math.pi) % (2 * math.pi) - math.pi)
+        nearer = apart(below) < apart(above)
+        k = np.where(nearer, below, above)
+        return np.hypot(rel[:, 0], rel[:, 1]), np.minimum(apart(below), apart(above)), k
 
 
 def detect_people(beams, pose, params=PeopleParams(), grid=None):
@@ -401,22 +411,32 @@ class PeopleTracker:
         return people
 
     def _forget_lost(self, time, detections, people):
-        """Drop the hypotheses of lost people that the scan shows are not there."""
+        """Drop the hypotheses of lost people that the scan shows are not there (all of
+        them at once: a cafeteria's chairs leave tens of lost tracks)."""
         p = self.params
+        self.lost = [lost for lost in self.lost if time - lost.seen_at <= p.remember_unseen]
+        if not self.lost:
+            return
         found = np.array([t.position for t in people]).reshape(-1, 2)
         seen = np.asarray(detections.xy, np.float64).reshape(-1, 2)
-        kept = []
-        for lost in self.lost:
-            if time - lost.seen_at > p.remember_unseen:
-                continue
-            xy = lost.positions(time)
-            if len(found) and (np.hypot(*(xy[:, None] - found[None]).T) <= p.gate).any():
-                continue  # tracked again
-            near = (np.hypot(*(xy[:, None] - seen[None]).T) <= p.gate).any(axis=0) \
-                if len(seen) else np.zeros(len(xy), bool)
-            lost.alive &= ~(detections.visible(xy, lost.radius) & ~near)
-            if lost.alive.any():
+        xy = np.concatenate([lost.positions(time) for lost in self.lost])  # (L K, 2)
+        owner = np.repeat(np.arange(len(self.lost)), [len(lost.turns) for lost in self.lost])
+        radius = np.array([lost.radius for lost in self.lost])[owner]
+
+        def near(points):
+            if len(points) == 0:
+                return np.zeros(len(xy), bool)
+            return (np.hypot(*(xy[:, None] - points[None]).T) <= p.gate).any(axis=0)
+        tracked = np.zeros(len(self.lost), bool)
+        np.logical_or.at(tracked, owner, near(found))  # a person tracked again
+        gone = detections.visible(xy, radius) & ~near(seen)
+        kept, start = [], 0
+        for i, lost in enumerate(self.lost):
+            stop = start + len(lost.turns)
+            lost.alive &= ~gone[start:stop]
+            if not tracked[i] and lost.alive.any():
                 kept.append(lost)
+            start = stop
         self.lost = kept
 
     def hazards(self, time):
