@@ -71,9 +71,12 @@ def run(scene, laser, seed, seconds):
         s = result.scan
         beams = check_scan(s.angle_min, s.angle_increment, s.range_min, s.range_max, s.ranges,
                            s.angle_max, (lp.mount_x, lp.mount_y, lp.mount_yaw))
-        pose = (result.odom.x, result.odom.y, result.odom.yaw)
+        odom = (result.odom.x, result.odom.y, result.odom.yaw)
         gt_pose = (result.ground_truth.x, result.ground_truth.y, result.ground_truth.yaw)
-        decision = explorer.update(result.time, pose, beams)
+        decision = explorer.update(result.time, odom, beams)
+        # Tracked on the explorer's map, as the nodes and the runner track: its frame is the
+        # scan-matched pose's, which leaves odometry's as matching corrects it.
+        pose = explorer.pose
         t0 = time.perf_counter()
         detections = detect_people(beams, pose, tracker.params, explorer.grid)
         tracks = tracker.update(result.time, detections)
@@ -81,7 +84,7 @@ def run(scene, laser, seed, seconds):
         people = result.pedestrians
         seen = visible(beams, gt_pose, people)
         person_s += len(seen) * dt
-        # Ground truth in the odom frame (odometry and truth agree up to the start pose).
+        # Ground truth in the map frame (the robot's true pose put at its map pose).
         truth = to_parent(pose, to_local(gt_pose, people[seen, :2])) if seen else np.zeros((0, 2))
         # Scored: the tracks where the laser looks, within SIGHT (a person the tracker
         # keeps behind the robot is for the shield, not a detection).
@@ -92,7 +95,7 @@ def run(scene, laser, seed, seconds):
         d2 = mm.distances.norm2squared_matrix(truth, hyp, max_d2=MATCH ** 2)
         # (ids of a new run are new people: a track of the last run is not a switch)
         acc.update([1000 * runs + i for i in seen], [100000 * runs + t.id for t in tracks], d2)
-        turn = gt_pose[2] - pose[2]  # world -> odom rotation of velocities
+        turn = gt_pose[2] - pose[2]  # world -> map rotation of velocities
         for r, c in zip(*np.nonzero(np.isfinite(d2))):
             track = tracks[c]
             if result.time - track.born < OLD:
@@ -109,7 +112,7 @@ def run(scene, laser, seed, seconds):
             tracker.reset()
             continue
         v, w = (0.0, decision.turn) if decision.waypoint is None else \
-            go_to_point(controller, pose, decision.waypoint, beams)
+            go_to_point(controller, pose, decision.waypoint, beams)  # (a map-frame waypoint)
         result = sim.step(v, w, dt)
     return acc, times, pos_err, vel_err, person_s
 

@@ -81,10 +81,11 @@ def test_world_figures_one_per_world_with_a_panel_per_method(run, tmp_path):
 
 
 def test_a_contact_in_a_bag_is_counted_up_to_the_end_of_the_run(tmp_path):
-    """The head-on walker touches the robot: the runner's bag has the contact event."""
+    """The head-on walker touches the robot (no shield: with it, the robot keeps clear):
+    the runner's bag has the contact event."""
     result, _, _ = run_trial(REPO / "test" / "data" / "head_on.yaml", method="cae", seed=0,
                              policy=REPO / "models" / "pretrained.npz", time_limit=60,
-                             bag=tmp_path / "h.bag")
+                             bag=tmp_path / "h.bag", shield=False)
     row = analyze_bag(tmp_path / "h.bag")
     assert (result.outcome, result.collisions) == ("collision", 1)
     assert (row["outcome"], row["collisions"]) == ("collision", 1)

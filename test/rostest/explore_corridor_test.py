@@ -5,6 +5,7 @@ run, the headless runner agrees, and nothing listens beyond loopback.
 Parameters: ``~world`` (the world file the launch runs), ``~expect`` (outcome, default
 ``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
 for the laser-profile tests), ``~pedestrians`` (false: the world was run without its people),
+``~shield`` (false: the launch ran without the time-to-collision shield),
 ``~compare_headless`` (the headless trial of the same world,
 method and seed with the same model: ``outcome``, the same outcome and contacts; ``all``,
 also time and distance within 10 %; ``""``: none).
@@ -107,7 +108,8 @@ class ExploreCorridorTest(unittest.TestCase):
         world = load_world(rospy.get_param("~world"))
         if not rospy.get_param("~pedestrians", True):  # as the launch ran it
             world = dataclasses.replace(world, pedestrians=[])
-        headless, _, _ = run_trial(world, method="cae", seed=0, policy=model, time_limit=limit)
+        headless, _, _ = run_trial(world, method="cae", seed=0, policy=model, time_limit=limit,
+                                   shield=rospy.get_param("~shield", True))
         print("explore_corridor: headless %s" % (headless,))
         self.assertEqual(headless.outcome, row["outcome"], headless)
         self.assertEqual(headless.collisions, row["collisions"], headless)
