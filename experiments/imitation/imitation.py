@@ -4,7 +4,7 @@ Every TD3 transfer tried here drifted from goals to time-outs on its training wo
 swung from one snapshot to the next (models/runs/*). This is the supervised route to the
 same end, our choice (the paper transfers with TD3 only): the student is a pretrained
 actor and sees only what the robot sees (laser bins, goal, previous action, motion cue);
-the teacher (:class:`~cae_explore.policy.teacher.HorizonTeacher`) sees the simulator's
+the teacher (:class:`~cae_explore.policy.privileged.HorizonTeacher`) sees the simulator's
 ground truth. Iteration ``i`` drives ``episodes`` episodes, each step with the teacher's
 action with probability ``beta_decay ** i`` and the student's otherwise, and labels every
 visited observation with the teacher's action; then the student is fitted to all labels
@@ -36,7 +36,7 @@ from cae_explore.policy.env import NavigationEnv
 from cae_explore.policy.observation import ObservationParams
 from cae_explore.policy.config import TD3Config
 from cae_explore.policy.td3 import TD3
-from teacher import HorizonTeacher, TeacherParams
+from cae_explore.policy.privileged import HorizonTeacher, TeacherParams
 from cae_explore.policy.train import check_observation, keep_log_rows, save_checkpoint
 
 ITERATION_FIELDS = ["iteration", "beta", "episodes", "goal", "collision", "timeout",

@@ -11,7 +11,7 @@ from cae_explore.errors import ParameterError
 from cae_explore.policy.actor import NumpyActor
 from cae_explore.policy.env import NavigationEnv
 from cae_explore.policy.imitation import ImitationConfig, imitate
-from cae_explore.policy.teacher import HorizonTeacher, TeacherParams
+from cae_explore.policy.privileged import HorizonTeacher, TeacherParams
 from cae_explore.policy.config import TD3Config
 from cae_explore.policy.td3 import TD3
 from cae_explore.policy.config import TrainConfig

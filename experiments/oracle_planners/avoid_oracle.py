@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """How well can the avoidance scenes be done at all? A planner that cheats, for scale.
 
-The default method is the privileged teacher of ``cae_explore.policy.teacher``: each 0.1 s
+The default method is the constant-velocity planner of ``cae_explore.policy.privileged``
+(:class:`HorizonTeacher`): each 0.1 s
 it tries 5 speeds x 9 turn rates held for ``--horizon`` s, predicts the robot's arc and
 every pedestrian's straight walk from the simulator's ground truth (positions and
 velocities the policy never sees), and takes the command with the most progress toward
@@ -23,8 +24,6 @@ bound of what the scene allows.
   tools/env.sh python experiments/oracle_planners/avoid_oracle.py env2 --method line --margin 0.1
 """
 import argparse
-import copy
-import math
 import sys
 from pathlib import Path
 
@@ -35,61 +34,7 @@ sys.path.insert(0, str(REPO / "src"))
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.evaluate import UNSEEN_SEED  # noqa: E402
 from cae_explore.policy.observation import unscale_action  # noqa: E402
-from cae_explore.policy.teacher import HorizonTeacher, TeacherParams  # noqa: E402
-
-
-def line_plan(env, margin):
-    """Speeds (m/s, one per 0.1 s step) for the earliest safe arrival along the start-goal
-    line, or None. Exhaustive over the grid of reachable (position, speed) states."""
-    sim, dt = env.sim, env.dt
-    if sim.crowd.reacts.any():
-        raise SystemExit("--method line: every person must ignore the robot (reacts_to_robot: false)")
-    gt, (gx, gy) = env.result.ground_truth, sim.goal
-    length = math.hypot(gx - gt.x, gy - gt.y)
-    ux, uy = (gx - gt.x) / length, (gy - gt.y) / length
-    if abs(math.remainder(math.atan2(uy, ux) - gt.yaw, math.tau)) > 1e-6:
-        raise SystemExit("--method line: the robot must start facing the goal")
-    dv = sim.robot.a_max * dt
-    speeds = np.arange(0.0, env.obs_params.v_max + 1e-9, dv)  # (V,)
-    ds = dv * dt                                                 # position grid, m
-    shifts = [int(round(v * dt / ds)) for v in speeds]           # cells moved per step
-    cells = int(math.ceil(length / ds)) + 1
-    crowd = copy.deepcopy(sim.crowd)
-    reach = sim.robot.radius + crowd.radius + margin             # (N,)
-    along = np.arange(cells) * ds                                # (S,)
-    alive = np.zeros((cells, len(speeds)), bool)
-    alive[0, 0] = True
-    history = []
-    goal_cell = int(math.ceil((length - env.goal_tolerance) / ds))
-    for _ in range(env.max_steps):
-        crowd.step(dt)
-        # Which positions along the line are clear of everyone at the end of this step.
-        px = gt.x + ux * along[:, None] - crowd.pos[:, 0]
-        py = gt.y + uy * along[:, None] - crowd.pos[:, 1]
-        clear = (np.hypot(px, py) > reach).all(axis=1)           # (S,)
-        nxt = np.zeros_like(alive)
-        parent = np.full(alive.shape, -1, np.int64)
-        for j, shift in enumerate(shifts):   # the speed held over this step
-            for i in (j - 1, j, j + 1):      # the speed before it
-                if 0 <= i < len(speeds):
-                    moved = np.zeros(cells, bool)
-                    moved[shift:] = alive[:cells - shift, i]
-                    new = moved & clear & ~nxt[:, j]
-                    nxt[:, j] |= new
-                    parent[new, j] = i
-        history.append(parent)
-        alive = nxt
-        done = np.flatnonzero(alive[goal_cell:].any(axis=1))
-        if len(done):
-            cell, j = goal_cell + done[0], int(np.flatnonzero(alive[goal_cell + done[0]])[0])
-            profile = []
-            for parent in reversed(history):  # walk back: cell and speed of every step
-                profile.append(speeds[j])
-                cell, j = cell - shifts[j], parent[cell, j]
-            return profile[::-1]
-        if not alive.any():
-            return None
-    return None
+from cae_explore.policy.privileged import HorizonTeacher, TeacherParams, line_plan  # noqa: E402
 
 
 def main():

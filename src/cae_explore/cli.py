@@ -30,7 +30,7 @@ from pathlib import Path
 from . import jsonout
 from .errors import CaeError
 from .policy.config import EVAL_MAX_STEPS
-from .policy.rewards import TTC_ZONE_SPEEDS
+from .policy.rewards import REWARD_KINDS, TTC_ZONE_SPEEDS
 from .resources import data_file
 
 METHODS = ("cae", "gdae", "dijkstra")
@@ -152,7 +152,7 @@ def _train_parser(sub):
     tr.add_argument("--world", required=True)
     tr.add_argument("--out", required=True)
     tr.add_argument("--init", help="checkpoint to start from (transfer)")
-    tr.add_argument("--reward", choices=["static", "transfer"],
+    tr.add_argument("--reward", choices=list(REWARD_KINDS),
                     help="default: static for pretrain, transfer for transfer")
     tr.add_argument("--no-progress", action="store_true")
     _field_option(tr, TrainConfig, "steps", "environment steps of 0.1 s")
@@ -173,6 +173,8 @@ def _train_parser(sub):
                     default=[danger, warning],
                     help="per-step costs of the TTC danger and warning zones "
                          f"(default {danger:g} and {warning:g})")
+    _field_option(tr, TrainConfig, "timeout_penalty",
+                  "cost of the step an episode times out (shaped reward only)")
     _field_option(tr, TrainConfig, "k_att",
                   "transfer reward per metre of progress toward the goal", metavar="PER_M")
     _field_option(tr, TD3Config, "exploration_noise",
@@ -241,6 +243,7 @@ def _train_config(args):
                          time_penalty=args.time_penalty, snapshot_every=args.snapshot_every,
                          ttc_zone_speed=args.ttc_zone_speed, c_danger=args.ttc_costs[0],
                          c_warning=args.ttc_costs[1], k_att=args.k_att,
+                         timeout_penalty=args.timeout_penalty,
                          td3=TD3Config(exploration_noise=args.exploration_noise,
                                        batch_size=args.batch_size))
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..errors import ParameterError
 from ..params import check_bool, check_choice, check_int, check_number
-from .rewards import TTC_ZONE_SPEEDS, RewardParams
+from .rewards import REWARD_KINDS, TTC_ZONE_SPEEDS, RewardParams
 
 EVAL_MAX_STEPS = 300  # an evaluation episode's limit in 0.1 s steps (30 s), our choice
 
@@ -79,12 +79,15 @@ class TrainConfig:
     k_att: float = RewardParams.k_att
     # How the TTC zones are sized (rewards.RewardParams.ttc_zone_speed).
     ttc_zone_speed: str = "robot"
+    # Cost of the step an episode times out, shaped reward only
+    # (rewards.RewardParams.timeout_penalty).
+    timeout_penalty: float = 0.0
     # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
     snapshot_every: int = 0
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
-        check_choice("train.reward", self.reward, {"static", "transfer"})
+        check_choice("train.reward", self.reward, set(REWARD_KINDS))
         if self.init is not None and not Path(self.init).is_file():
             raise ParameterError(f"train.init: {self.init}: no such checkpoint file")
         check_int("train.steps", self.steps, 1, 10 ** 9)
@@ -101,5 +104,6 @@ class TrainConfig:
         check_number("train.c_danger", self.c_danger, 0, 1e4, "per step")
         check_number("train.c_warning", self.c_warning, 0, 1e4, "per step")
         check_number("train.k_att", self.k_att, 0, 1e4, "per m")
+        check_number("train.timeout_penalty", self.timeout_penalty, 0, 1e4)
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
         check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))

@@ -3,7 +3,7 @@
 ``reset(seed)`` draws a world layout (training worlds), start and goal; ``step(action)``
 applies the scaled action for ``dt`` and returns the observation of
 :mod:`~cae_explore.policy.observation`, the reward of :mod:`~cae_explore.policy.rewards`
-(``static`` or ``transfer``), ``terminated`` on goal or collision, ``truncated`` after
+(``static``, ``transfer`` or ``shaped``), ``terminated`` on goal or collision, ``truncated`` after
 ``max_steps``. A goal-distance curriculum (``set_goal_range``) limits how far the goal is.
 Training only (gymnasium is not a robot-side dependency).
 """
@@ -18,7 +18,7 @@ from ..perception import check_scan
 from ..perception.people import PeopleTracker, detect_people
 from ..sim import Simulator, load_world
 from .observation import MotionCue, ObservationParams, observe, scale_action
-from .rewards import (RewardParams, repulsive_potential, static_step_reward,
+from .rewards import (REWARD_KINDS, RewardParams, repulsive_potential, static_step_reward,
                       ttc_penalty)
 
 
@@ -30,7 +30,7 @@ class NavigationEnv(gym.Env):
     def __init__(self, world_path, reward="static", dt=0.1, max_steps=300, goal_tolerance=0.3,
                  observation=ObservationParams(), rewards=RewardParams(), start=None, goal=None,
                  people=None):
-        check_choice("env.reward", reward, {"static", "transfer"})
+        check_choice("env.reward", reward, set(REWARD_KINDS))
         check_number("env.dt", dt, 0.01, 1.0, "s")
         check_int("env.max_steps", max_steps, 1, 10 ** 6)
         check_number("env.goal_tolerance", goal_tolerance, 0.01, 5.0, "m")
@@ -88,7 +88,9 @@ class NavigationEnv(gym.Env):
         reached = d_goal <= self.goal_tolerance
         collided = result.collision is not None
         p = self.reward_params
-        if reached:
+        if self.reward_kind == "shaped":
+            reward, event = self._shaped_reward(result, v, w, d_goal, d_min, reached, collided)
+        elif reached:
             reward, event = p.goal_reward, "goal"
         elif collided:
             reward, event = -p.collision_penalty, "collision"
@@ -106,9 +108,28 @@ class NavigationEnv(gym.Env):
         self.action_prev = (v, w)
         self.result = result
         truncated = self.steps >= self.max_steps and event is None
+        if truncated and self.reward_kind == "shaped":
+            reward -= p.timeout_penalty
         info = {"event": event or ("timeout" if truncated else None),
                 "goal_distance": d_goal, "min_distance": d_min}
         return self._observe(result), float(reward), event is not None, truncated, info
+
+    def _shaped_reward(self, result, v, w, d_goal, d_min, reached, collided):
+        """The ``shaped`` reward of a step (:mod:`.rewards`) and its event: the potential
+        differences, ``Phi(s') = 0`` when the step ends the episode."""
+        p = self.reward_params
+        done = reached or collided
+        potential = 0.0 if done else -p.k_att * d_goal - repulsive_potential(d_min, p)
+        before = -p.k_att * self.prev_goal_distance - self.prev_potential
+        reward = p.gamma * potential - before
+        self.prev_potential = repulsive_potential(d_min, p)
+        if reached:
+            return reward + p.goal_reward, "goal"
+        if collided:
+            return reward - p.collision_penalty, "collision"
+        reward -= ttc_penalty(self._robot_xy(result), self._robot_velocity(result),
+                              self.sim.robot.radius, self._others(result), p)
+        return reward - p.time_penalty, None
 
     @property
     def beams(self):

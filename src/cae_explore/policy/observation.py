@@ -153,3 +153,10 @@ def scale_action(action, params=ObservationParams()):
     a0 = min(max(float(action[0]), -1.0), 1.0)
     a1 = min(max(float(action[1]), -1.0), 1.0)
     return (a0 + 1.0) / 2.0 * params.v_max, a1 * params.w_max
+
+
+def unscale_action(v, w, params=ObservationParams()):
+    """``(v, w)`` (m/s, rad/s) -> the network output ``(2,)`` float32 that
+    :func:`scale_action` maps to it (for commands within the limits): the privileged
+    planners' commands as actions."""
+    return np.array([2.0 * v / params.v_max - 1.0, w / params.w_max], np.float32)

@@ -22,6 +22,17 @@
   4. optionally, ``time_penalty`` per step (0 by default, as the shipped models were
      trained): without it, standing still among people (no progress, no collision risk
      of its own making) earns about as much as trying, and long transfers learn to freeze.
+* Shaped (our design for a transfer that does not pay for freezing): +goal_reward and
+  -collision_penalty as above, and per step
+  ``k_att (d_goal - gamma d_goal') + (U - gamma U')`` (the attraction and the repulsion as
+  potential differences, ``gamma Phi(s') - Phi(s)`` with ``Phi = -k_att d_goal - U`` and
+  ``Phi = 0`` at a terminal state: Ng et al. 1999, which cannot change the optimal policy,
+  so that what is best is decided by the goal, the collision, the TTC zones and time
+  alone), minus the TTC zones' cost (sized as ``ttc_zone_speed`` says: ``relative`` for
+  this reward, see 2.), minus ``time_penalty``, and ``timeout_penalty`` on the step an episode runs
+  out of time. The static step terms are left out: ``v / 2`` paid for speed whatever its
+  direction and ``|w| / 2`` charged for the turns that dodge a person. ``gamma`` should be
+  TD3's (the trainer passes its own).
 The paper's region sizes and its equation (5) are lost: every constant is a documented
 parameter and our choice. The rewards may use the simulator's ground truth; the policy
 sees only the laser, the goal and its previous action.
@@ -33,6 +44,7 @@ import numpy as np
 from ..params import check_choice, check_int, check_number
 
 TTC_ZONE_SPEEDS = ("robot", "relative")  # RewardParams.ttc_zone_speed: see 2. above
+REWARD_KINDS = ("static", "transfer", "shaped")  # NavigationEnv reward, TrainConfig.reward
 
 
 @dataclass(frozen=True)
@@ -53,10 +65,12 @@ class RewardParams:
     attribution_decay: float = 0.8
     time_penalty: float = 0.0      # per step of the transfer reward (see 4. above)
     ttc_zone_speed: str = "robot"  # zone size from the robot's speed or the relative one (2.)
+    timeout_penalty: float = 0.0   # on the step an episode times out (shaped only)
+    gamma: float = 0.99            # discount of the shaped reward's potential differences
 
     def __post_init__(self):
         for name in ("goal_reward", "collision_penalty", "k_att", "eta", "c_danger",
-                     "c_warning", "time_penalty"):
+                     "c_warning", "time_penalty", "timeout_penalty"):
             check_number(f"reward.{name}", getattr(self, name), 0, 1e4)
         for name in ("near_distance", "rho0", "rho_min", "u_max", "t_danger", "t_warning"):
             check_number(f"reward.{name}", getattr(self, name), 0, 100, low_open=True)
@@ -66,6 +80,7 @@ class RewardParams:
         check_choice("reward.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))
         check_int("reward.attribution_steps", self.attribution_steps, 0, 1000)
         check_number("reward.attribution_decay", self.attribution_decay, 0, 1)
+        check_number("reward.gamma", self.gamma, 0, 1, high_open=True)
 
 
 def time_to_collision(p, v, radius):

@@ -41,7 +41,9 @@ def train(config, progress=True):
                                              c_danger=config.c_danger,
                                              c_warning=config.c_warning,
                                              k_att=config.k_att,
-                                             ttc_zone_speed=config.ttc_zone_speed))
+                                             ttc_zone_speed=config.ttc_zone_speed,
+                                             timeout_penalty=config.timeout_penalty,
+                                             gamma=config.td3.gamma))
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
     rng = np.random.default_rng(config.seed)
@@ -84,7 +86,7 @@ def train(config, progress=True):
         index = buffer.add(obs, action, reward, next_obs, terminated)
         recent.append(index)
         recent = recent[-(env.reward_params.attribution_steps + 1):]
-        if terminated and config.reward == "transfer" and env.reward_params.attribution_steps:
+        if terminated and config.reward != "static" and env.reward_params.attribution_steps:
             # Delayed attributed reward: the steps that led here share the terminal reward.
             earlier = np.array(recent[:-1][::-1], np.int64)
             decay = env.reward_params.attribution_decay ** np.arange(1, len(earlier) + 1)
