@@ -163,6 +163,9 @@ def _train_parser(sub):
                   "the observation also holds the bins of an earlier scan")
     _field_option(tr, TrainConfig, "motion_lag", "how much earlier that scan is, s",
                   metavar="S")
+    _field_option(tr, TrainConfig, "people",
+                  "the observation also holds the laser tracker's N nearest people",
+                  metavar="N")
     _field_option(tr, TrainConfig, "time_penalty", "cost per step added to the transfer reward")
     tr.add_argument("--ttc-zone-speed", choices=TTC_ZONE_SPEEDS,
                     default=_default_of(TrainConfig, "ttc_zone_speed"),
@@ -239,7 +242,8 @@ def _train_config(args):
     reward = args.reward or ("static" if args.stage == "pretrain" else "transfer")
     return TrainConfig(world=args.world, out=args.out, reward=reward, steps=args.steps,
                          seed=args.seed, init=args.init, motion_cue=args.motion_cue,
-                         motion_lag=args.motion_lag, max_minutes=args.max_minutes,
+                         motion_lag=args.motion_lag, people=args.people,
+                         max_minutes=args.max_minutes,
                          time_penalty=args.time_penalty, snapshot_every=args.snapshot_every,
                          ttc_zone_speed=args.ttc_zone_speed, c_danger=args.ttc_costs[0],
                          c_warning=args.ttc_costs[1], k_att=args.k_att,

@@ -101,7 +101,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
     limits = controller if driver is None else driver.actor.observation  # its v_max, w_max
     guard = (Shield(ShieldParams.for_controller(sim.robot, limits.v_max, limits.w_max))
              if shield else None)
-    tracker = PeopleTracker() if shield else None
+    sees_people = driver is not None and driver.actor.observation.people > 0
+    tracker = PeopleTracker() if shield or sees_people else None
     lp = sim.laser
     mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
     collisions, min_clear = 0, math.inf
@@ -141,10 +142,13 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             break
         # The map-frame pose (scan matched): the waypoint, the map and the people are there.
         pose = explorer.pose
-        v, w = decision_command(decision.waypoint, decision.turn,
-                                lambda waypoint: drive_to(waypoint, pose, beams, result.time))
-        if guard is not None:  # (after the explorer's update: its map has this scan)
+        if tracker is not None:  # (after the explorer's update: its map has this scan)
             tracker.update(result.time, detect_people(beams, pose, tracker.params, explorer.grid))
+        people = tracker.people() if sees_people else None
+        v, w = decision_command(decision.waypoint, decision.turn,
+                                lambda waypoint: drive_to(waypoint, pose, beams, result.time,
+                                                          people))
+        if guard is not None:
             v, w = guard.command(v, w, pose, beams.points(),
                                  people_now(tracker.hazards(result.time), result.time))
         v, w = safety.filter(result.time, v, w, beams.points(), result.time, result.time)
@@ -176,12 +180,13 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
 
 
 def _local_controller(method, driver, controller):
-    """``f(waypoint, pose, beams, now) -> (v, w)``: how this trial drives to a waypoint."""
+    """``f(waypoint, pose, beams, now, people=None) -> (v, w)``: how this trial drives to a
+    waypoint (``people``: the tracker's, for a policy that sees them)."""
     if driver is not None:
-        return lambda waypoint, pose, beams, now: driver.command(now, beams, now, pose, now,
-                                                                 waypoint)
+        return lambda waypoint, pose, beams, now, people=None: driver.command(
+            now, beams, now, pose, now, waypoint, people)
     if method == "dijkstra":
-        def follow_path(waypoint, pose, beams, now):
+        def follow_path(waypoint, pose, beams, now, people=None):
             # Round people like the explorers; where the scan leaves no free heading (a
             # doorway the planned path threads exactly), pure pursuit of the path.
             v, w = go_to_point(controller, pose, waypoint, beams)
@@ -189,4 +194,5 @@ def _local_controller(method, driver, controller):
                 v, w = pursue(controller, pose, 0.5 * (np.asarray(pose[:2]) + waypoint))
             return v, w
         return follow_path
-    return lambda waypoint, pose, beams, now: go_to_point(controller, pose, waypoint, beams)
+    return lambda waypoint, pose, beams, now, people=None: go_to_point(controller, pose, waypoint,
+                                                                      beams)

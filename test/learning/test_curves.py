@@ -142,3 +142,38 @@ def test_a_missing_or_broken_initial_checkpoint_is_named(tmp_path):
     with pytest.raises(PolicyModelError, match="broken.pt: not a readable checkpoint"):
         train(TrainConfig(world=world, out=str(tmp_path / "b"), steps=10, init=str(broken)),
               progress=False)
+
+
+def test_a_transfer_into_an_observation_with_people_starts_from_the_same_actor(tmp_path):
+    """A model that saw no people starts one that does with zero weights on them: before
+    any update the widened actor acts as the old one; a resumed run keeps the people."""
+    from cae_explore.policy.actor import NumpyActor
+    from cae_explore.policy.env import NavigationEnv
+    from cae_explore.policy.observation import ObservationParams
+    from cae_explore.policy.train import load_checkpoint, widen_agent
+    from cae_explore.policy.td3 import TD3
+    small = TD3Config(hidden1=32, hidden2=32, learning_starts=200, buffer_size=5000)
+    world = str(REPO / "worlds" / "train_dynamic.yaml")
+    train(TrainConfig(world=world, out=str(tmp_path / "p"), steps=300, checkpoint_every=300,
+                      td3=small), progress=False)
+    init = tmp_path / "p" / "checkpoint.pt"
+    seeing = ObservationParams(people=4)
+    agent = TD3(seeing.size, small)
+    agent.load_state_dict(widen_agent(load_checkpoint(init)["agent"], seeing),
+                          networks_only=True)
+    before = NumpyActor.load(tmp_path / "p" / "actor.npz")
+    env = NavigationEnv(world, reward="shaped", observation=seeing)
+    assert env.tracker is not None  # the observation's people come from the laser tracker
+    obs, _ = env.reset(seed=3)
+    for _ in range(30):
+        assert agent.act(obs) == pytest.approx(before(obs[:before.observation.size]), abs=1e-5)
+        obs, _, terminated, truncated, _ = env.step(agent.act(obs))
+        if terminated or truncated:
+            break
+    actor = train(TrainConfig(world=world, out=str(tmp_path / "t"), steps=300, init=str(init),
+                              checkpoint_every=300, people=4, reward="shaped", td3=small),
+                  progress=False)
+    assert NumpyActor.load(actor).observation.people == 4
+    with pytest.raises(ParameterError, match="people"):
+        train(TrainConfig(world=world, out=str(tmp_path / "t"), steps=600, checkpoint_every=300,
+                          people=2, td3=small), progress=False)

@@ -95,13 +95,13 @@ def test_replay_buffer_wraps_and_credits():
     assert buf.reward.tolist() == [14.0, 6.0, 2.0, 3.0]
 
 
-@pytest.mark.parametrize("world, reward, motion", [("train_static", "static", False),
-                                                   ("train_dynamic", "transfer", False),
-                                                   ("train_dynamic", "transfer", True)])
-def test_environment_passes_gymnasium_checker(world, reward, motion):
+@pytest.mark.parametrize("world, reward, motion, people", [
+    ("train_static", "static", False, 0), ("train_dynamic", "transfer", False, 0),
+    ("train_dynamic", "transfer", True, 0), ("train_dynamic", "shaped", True, 4)])
+def test_environment_passes_gymnasium_checker(world, reward, motion, people):
     from cae_explore.policy import ObservationParams
     env = NavigationEnv(REPO / "worlds" / f"{world}.yaml", reward=reward,
-                        observation=ObservationParams(motion_cue=motion))
+                        observation=ObservationParams(motion_cue=motion, people=people))
     check_env(env, skip_render_check=True)
     obs, info = env.reset(seed=5)
     obs2, _ = env.reset(seed=5)

@@ -189,3 +189,24 @@ def test_a_robot_pressed_against_a_wall_tip_gets_a_carrot_it_will_drive_to():
     assert point[1] >= 3.3  # up over the tip, not through it
     # Without ``least`` a short lookahead leaves it within the driver's 0.3 m tolerance.
     assert np.hypot(*(carrot(path, robot, 0.2, grid, 0.177) - robot)) < 0.3
+
+
+def test_a_policy_that_sees_people_gets_the_trackers_people(tmp_path):
+    """The shipped driver widened to see 4 tracked people with zero weights on them drives
+    the head-on corridor exactly as the driver does (the runner runs the tracker for it,
+    and feeds its people to the observation), with the shield on and off."""
+    from dataclasses import replace
+
+    from cae_explore.policy import NumpyActor
+    from cae_explore.policy.observation import widen_first_layer
+    base = NumpyActor.load(REPO / "models" / "pretrained.npz")
+    seeing = replace(base.observation, people=4)
+    (w0, b0), *rest = base.layers
+    NumpyActor([(widen_first_layer(w0, seeing), b0), *rest], seeing, base.meta).save(
+        tmp_path / "seeing.npz")
+    for shield in (True, False):
+        trials = [run_trial(REPO / "test" / "data" / "head_on.yaml", method="cae", seed=0,
+                            policy=model, time_limit=20, shield=shield)[0]
+                  for model in (REPO / "models" / "pretrained.npz", tmp_path / "seeing.npz")]
+        assert trials[0].outcome == trials[1].outcome
+        assert trials[0].distance_m == trials[1].distance_m > 0.0

@@ -65,6 +65,9 @@ class TrainConfig:
     # change the lag (the cue then means another interval; said in the log).
     motion_cue: bool = False
     motion_lag: float = 0.1
+    # The policy also sees the laser tracker's nearest people (observation.people; 0: none);
+    # a transfer from a model without them starts with zero weights on them.
+    people: int = 0
     # Stop (with a checkpoint and the actor saved) once the job's wall time, resumed parts
     # included, reaches this many minutes; 0: no limit (training runs with a wall-time budget).
     max_minutes: float = 0.0
@@ -99,6 +102,7 @@ class TrainConfig:
         check_int("train.critic_warmup", self.critic_warmup, 0, 10 ** 9)
         check_bool("train.motion_cue", self.motion_cue)
         check_number("train.motion_lag", self.motion_lag, 0, 1, "s", low_open=True)
+        check_int("train.people", self.people, 0, 64)
         check_number("train.max_minutes", self.max_minutes, 0, 1e6, "min")
         check_number("train.time_penalty", self.time_penalty, 0, 1e4, "per step")
         check_number("train.c_danger", self.c_danger, 0, 1e4, "per step")

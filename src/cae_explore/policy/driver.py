@@ -53,8 +53,10 @@ class PolicyDriver:
         self.sent_at = None
         self.motion = MotionCue(actor.observation)  # earlier scans' bins (motion_cue only)
 
-    def command(self, now, beams, scan_time, pose, odom_time, goal_xy):
-        """``(v, w)`` for now (s); pose and goal in the odom frame, beams from the scan."""
+    def command(self, now, beams, scan_time, pose, odom_time, goal_xy, people=None):
+        """``(v, w)`` for now (s); pose and goal in the odom frame, beams from the scan;
+        ``people``: the tracker's (``position``, ``velocity``) in the pose's frame, which an
+        actor whose observation holds people needs (a :class:`ParameterError` without)."""
         p = self.params
         fresh = (scan_time is not None and odom_time is not None
                  and 0.0 <= now - scan_time <= p.stale_after
@@ -64,7 +66,8 @@ class PolicyDriver:
         if math.hypot(goal_xy[0] - pose[0], goal_xy[1] - pose[1]) <= p.goal_tolerance:
             return self._send(now, 0.0, 0.0, hard_stop=False)
         obs = observe(beams, to_local(pose, goal_xy), self.previous,
-                      self.actor.observation, self.motion, scan_time)
+                      self.actor.observation, self.motion, scan_time,
+                      None if people is None else list(people), pose)
         action = np.asarray(self.actor(obs), np.float64)
         if not np.all(np.isfinite(action)):  # scaling would clip NaN into a speed: stop
             return self._send(now, 0.0, 0.0, hard_stop=True)

@@ -15,7 +15,7 @@ import numpy as np
 from ..frames import to_local, to_parent
 from ..params import check_choice, check_int, check_number
 from ..perception import check_scan
-from ..perception.people import PeopleTracker, detect_people
+from ..perception.people import PeopleParams, PeopleTracker, detect_people
 from ..sim import Simulator, load_world
 from .observation import MotionCue, ObservationParams, observe, scale_action
 from .rewards import (REWARD_KINDS, RewardParams, repulsive_potential, static_step_reward,
@@ -41,16 +41,15 @@ class NavigationEnv(gym.Env):
         self.obs_params, self.reward_params = observation, rewards
         self.goal_range = (0.0, math.inf)
         self.motion = MotionCue(observation)  # earlier scans' bins (motion_cue only)
-        # Bins and goal distance in [0, 1], cos/sin and the previous turn in [-1, 1].
-        low = np.concatenate([np.zeros(observation.size - 4), [-1, -1, 0, -1]])
-        high = np.ones(observation.size)
-        self.observation_space = gym.spaces.Box(low.astype(np.float32), high.astype(np.float32),
-                                                dtype=np.float32)
+        self.observation_space = gym.spaces.Box(*observation.bounds(), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
         lp = self.sim.laser
         self._mount = (lp.mount_x, lp.mount_y, lp.mount_yaw)
-        # The laser people tracker on every scan (PeopleParams; None: not run), as the nodes
-        # run it: from the scans and odometry, never the simulator's ground truth.
+        # The laser people tracker on every scan (PeopleParams; None: not run, unless the
+        # observation holds people), as the nodes run it: from the scans and odometry,
+        # never the simulator's ground truth.
+        if people is None and observation.people:
+            people = PeopleParams()
         self.tracker = PeopleTracker(people) if people is not None else None
 
     def set_goal_range(self, low, high):
@@ -160,12 +159,12 @@ class NavigationEnv(gym.Env):
         beams = check_scan(scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max,
                            scan.ranges, scan.angle_max, self._mount)
         self._beams = beams
+        odom = result.odom
+        pose = (odom.x, odom.y, odom.yaw)
         if self.tracker is not None:
-            odom = result.odom
-            pose = (odom.x, odom.y, odom.yaw)
             self.tracker.update(result.time, detect_people(beams, pose, self.tracker.params))
         return observe(beams, to_local((gt.x, gt.y, gt.yaw), self.sim.goal), self.action_prev,
-                       self.obs_params, self.motion, result.time)
+                       self.obs_params, self.motion, result.time, self.people, pose)
 
     def _goal_distance(self, result):
         gx, gy = self.sim.goal

@@ -1,7 +1,7 @@
 """The policy's observation, built from any LaserScan, and its action scaling.
 
 Layout (:func:`observation_layout`, written into every model card), 25 float32 values, or
-45 with ``motion_cue``:
+45 with ``motion_cue``, and 5 more per tracked person with ``people``:
 
 * ``bins`` (20) minimum ranges over equal angular bins of the frontal 180 deg, left to
   right is counter-clockwise from -90 deg to +90 deg, capped at ``range_cap`` and divided
@@ -11,7 +11,13 @@ Layout (:func:`observation_layout`, written into every model card), 25 float32 v
 * goal distance, capped at ``goal_cap`` and divided by it;
 * cos and sin of the goal bearing (no jump at +-pi, where DRL-robot-navigation's single
   angle input makes robots oscillate);
-* the previous action, v / v_max and w / w_max.
+* the previous action, v / v_max and w / w_max;
+* with ``people`` = K > 0 only: the K nearest of the laser tracker's people within
+  ``people_range`` (nearest first), each as its position ``x / people_range``,
+  ``y / people_range`` and its velocity ``vx / people_speed``, ``vy / people_speed``
+  (clipped to [-1, 1]) in the robot frame, and 1 (present); an empty slot is five zeros.
+  Last, so that a model without them is a model with zero weights on them
+  (:func:`widen_first_layer`).
 
 Built from the scan's own angle metadata (through
 :func:`~cae_explore.perception.check_scan`), so 180, 240, 270 and 360 deg scans of one scene
@@ -24,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
+from ..frames import to_local
 from ..params import check_bool, check_int, check_number
 
 OBSERVATION_LAYOUT = "20 frontal min-range bins / range_cap, goal distance / goal_cap, " \
@@ -31,12 +38,19 @@ OBSERVATION_LAYOUT = "20 frontal min-range bins / range_cap, goal distance / goa
 MOTION_LAYOUT = "20 frontal min-range bins / range_cap, the same bins {lag:g} s before, " \
                 "goal distance / goal_cap, cos(goal bearing), sin(goal bearing), " \
                 "v / v_max, w / w_max"
+PEOPLE_LAYOUT = ", the {k} nearest tracked people within {range:g} m, each x / {range:g}, " \
+                "y / {range:g}, vx / {speed:g}, vy / {speed:g} (robot frame), present"
+PERSON_SIZE = 5  # values per tracked person
 
 
 def observation_layout(params):
     """The layout string of :class:`ObservationParams` ``params`` (model cards, loading)."""
-    return MOTION_LAYOUT.format(lag=params.motion_lag) if params.motion_cue \
+    layout = MOTION_LAYOUT.format(lag=params.motion_lag) if params.motion_cue \
         else OBSERVATION_LAYOUT
+    if params.people:
+        layout += PEOPLE_LAYOUT.format(k=params.people, range=params.people_range,
+                                       speed=params.people_speed)
+    return layout
 
 
 @dataclass(frozen=True)
@@ -50,6 +64,10 @@ class ObservationParams:
             (our choice, inside the TurtleBot2 limits: 0.7 m/s, pi rad/s).
         motion_cue: also give the bins of an earlier scan (our choice, off in the models
             trained without it); motion_lag: how much earlier, s (0.1: the training step).
+        people: how many of the tracker's people the policy sees (0: none, the layout of
+            the models trained without them); people_range: m, farther people are left
+            out, positions are divided by it; people_speed: m/s, velocities are divided
+            by it (our choices: 4, 5 m, 2 m/s, a fast walk and then some, where used).
     """
 
     bins: int = 20
@@ -60,6 +78,9 @@ class ObservationParams:
     w_max: float = 1.0
     motion_cue: bool = False
     motion_lag: float = 0.1
+    people: int = 0
+    people_range: float = 5.0
+    people_speed: float = 2.0
 
     def __post_init__(self):
         check_bool("observation.motion_cue", self.motion_cue)
@@ -73,10 +94,24 @@ class ObservationParams:
         check_number("observation.goal_cap", self.goal_cap, 0, 1000, "m", low_open=True)
         check_number("observation.v_max", self.v_max, 0, 10, "m/s", low_open=True)
         check_number("observation.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
+        check_int("observation.people", self.people, 0, 64)
+        check_number("observation.people_range", self.people_range, 0, 100, "m",
+                     low_open=True)
+        check_number("observation.people_speed", self.people_speed, 0, 20, "m/s",
+                     low_open=True)
 
     @property
     def size(self):
-        return self.bins * (2 if self.motion_cue else 1) + 5
+        return self.bins * (2 if self.motion_cue else 1) + 5 + PERSON_SIZE * self.people
+
+    def bounds(self):
+        """``(low, high)`` ``(size,)`` float32: bins and goal distance in [0, 1], cos, sin
+        and the previous turn in [-1, 1], the previous speed in [0, 1], people's positions
+        and velocities in [-1, 1] and presence in [0, 1]."""
+        base = self.size - PERSON_SIZE * self.people
+        low = np.concatenate([np.zeros(base - 4), [-1, -1, 0, -1],
+                              np.tile([-1, -1, -1, -1, 0], self.people)])
+        return low.astype(np.float32), np.ones(self.size, np.float32)
 
 
 def laser_bins(beams, params):
@@ -120,8 +155,29 @@ class MotionCue:
         return self._history[0][1]
 
 
+def people_features(people, pose, params):
+    """``(PERSON_SIZE * params.people,)``: the nearest ``params.people`` of ``people``
+    (objects with ``position`` and ``velocity`` ``(2,)``, m and m/s, in the frame of
+    ``pose`` ``(x, y, yaw)``, the robot's) within ``people_range``, nearest first, as the
+    module doc lays them out."""
+    out = np.zeros((params.people, PERSON_SIZE))
+    if not people:
+        return out.ravel()
+    xy = to_local(pose, np.array([p.position for p in people], np.float64).reshape(-1, 2))
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    vel = np.array([p.velocity for p in people], np.float64).reshape(-1, 2) @ \
+        np.array([[c, -s], [s, c]])  # (row vectors rotated by -yaw: into the robot frame)
+    dist = np.hypot(xy[:, 0], xy[:, 1])
+    order = [i for i in np.argsort(dist, kind="stable") if dist[i] <= params.people_range]
+    for slot, i in enumerate(order[:params.people]):
+        out[slot, :2] = xy[i] / params.people_range
+        out[slot, 2:4] = np.clip(vel[i] / params.people_speed, -1.0, 1.0)
+        out[slot, 4] = 1.0
+    return out.ravel()
+
+
 def observe(beams, goal_xy, previous_action, params=ObservationParams(), motion=None,
-            stamp=None):
+            stamp=None, people=None, pose=None):
     """The observation vector.
 
     Args:
@@ -130,6 +186,8 @@ def observe(beams, goal_xy, previous_action, params=ObservationParams(), motion=
         previous_action: ``(v, w)`` last commanded, m/s and rad/s.
         motion, stamp: with ``params.motion_cue``, the caller's :class:`MotionCue` and the
             scan's time, s.
+        people, pose: with ``params.people``, the tracker's people (``position``,
+            ``velocity``) and the robot's pose ``(x, y, yaw)``, in the tracker's frame.
     Returns:
         ``(params.size,)`` float32.
     """
@@ -140,12 +198,36 @@ def observe(beams, goal_xy, previous_action, params=ObservationParams(), motion=
     tail = [min(d, params.goal_cap) / params.goal_cap, math.cos(bearing), math.sin(bearing),
             v / params.v_max, w / params.w_max]
     bins = laser_bins(beams, params)
-    if not params.motion_cue:
-        return np.concatenate([bins, tail]).astype(np.float32)
-    if motion is None or stamp is None:
-        raise ParameterError("observe: a motion-cue observation needs the MotionCue and the "
-                             "scan's stamp")
-    return np.concatenate([bins, motion.earlier(stamp, bins), tail]).astype(np.float32)
+    parts = [bins]
+    if params.motion_cue:
+        if motion is None or stamp is None:
+            raise ParameterError("observe: a motion-cue observation needs the MotionCue and "
+                                 "the scan's stamp")
+        parts.append(motion.earlier(stamp, bins))
+    parts.append(tail)
+    if params.people:
+        if people is None or pose is None:
+            raise ParameterError("observe: an observation with people needs the tracker's "
+                                 "people and the robot's pose")
+        parts.append(people_features(people, pose, params))
+    return np.concatenate(parts).astype(np.float32)
+
+
+def widen_first_layer(weights, params):
+    """The first layer's weights ``(H, n)`` of a model whose observation had ``n``
+    inputs, widened to ``params.size`` with zero weights on the new inputs (the people,
+    last in the layout): the wider model acts as the narrower one did, and a transfer
+    starts from it. Raises :class:`ParameterError` when ``n`` is not the size of
+    ``params`` without its people."""
+    weights = np.asarray(weights)
+    base = params.size - PERSON_SIZE * params.people
+    if weights.shape[1] == params.size:
+        return weights
+    if weights.shape[1] != base:
+        raise ParameterError(f"widen_first_layer: the layer takes {weights.shape[1]} inputs; "
+                             f"the observation has {params.size}, {base} without its people")
+    extra = np.zeros((weights.shape[0], params.size - base), weights.dtype)
+    return np.concatenate([weights, extra], axis=1)
 
 
 def scale_action(action, params=ObservationParams()):

@@ -23,7 +23,7 @@ import torch
 from ..errors import ParameterError
 from .actor import PolicyModelError
 from .env import NavigationEnv
-from .observation import ObservationParams
+from .observation import ObservationParams, widen_first_layer
 from .rewards import RewardParams
 from .td3 import TD3, ReplayBuffer
 
@@ -35,7 +35,8 @@ def train(config, progress=True):
     torch.set_num_threads(1)
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    observation = ObservationParams(motion_cue=config.motion_cue, motion_lag=config.motion_lag)
+    observation = ObservationParams(motion_cue=config.motion_cue, motion_lag=config.motion_lag,
+                                    people=config.people)
     env = NavigationEnv(config.world, reward=config.reward, observation=observation,
                         rewards=RewardParams(time_penalty=config.time_penalty,
                                              c_danger=config.c_danger,
@@ -59,7 +60,8 @@ def train(config, progress=True):
         keep_log_rows(out / "episodes.csv", CSV_FIELDS, "steps", steps)
     elif config.init:
         state = load_checkpoint(config.init)
-        check_observation(config.init, state, observation, new_lag_ok=True)
+        check_observation(config.init, state, observation, new_lag_ok=True, new_people_ok=True)
+        state = {**state, "agent": widen_agent(state["agent"], observation)}
         agent.load_state_dict(state["agent"], networks_only=True)
         print(f"starting from {config.init} (networks only)")
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
@@ -143,13 +145,18 @@ def keep_log_rows(path, fields, column, last):
         writer.writerows(rows)
 
 
-def check_observation(path, state, observation, new_lag_ok=False):
+def check_observation(path, state, observation, new_lag_ok=False, new_people_ok=False):
     """A checkpoint trained on another observation cannot go on (its input layer differs).
     Checkpoints from before motion cues carry no observation: theirs is the default.
     ``new_lag_ok`` (a transfer's initial model): the motion lag may differ, since it
-    changes what the cue means, not its size; a resumed run must keep everything."""
-    saved = dict(state.get("observation", asdict(ObservationParams())))
+    changes what the cue means, not its size; ``new_people_ok`` (the same): a model that
+    saw no people may start one that does (:func:`widen_agent`); a resumed run must keep
+    everything."""
+    saved = {**asdict(ObservationParams()), **state.get("observation", {})}
     wanted = asdict(observation)
+    if new_people_ok and not saved["people"] and wanted["people"]:
+        for name in ("people", "people_range", "people_speed"):
+            saved[name] = wanted[name]
     if new_lag_ok and saved.get("motion_lag") != wanted["motion_lag"] and wanted["motion_cue"]:
         print(f"{path}: trained with a motion lag of {saved.get('motion_lag')} s, "
               f"this run uses {wanted['motion_lag']} s")
@@ -157,6 +164,22 @@ def check_observation(path, state, observation, new_lag_ok=False):
     if saved != wanted:
         raise ParameterError(f"{path}: trained with observation {saved}, this run uses "
                              f"{wanted} (see --motion-cue, --motion-lag)")
+
+
+def widen_agent(agent_state, observation):
+    """A TD3 state dict whose networks took the observation without its people, widened to
+    take ``observation`` (:func:`~.observation.widen_first_layer`: zero weights on the
+    people, so the widened actor acts and the critics value as before); one that already
+    fits is returned as it is."""
+    out = dict(agent_state)
+    for net, first in (("actor", "l1.weight"), ("actor_target", "l1.weight"),
+                       ("critic", "q1.state.weight"), ("critic", "q2.state.weight"),
+                       ("critic_target", "q1.state.weight"),
+                       ("critic_target", "q2.state.weight")):
+        weights = dict(out[net])
+        weights[first] = torch.as_tensor(widen_first_layer(weights[first].numpy(), observation))
+        out[net] = weights
+    return out
 
 
 def load_checkpoint(path):

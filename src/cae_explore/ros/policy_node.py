@@ -134,17 +134,22 @@ class PolicyNode:
         odom_time = self.inputs.odom_time(now)  # its age on the wall clock
         pose = self.inputs.pose
         fresh = odom_time is not None and now - odom_time <= self.driver.params.stale_after
+        def recent(stamp):
+            return stamp is not None and 0.0 <= now - stamp <= self.p.shield_people_max_age
+        tracked = self.people if recent(self.people_time) else []  # odom frame, as the pose
+        if self.driver.actor.observation.people and not recent(self.people_time):
+            rospy.logwarn_throttle(10.0, "cae_policy: the model sees tracked people, but none "
+                                   "newer than %.1f s on %s: it drives as if nobody were there"
+                                   % (self.p.shield_people_max_age, rospy.resolve_name("people")))
         if not fresh:  # the driver's own stop
             v, w = self.driver.command(now, beams, now, pose, odom_time, None)
         else:
             v, w = decision_command(
                 self.goal, self.turn,
-                lambda waypoint: self.driver.command(now, beams, now, pose, odom_time, waypoint))
+                lambda waypoint: self.driver.command(now, beams, now, pose, odom_time, waypoint,
+                                                     tracked))
         if self.p.shield and pose is not None:
-            def recent(stamp):
-                return stamp is not None and 0.0 <= now - stamp <= self.p.shield_people_max_age
-            people = ((self.people if recent(self.people_time) else [])
-                      + (self.unseen if recent(self.unseen_time) else []))
+            people = tracked + (self.unseen if recent(self.unseen_time) else [])
             v, w = self.shield.command(v, w, pose, beams.points(), people_now(people, now),
                                        self.safety.previous)
         return self.safety.filter(now, v, w, beams.points(), now, odom_time)
