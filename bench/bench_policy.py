@@ -2,10 +2,14 @@
 """Policy inference time on one core: observation + numpy actor for a 1081-beam scan.
 
 Prints the median and p99 of (scan check + observation + actor) per scan, against the
-0.3 ms target, and the torch actor measured in the same run as the baseline.
+0.3 ms target, and the torch actor measured in the same run as the baseline; then of
+(scan check + people detection on a map + tracker update + observation with the 4 nearest
+people + actor), the pipeline of a model that sees people (the model widened to them),
+against 0.5 ms.
 Run: tools/env.sh python bench/bench_policy.py [--model models/pretrained.npz]
 """
 import argparse
+from dataclasses import replace
 import os
 import sys
 import time
@@ -17,7 +21,10 @@ sys.path.insert(0, str(REPO / "src"))
 
 import numpy as np  # noqa: E402
 
+from cae_explore.mapping import OccupancyGrid  # noqa: E402
 from cae_explore.perception import check_scan  # noqa: E402
+from cae_explore.perception.people import PeopleTracker, detect_people  # noqa: E402
+from cae_explore.policy.observation import widen_first_layer  # noqa: E402
 from cae_explore.policy import NumpyActor, ObservationParams, observe  # noqa: E402
 from cae_explore.sim import PROFILES, Simulator, load_world  # noqa: E402
 
@@ -50,6 +57,7 @@ def main():
         actor(observe(beams, (3.0, 1.0), (0.2, 0.1), actor.observation))
         times.append(time.perf_counter() - start)
     ms = np.array(times) * 1e3
+    people_ms = _with_people(actor, sim, scans, args.scans)
     import torch
     torch.set_num_threads(1)
     from cae_explore.policy.config import TD3Config
@@ -71,6 +79,38 @@ def main():
           f"{'met' if np.median(ms) <= 0.3 else 'MISSED'})")
     print(f"actor alone, same run: numpy {numpy_ms:.3f} ms, torch {torch_ms:.3f} ms per call "
           f"(numpy {torch_ms / numpy_ms:.1f}x faster)")
+    print(f"1081-beam scan -> tracks -> observation with 4 people -> numpy actor: median "
+          f"{np.median(people_ms):.3f} ms, p99 {np.percentile(people_ms, 99):.3f} ms (target "
+          f"median <= 0.5 ms: {'met' if np.median(people_ms) <= 0.5 else 'MISSED'})")
+
+
+def _with_people(actor, sim, scans, n):
+    """ms per scan of the people-seeing pipeline: the scans' map first (as the explorer
+    node has it when the tracker runs), then detection, tracking, observation, actor."""
+    seeing = replace(actor.observation, people=4)
+    (w0, b0), *rest = actor.layers
+    wide = NumpyActor([(widen_first_layer(w0, seeing), b0), *rest], seeing)
+    grid, tracker = OccupancyGrid(), PeopleTracker()
+    sim.reset(seed=0)
+    poses = []
+    for s in scans:  # the same path again, its poses from the truth
+        result = sim.step(0.3, 0.2, 0.1)
+        gt = result.ground_truth
+        pose = (gt.x, gt.y, gt.yaw)
+        beams = check_scan(s.angle_min, s.angle_increment, s.range_min, s.range_max, s.ranges,
+                           s.angle_max)
+        grid.update(pose, beams.points(), beams.angle[beams.open], open_range=beams.range_max)
+        poses.append(pose)
+    times = []
+    for k in range(n):
+        s, pose = scans[k % len(scans)], poses[k % len(scans)]
+        start = time.perf_counter()
+        beams = check_scan(s.angle_min, s.angle_increment, s.range_min, s.range_max, s.ranges,
+                           s.angle_max)
+        people = tracker.update(0.1 * k, detect_people(beams, pose, tracker.params, grid))
+        wide(observe(beams, (3.0, 1.0), (0.2, 0.1), seeing, people=people, pose=pose))
+        times.append(time.perf_counter() - start)
+    return np.array(times) * 1e3
 
 
 if __name__ == "__main__":
