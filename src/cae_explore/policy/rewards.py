@@ -22,7 +22,7 @@
   4. optionally, ``time_penalty`` per step (0 by default, as the shipped models were
      trained): without it, standing still among people (no progress, no collision risk
      of its own making) earns about as much as trying, and long transfers learn to freeze.
-* Shaped (our design for a transfer that does not pay for freezing): +goal_reward and
+* Shaped (our design, against freezing by a time and a time-out cost): +goal_reward and
   -collision_penalty as above, and per step
   ``k_att (d_goal - gamma d_goal') + (U - gamma U')`` (the attraction and the repulsion as
   potential differences, ``gamma Phi(s') - Phi(s)`` with ``Phi = -k_att d_goal - U`` and
