@@ -184,6 +184,16 @@ def _train_parser(sub):
                   "std of the Gaussian noise on the actions in training, tanh units",
                   metavar="SIGMA")
     _field_option(tr, TD3Config, "batch_size", "transitions per TD3 update", metavar="N")
+    _field_option(tr, TD3Config, "hidden1", "units of the first hidden layer (actor, critics)",
+                  metavar="N")
+    _field_option(tr, TD3Config, "hidden2", "units of the second hidden layer", metavar="N")
+    _field_option(tr, TrainConfig, "demo_episodes",
+                  "episodes of the constant-velocity planner (it sees the simulator's people) "
+                  "kept as demonstrations", metavar="N")
+    _field_option(tr, TrainConfig, "demo_fraction",
+                  "share of each batch from the demonstrations at the start", metavar="F")
+    _field_option(tr, TrainConfig, "demo_steps",
+                  "steps over which that share falls to 0", metavar="STEPS")
     _field_option(tr, TrainConfig, "snapshot_every",
                   "also keep the numpy actor every STEPS steps in OUT/snapshots/; 0: none",
                   metavar="STEPS")
@@ -248,8 +258,11 @@ def _train_config(args):
                          ttc_zone_speed=args.ttc_zone_speed, c_danger=args.ttc_costs[0],
                          c_warning=args.ttc_costs[1], k_att=args.k_att,
                          timeout_penalty=args.timeout_penalty,
+                         demo_episodes=args.demo_episodes, demo_fraction=args.demo_fraction,
+                         demo_steps=args.demo_steps,
                          td3=TD3Config(exploration_noise=args.exploration_noise,
-                                       batch_size=args.batch_size))
+                                       batch_size=args.batch_size, hidden1=args.hidden1,
+                                       hidden2=args.hidden2))
 
 
 def cmd_sweep(args):

@@ -177,3 +177,45 @@ def test_a_transfer_into_an_observation_with_people_starts_from_the_same_actor(t
     with pytest.raises(ParameterError, match="people"):
         train(TrainConfig(world=world, out=str(tmp_path / "t"), steps=600, checkpoint_every=300,
                           people=2, td3=small), progress=False)
+
+
+def test_demonstrations_fill_their_own_buffer_and_a_falling_share_of_the_batches(tmp_path):
+    from cae_explore.policy.env import NavigationEnv
+    from cae_explore.policy.td3 import ReplayBuffer
+    from cae_explore.policy.train import _batch, demonstrations
+    small = TD3Config(hidden1=32, hidden2=32, learning_starts=200, buffer_size=5000,
+                      batch_size=40)
+    world = str(REPO / "worlds" / "env2.yaml")
+    config = TrainConfig(world=world, out=str(tmp_path / "d"), reward="shaped",
+                         demo_episodes=2, demo_fraction=0.5, demo_steps=1000, td3=small)
+    env = NavigationEnv(world, reward="shaped", max_steps=300)
+    demos = demonstrations(env, config, env.observation_space.shape[0])
+    assert 0 < demos.count <= 600
+    assert np.all(demos.done[:demos.count].sum() <= 2)  # at most one terminal per episode
+    # the planner's actions are within the action space, and they drive
+    assert np.all(np.abs(demos.action[:demos.count]) <= 1.0)
+    assert demos.action[:demos.count, 0].max() > 0.0
+    main = ReplayBuffer(env.observation_space.shape[0], 100, 0)
+    main.obs[:] = -7.0  # tell the two apart
+    main.count = 100
+    for steps, expected in ((0, 20), (500, 10), (1000, 0), (5000, 0)):
+        obs = _batch(main, demos, steps, config)[0]
+        assert obs.shape[0] == 40
+        assert int((obs[:, 0] != -7.0).sum()) == expected
+
+
+def test_a_training_run_with_demonstrations_and_other_network_sizes(tmp_path, capsys):
+    from cae_explore.policy.actor import NumpyActor
+    world = str(REPO / "worlds" / "train_dynamic.yaml")
+    small = TD3Config(hidden1=24, hidden2=16, learning_starts=100, buffer_size=5000)
+    actor = train(TrainConfig(world=world, out=str(tmp_path / "p"), steps=300,
+                              checkpoint_every=300, reward="shaped", demo_episodes=1,
+                              demo_steps=200, td3=small), progress=False)
+    assert "demonstrations: 1 episodes of the constant-velocity planner" in capsys.readouterr().out
+    assert [w.shape for w, _ in NumpyActor.load(actor).layers][:2] == [(24, 25), (16, 24)]
+    with pytest.raises(ParameterError, match="hidden layers of 24 and 16 units"):
+        train(TrainConfig(world=world, out=str(tmp_path / "t"), steps=300,
+                          init=str(tmp_path / "p" / "checkpoint.pt"), td3=TD3Config()),
+              progress=False)
+    with pytest.raises(ParameterError, match="train.demo_fraction"):
+        TrainConfig(world=world, out=str(tmp_path / "x"), demo_fraction=1.5)

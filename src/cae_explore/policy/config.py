@@ -87,6 +87,15 @@ class TrainConfig:
     timeout_penalty: float = 0.0
     # Keep the numpy actor every this many steps in snapshots/ (0: only the last one).
     snapshot_every: int = 0
+    # Demonstrations (training only; the policy never sees ground truth): before training,
+    # this many episodes driven by the constant-velocity planner (policy.privileged, which
+    # sees the simulator's people) fill a buffer of their own, under the training reward;
+    # the first demo_steps steps' batches take a share of them that falls linearly from
+    # demo_fraction to 0 (0 episodes: none). Our choice, after DDPGfD (Vecerik et al.
+    # 2017), which keeps demonstrations in the replay.
+    demo_episodes: int = 0
+    demo_fraction: float = 0.25
+    demo_steps: int = 20_000
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -110,4 +119,7 @@ class TrainConfig:
         check_number("train.k_att", self.k_att, 0, 1e4, "per m")
         check_number("train.timeout_penalty", self.timeout_penalty, 0, 1e4)
         check_int("train.snapshot_every", self.snapshot_every, 0, 10 ** 9)
+        check_int("train.demo_episodes", self.demo_episodes, 0, 10 ** 6)
+        check_number("train.demo_fraction", self.demo_fraction, 0, 1)
+        check_int("train.demo_steps", self.demo_steps, 0, 10 ** 9)
         check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))

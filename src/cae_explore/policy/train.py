@@ -24,6 +24,7 @@ from ..errors import ParameterError
 from .actor import PolicyModelError
 from .env import NavigationEnv
 from .observation import ObservationParams, widen_first_layer
+from .privileged import HorizonTeacher, TeacherParams
 from .rewards import RewardParams
 from .td3 import TD3, ReplayBuffer
 
@@ -62,6 +63,12 @@ def train(config, progress=True):
         state = load_checkpoint(config.init)
         check_observation(config.init, state, observation, new_lag_ok=True, new_people_ok=True)
         state = {**state, "agent": widen_agent(state["agent"], observation)}
+        sizes = tuple(state["agent"]["actor"]["l2.weight"].shape[::-1])
+        if sizes != (config.td3.hidden1, config.td3.hidden2):
+            raise ParameterError(f"{config.init}: its networks have hidden layers of {sizes[0]} "
+                                 f"and {sizes[1]} units, this run asks for "
+                                 f"{config.td3.hidden1} and {config.td3.hidden2} "
+                                 "(--hidden1, --hidden2)")
         agent.load_state_dict(state["agent"], networks_only=True)
         print(f"starting from {config.init} (networks only)")
     (out / "config.json").write_text(json.dumps(asdict(config), indent=2, default=str))
@@ -70,6 +77,8 @@ def train(config, progress=True):
     log = csv.DictWriter(log_file, CSV_FIELDS)
     if log_new:
         log.writeheader()
+    demos = (demonstrations(env, config, agent.obs_size) if config.demo_episodes
+             and steps < config.demo_steps else None)
     bar = _progress(config.steps, steps) if progress else None
     wall0 = time.perf_counter()
     obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
@@ -88,17 +97,14 @@ def train(config, progress=True):
         index = buffer.add(obs, action, reward, next_obs, terminated)
         recent.append(index)
         recent = recent[-(env.reward_params.attribution_steps + 1):]
-        if terminated and config.reward != "static" and env.reward_params.attribution_steps:
-            # Delayed attributed reward: the steps that led here share the terminal reward.
-            earlier = np.array(recent[:-1][::-1], np.int64)
-            decay = env.reward_params.attribution_decay ** np.arange(1, len(earlier) + 1)
-            buffer.credit(earlier, (reward * decay).astype(np.float32))
+        if terminated:
+            _attribute(buffer, recent, reward, env.reward_params, config)
         obs = next_obs
         ep_return += reward
         ep_len += 1
         steps += 1
         if buffer.count >= config.td3.batch_size and steps >= config.td3.learning_starts:
-            agent.update(buffer.sample(config.td3.batch_size),
+            agent.update(_batch(buffer, demos, steps, config),
                          train_actor=config.init is None or steps > config.critic_warmup)
         if terminated or truncated:
             episode += 1
@@ -130,6 +136,55 @@ def train(config, progress=True):
     if bar is not None:
         bar.close()
     return out / "actor.npz"
+
+
+def demonstrations(env, config, obs_size):
+    """A :class:`ReplayBuffer` of ``config.demo_episodes`` episodes driven by the
+    constant-velocity planner in ``env`` (its seeds from ``config.seed``, apart from the
+    training's), rewards as the trainer stores them (delayed attribution included)."""
+    planner = HorizonTeacher(env.obs_params, TeacherParams(), env.dt)
+    demos = ReplayBuffer(obs_size, config.demo_episodes * env.max_steps, config.seed + 1)
+    rng = np.random.default_rng([config.seed, 1])
+    events = []
+    for _ in range(config.demo_episodes):
+        obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
+        recent = []
+        while True:
+            action = planner(env)
+            next_obs, reward, terminated, truncated, info = env.step(action)
+            recent.append(demos.add(obs, action, reward, next_obs, terminated))
+            recent = recent[-(env.reward_params.attribution_steps + 1):]
+            if terminated:
+                _attribute(demos, recent, reward, env.reward_params, config)
+            obs = next_obs
+            if terminated or truncated:
+                events.append(info["event"])
+                break
+    print(f"demonstrations: {config.demo_episodes} episodes of the constant-velocity planner, "
+          f"{demos.count} steps, " + ", ".join(f"{e} {events.count(e)}" for e in
+                                             ("goal", "collision", "timeout")))
+    return demos
+
+
+def _attribute(buffer, recent, reward, params, config):
+    """Delayed attributed reward: the steps that led to a terminal one share it."""
+    if config.reward != "static" and params.attribution_steps:
+        earlier = np.array(recent[:-1][::-1], np.int64)
+        decay = params.attribution_decay ** np.arange(1, len(earlier) + 1)
+        buffer.credit(earlier, (reward * decay).astype(np.float32))
+
+
+def _batch(buffer, demos, steps, config):
+    """A training batch: from ``demos`` a share falling linearly from demo_fraction at
+    step 0 to nothing at demo_steps, the rest from ``buffer``."""
+    size = config.td3.batch_size
+    share = 0.0 if demos is None or config.demo_steps == 0 else \
+        config.demo_fraction * max(0.0, 1.0 - steps / config.demo_steps)
+    n_demo = int(round(share * size))
+    if n_demo == 0:
+        return buffer.sample(size)
+    main, demo = buffer.sample(size - n_demo), demos.sample(n_demo)
+    return tuple(torch.cat([a, b]) for a, b in zip(main, demo))
 
 
 def keep_log_rows(path, fields, column, last):
