@@ -8,7 +8,8 @@ gap between the robot's and each person's disc stayed above zero at every messag
 ``pedestrians``; every command was finite; the tracker reported the person coming at
 the robot (a track moving toward -x faster than 0.5 m/s); and once the person had walked
 past, out of the laser's view behind the robot, the explorer published hypotheses of them
-on ``~people_unseen`` (in the odom frame, walking back toward +x).
+on ``~people_unseen`` (in the odom frame, walking back toward +x), drawn on
+``~people_unseen_markers`` (RViz cylinders, namespace ``people_unseen``).
 """
 import math
 import threading
@@ -19,6 +20,7 @@ import rospy
 import rostest
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
+from visualization_msgs.msg import MarkerArray
 
 from cae_explore.msg import ExplorationStatus, PedestrianArray, People
 from cae_explore.robot import TURTLEBOT2
@@ -32,12 +34,15 @@ class ShieldTest(unittest.TestCase):
         self.commands, self.bad_commands = 0, []
         self.oncoming = 0
         self.unseen_messages, self.unseen_back, self.unseen_frames = 0, 0, set()
+        self.unseen_drawn = 0  # markers of hypotheses
         self.status = None
         rospy.Subscriber("base_pose_ground_truth", Odometry, self.on_truth)
         rospy.Subscriber("pedestrians", PedestrianArray, self.on_pedestrians)
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd)
         rospy.Subscriber("cae_explorer/people", People, self.on_people)
         rospy.Subscriber("cae_explorer/people_unseen", People, self.on_unseen)
+        rospy.Subscriber("cae_explorer/people_unseen_markers", MarkerArray,
+                         self.on_unseen_markers)
         rospy.Subscriber("cae_explorer/status", ExplorationStatus, self.on_status)
 
     def on_truth(self, msg):
@@ -69,6 +74,10 @@ class ShieldTest(unittest.TestCase):
             self.unseen_frames.add(msg.header.frame_id)
             self.unseen_back += sum(1 for p in msg.people if p.velocity.x > 0.5)
 
+    def on_unseen_markers(self, msg):
+        with self.lock:
+            self.unseen_drawn += sum(1 for m in msg.markers if m.ns == "people_unseen")
+
     def on_status(self, msg):
         with self.lock:
             self.status = msg
@@ -86,6 +95,7 @@ class ShieldTest(unittest.TestCase):
             status, gap = self.status, self.min_gap
             commands, bad, oncoming = self.commands, list(self.bad_commands), self.oncoming
             unseen, back, frames = self.unseen_messages, self.unseen_back, self.unseen_frames
+            drawn = self.unseen_drawn
         print("shield: outcome %r after %.1f s, smallest gap %.3f m, %d commands, %d oncoming "
               "track reports, %d people_unseen messages with %d hypotheses walking back"
               % (status and status.outcome, status and status.elapsed, gap, commands, oncoming,
@@ -99,6 +109,7 @@ class ShieldTest(unittest.TestCase):
         self.assertGreater(unseen, 100, "~people_unseen is not published once per scan")
         self.assertEqual(frames, {"odom"})
         self.assertGreater(back, 0, "no hypothesis of the person who walked out of view")
+        self.assertGreater(drawn, 0, "no marker of a hypothesis on ~people_unseen_markers")
 
 
 if __name__ == "__main__":

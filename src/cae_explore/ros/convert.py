@@ -155,6 +155,24 @@ def people_markers(tracks, frame_id, stamp):
     return markers
 
 
+def unseen_markers(hypotheses, frame_id, stamp):
+    """The tracker's hypotheses of people out of view -> RViz markers: a faint grey
+    cylinder each, as wide as the hypothesis (it widens with the time since the person was
+    seen), in namespace ``people_unseen``."""
+    markers = MarkerArray()
+    for k, h in enumerate(hypotheses):
+        body = _marker(frame_id, stamp, "people_unseen", k, Marker.CYLINDER, 1.0,
+                       (0.6, 0.6, 0.6))
+        body.pose.position.x, body.pose.position.y = float(h.position[0]), float(h.position[1])
+        body.pose.position.z = 0.85
+        body.scale.x = body.scale.y = 2 * float(h.radius)
+        body.scale.z = 1.7
+        body.color.a = 0.25
+        body.lifetime = rospy.Duration(0.5)  # a dropped hypothesis's marker goes with it
+        markers.markers.append(body)
+    return markers
+
+
 def pose_stamped(xy, frame_id, stamp):
     """An ``(x, y)`` point as a geometry_msgs/PoseStamped (identity orientation)."""
     msg = PoseStamped()

@@ -14,7 +14,8 @@ odometry), ``~candidates`` (cae_explore/CandidateArray), ``~candidate_markers``
 ``~people`` (cae_explore/People: the laser people tracker's people, on the explorer's map,
 for the policy node's shield; in ``~odom_frame``) with ``~people_markers`` (MarkerArray),
 ``~people_unseen`` (cae_explore/People: the tracker's hypotheses of people who walked out
-of the laser's view, turned back, for the shield too; one id per lost person) and, with
+of the laser's view, turned back, for the shield too; one id per lost person) with
+``~people_unseen_markers`` (MarkerArray) and, with
 ``~controller: simple``, ``cmd_vel`` (through the shield, with ``~shield``). Every
 decision becomes a command through :func:`cae_explore.command.decision_command`, here or
 in the policy node (which reads the look-around turn from ``~status``). All parameters
@@ -94,6 +95,8 @@ class ExplorerNode:
         self.pub_people = rospy.Publisher("~people", People, queue_size=1)
         self.pub_people_markers = rospy.Publisher("~people_markers", MarkerArray, queue_size=1)
         self.pub_people_unseen = rospy.Publisher("~people_unseen", People, queue_size=1)
+        self.pub_unseen_markers = rospy.Publisher("~people_unseen_markers", MarkerArray,
+                                                  queue_size=1)
         # Names the run in recorded bags (cae-explore analyze reads it), latched.
         self.pub_info = rospy.Publisher("/cae_explore/run_info", String, queue_size=1, latch=True)
         self.pub_info.publish(String(data=json.dumps(
@@ -395,6 +398,7 @@ class ExplorerNode:
         unseen = convert.transform_people(self.tracker.unseen(stamp.to_sec()),
                                           self.explorer.matcher.correction)
         self.pub_people_unseen.publish(convert.people_msg(unseen, self.p.odom_frame, stamp))
+        self.pub_unseen_markers.publish(convert.unseen_markers(unseen, self.p.odom_frame, stamp))
 
     def end(self, decision):
         """The run is over: zero the robot, publish the final status, log the outcome."""
