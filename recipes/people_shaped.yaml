@@ -1,9 +1,9 @@
-# As shaped_transfer.yaml, and the policy also sees the laser tracker's 4 nearest people
-# (observation.people: 4; zero weights on them at the start, so it starts as the motion-cue
-# pretrained model drives). The shaped reward (potential-based progress and repulsion, TTC
-# zones from the relative speed, 0.1 a step, 50 at a time-out; rewards.py), TD3 batches of
-# 256, exploration noise 0.1, the same 60k steps for every seed, snapshots every 20k scored
-# on env1 and env2's validation seeds.
+# The motion-cue pretrained model transferred with the shaped reward (potential-based
+# progress and repulsion, TTC zones from the relative speed, 0.1 a step, 50 at a time-out;
+# rewards.py), the policy also seeing the laser tracker's 4 nearest people (observation.
+# people: 4; zero weights on them at the start, so it starts as the pretrained model
+# drives), TD3 batches of 256, exploration noise 0.1, the same 60k steps for every seed,
+# snapshots every 20k scored on env1 and env2's validation seeds.
 #   bin/cae-explore sweep recipes/people_shaped.yaml --out runs/sweeps/people_shaped
 stage: transfer
 train:
