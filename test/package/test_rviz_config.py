@@ -23,8 +23,9 @@ def test_every_rviz_topic_is_published_by_a_node():
     sim, explorer = _topics("sim_node.py"), _topics("explorer_node.py")
     shown = [d.get("Topic") or d.get("Marker Topic") for d in manager["Displays"]]
     shown = [t for t in shown if t]
-    assert len(shown) == 7
+    assert len(shown) == 8
     assert "/cae_explorer/people_markers" in shown
+    assert "/cae_explorer/people_unseen_markers" in shown
     for topic in shown:
         name = topic.lstrip("/")
         if name.startswith("cae_explorer/"):
