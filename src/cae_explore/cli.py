@@ -355,14 +355,17 @@ def cmd_eval(args):
     worlds = ([args.world] if args.command == "eval" else
               [data_file("worlds", "env1.yaml"), data_file("worlds", "env2.yaml")])
     summaries = []
+    labels = model_labels(args.models)
     for world in worlds:
-        for model in args.models:
+        for model, label in zip(args.models, labels):
             shield = args.shield == "on"
-            stem = Path(model).stem + ("_shield" if shield else "_safety" if args.safety else "")
+            stem = label + ("_shield" if shield else "_safety" if args.safety else "")
             csv_path = out / f"{stem}_{Path(world).stem}.csv" if out else None
-            summaries.append(evaluate(model, world, args.episodes, max_steps=args.max_steps,
-                                      per_episode_csv=csv_path, safety=args.safety,
-                                      shield=shield))
+            summary = evaluate(model, world, args.episodes, max_steps=args.max_steps,
+                               per_episode_csv=csv_path, safety=args.safety, shield=shield)
+            if label != Path(model).stem:  # the table tells the models apart too
+                summary.model = summary.model.replace(Path(model).name, label, 1)
+            summaries.append(summary)
             print(jsonout.dumps(asdict(summaries[-1])), flush=True)
     table = summaries_table(summaries)
     print(table)
@@ -370,6 +373,20 @@ def cmd_eval(args):
         (out / "table.md").write_text(table + "\n")
         bar_chart(summaries, out / "outcomes.png", f"{args.command}: {args.episodes} episodes")
     return 0
+
+
+def model_labels(models):
+    """A label per model path, unique among them: the file's stem, or where two share it
+    (snapshots of several runs are all ``actor_STEPS.npz``), as many of the directories
+    above it as tell them apart, joined by ``_`` (their per-episode files and table rows
+    would otherwise be one)."""
+    parts = [Path(m).with_suffix("").parts for m in models]
+    for depth in range(1, max(len(p) for p in parts) + 1):
+        labels = ["_".join(p[-depth:]) for p in parts]
+        if len(set(labels)) == len(labels):
+            return labels
+    raise CaeError("the same model is given twice: " + ", ".join(
+        sorted({m for m in models if list(map(str, models)).count(str(m)) > 1})))
 
 
 def cmd_plot_training(args):
