@@ -44,10 +44,12 @@ def main():
         print(f"({args.model} not found: timing an actor of the same sizes)")
     sim = Simulator(load_world(REPO / "worlds" / "cafeteria.yaml"), laser=PROFILES["utm30lx"])
     result = sim.reset(seed=0)
-    scans = []
+    scans, poses = [], []  # the scans, and the true poses they were taken at
     for _ in range(200):
         result = sim.step(0.3, 0.2, 0.1)
         scans.append(result.scan)
+        gt = result.ground_truth
+        poses.append((gt.x, gt.y, gt.yaw))
     times = []
     for k in range(args.scans):
         s = scans[k % len(scans)]
@@ -57,7 +59,7 @@ def main():
         actor(observe(beams, (3.0, 1.0), (0.2, 0.1), actor.observation))
         times.append(time.perf_counter() - start)
     ms = np.array(times) * 1e3
-    people_ms = _with_people(actor, sim, scans, args.scans)
+    people_ms = _with_people(actor, scans, poses, args.scans)
     import torch
     torch.set_num_threads(1)
     from cae_explore.policy.config import TD3Config
@@ -84,23 +86,17 @@ def main():
           f"median <= 0.5 ms: {'met' if np.median(people_ms) <= 0.5 else 'MISSED'})")
 
 
-def _with_people(actor, sim, scans, n):
+def _with_people(actor, scans, poses, n):
     """ms per scan of the people-seeing pipeline: the scans' map first (as the explorer
     node has it when the tracker runs), then detection, tracking, observation, actor."""
     seeing = replace(actor.observation, people=4)
     (w0, b0), *rest = actor.layers
     wide = NumpyActor([(widen_first_layer(w0, seeing), b0), *rest], seeing)
     grid, tracker = OccupancyGrid(), PeopleTracker()
-    sim.reset(seed=0)
-    poses = []
-    for s in scans:  # the same path again, its poses from the truth
-        result = sim.step(0.3, 0.2, 0.1)
-        gt = result.ground_truth
-        pose = (gt.x, gt.y, gt.yaw)
+    for s, pose in zip(scans, poses):
         beams = check_scan(s.angle_min, s.angle_increment, s.range_min, s.range_max, s.ranges,
                            s.angle_max)
         grid.update(pose, beams.points(), beams.angle[beams.open], open_range=beams.range_max)
-        poses.append(pose)
     times = []
     for k in range(n):
         s, pose = scans[k % len(scans)], poses[k % len(scans)]

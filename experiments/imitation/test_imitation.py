@@ -26,15 +26,7 @@ def _teacher(env, **kw):
     return HorizonTeacher(env.obs_params, TeacherParams(**kw), env.dt)
 
 
-def test_teacher_arcs_are_the_simulators_arcs():
-    env = NavigationEnv(ENV1)
-    teacher = _teacher(env)
-    x, y = teacher._arcs(1.0, 2.0, 0.7)
-    for c in range(len(teacher.v)):
-        for k, t in enumerate(teacher.times):
-            ex, ey, _ = integrate_arc(1.0, 2.0, 0.7, teacher.v[c], teacher.w[c], t)
-            assert math.isclose(x[c, k], ex, abs_tol=1e-9)
-            assert math.isclose(y[c, k], ey, abs_tol=1e-9)
+# (That the teacher's arcs are the simulator's: test/learning/test_privileged.py.)
 
 
 def _clearance_of(env, teacher, v, w):

@@ -142,9 +142,11 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
             break
         # The map-frame pose (scan matched): the waypoint, the map and the people are there.
         pose = explorer.pose
+        people = None
         if tracker is not None:  # (after the explorer's update: its map has this scan)
-            tracker.update(result.time, detect_people(beams, pose, tracker.params, explorer.grid))
-        people = tracker.people() if sees_people else None
+            tracked = tracker.update(result.time, detect_people(beams, pose, tracker.params,
+                                                                explorer.grid))
+            people = tracked if sees_people else None
         v, w = decision_command(decision.waypoint, decision.turn,
                                 lambda waypoint: drive_to(waypoint, pose, beams, result.time,
                                                           people))

@@ -117,11 +117,11 @@ class NavigationEnv(gym.Env):
         """The ``shaped`` reward of a step (:mod:`.rewards`) and its event: the potential
         differences, ``Phi(s') = 0`` when the step ends the episode."""
         p = self.reward_params
-        done = reached or collided
-        potential = 0.0 if done else -p.k_att * d_goal - repulsive_potential(d_min, p)
+        repulsion = repulsive_potential(d_min, p)
+        potential = 0.0 if reached or collided else -p.k_att * d_goal - repulsion
         before = -p.k_att * self.prev_goal_distance - self.prev_potential
         reward = p.gamma * potential - before
-        self.prev_potential = repulsive_potential(d_min, p)
+        self.prev_potential = repulsion
         if reached:
             return reward + p.goal_reward, "goal"
         if collided:

@@ -164,9 +164,8 @@ def people_features(people, pose, params):
     if not people:
         return out.ravel()
     xy = to_local(pose, np.array([p.position for p in people], np.float64).reshape(-1, 2))
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    vel = np.array([p.velocity for p in people], np.float64).reshape(-1, 2) @ \
-        np.array([[c, -s], [s, c]])  # (row vectors rotated by -yaw: into the robot frame)
+    vel = to_local((0.0, 0.0, pose[2]), np.array([p.velocity for p in people],
+                                                  np.float64).reshape(-1, 2))  # a rotation
     dist = np.hypot(xy[:, 0], xy[:, 1])
     order = [i for i in np.argsort(dist, kind="stable") if dist[i] <= params.people_range]
     for slot, i in enumerate(order[:params.people]):

@@ -134,12 +134,7 @@ def people_markers(tracks, frame_id, stamp):
     markers = MarkerArray()
     for t in tracks:
         x, y = float(t.position[0]), float(t.position[1])
-        body = _marker(frame_id, stamp, "people", 3 * t.id, Marker.CYLINDER, 1.0,
-                       (1.0, 0.5, 0.0))
-        body.pose.position.x, body.pose.position.y, body.pose.position.z = x, y, 0.85
-        body.scale.x = body.scale.y = 2 * float(t.radius)
-        body.scale.z = 1.7
-        body.color.a = 0.7
+        body = _body(frame_id, stamp, "people", 3 * t.id, t, (1.0, 0.5, 0.0), 0.7)
         arrow = _marker(frame_id, stamp, "people_velocity", 3 * t.id + 1, Marker.ARROW, 0.08,
                         (1.0, 0.2, 0.0))
         arrow.points = [Point(x=x, y=y, z=0.1),
@@ -161,16 +156,22 @@ def unseen_markers(hypotheses, frame_id, stamp):
     seen), in namespace ``people_unseen``."""
     markers = MarkerArray()
     for k, h in enumerate(hypotheses):
-        body = _marker(frame_id, stamp, "people_unseen", k, Marker.CYLINDER, 1.0,
-                       (0.6, 0.6, 0.6))
-        body.pose.position.x, body.pose.position.y = float(h.position[0]), float(h.position[1])
-        body.pose.position.z = 0.85
-        body.scale.x = body.scale.y = 2 * float(h.radius)
-        body.scale.z = 1.7
-        body.color.a = 0.25
+        body = _body(frame_id, stamp, "people_unseen", k, h, (0.6, 0.6, 0.6), 0.25)
         body.lifetime = rospy.Duration(0.5)  # a dropped hypothesis's marker goes with it
         markers.markers.append(body)
     return markers
+
+
+def _body(frame_id, stamp, ns, marker_id, person, rgb, alpha):
+    """A person's body as an RViz cylinder 1.7 m tall, as wide as ``person.radius``."""
+    body = _marker(frame_id, stamp, ns, marker_id, Marker.CYLINDER, 1.0, rgb)
+    body.pose.position.x, body.pose.position.y = (float(person.position[0]),
+                                                  float(person.position[1]))
+    body.pose.position.z = 0.85
+    body.scale.x = body.scale.y = 2 * float(person.radius)
+    body.scale.z = 1.7
+    body.color.a = alpha
+    return body
 
 
 def pose_stamped(xy, frame_id, stamp):

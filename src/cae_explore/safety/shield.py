@@ -325,14 +325,12 @@ class Shield:
         return turned, who
 
     def _speeding_up(self, s0, t):
-        """``(T, Q)`` m walked in ``t`` s by people starting at ``s0`` ``(1, Q)`` m/s, who
-        speed up at ``person_accel`` to ``walking_speed`` (0: stay at ``s0``)."""
+        """``(T, Q)`` m walked in ``t`` s by people starting at ``s0`` ``(1, Q)`` m/s, below
+        ``walking_speed``, who speed up to it at ``person_accel``."""
         p = self.params
-        if p.walking_speed <= 0.0:
-            return s0 * t
-        top = np.maximum(s0, p.walking_speed)
-        rising = np.minimum(t, (top - s0) / p.person_accel)  # s speeding up
-        return s0 * rising + 0.5 * p.person_accel * rising ** 2 + top * (t - rising)
+        rising = np.minimum(t, (p.walking_speed - s0) / p.person_accel)  # s speeding up
+        return (s0 * rising + 0.5 * p.person_accel * rising ** 2
+                + p.walking_speed * (t - rising))
 
     def _sped_up(self, xy, vel):
         """``(T, Q, 2)`` the paths of the ``Q`` moving people (at ``xy``, walking at
