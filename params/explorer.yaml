@@ -47,6 +47,8 @@ blacklist_radius: 1.5       # m round the robot given up on at a local optimum
 look_around_time: 8.0       # s turning on the spot when no candidate is open
 waypoint_timeout: 60.0      # s on one waypoint before giving up on it
 back_off_distance: 2.0      # m back along the robot's track: the recovery ladder's back_off
+backtrack_margin: 3.0       # m: a best candidate this much farther than the robot from the
+                            # goal leads back, and the best frontier is weighed against it
 map_update_distance: 0.0    # m moved since the last map update that triggers one
 map_update_angle: 0.0       # rad turned since then that triggers one
 map_update_period: 0.0      # s since then that triggers one (0, 0, 0: every scan)
@@ -123,6 +125,9 @@ frontier:                   # last resort before "unreachable": a path over the 
   give_up_after: 20.0       # s of plans finding no frontier (turning between) before "unreachable"
   through_vacated: true     # nothing reachable: plan again through occupied cells once seen free
   vacated_give_up: 60.0     # s of plans finding frontiers only through those before "unreachable"
+  preferred_clearance: 0.45 # m: path steps nearer an occupied cell than this cost more ...
+  clearance_weight: 1.0     # ... up to 1 + this times at the inflation edge (0: shortest path)
+  attempts: 3               # a frontier given up on this often is not retried without progress
 progress:                   # the stall watch: no progress for window s takes the next recovery
   window: 60.0              #   step (switch, frontier, back_off, blacklist), s
   distance_step: 0.5        # m the map distance to the goal (or a frontier's path) must shrink

@@ -210,3 +210,31 @@ def test_a_policy_that_sees_people_gets_the_trackers_people(tmp_path):
                   for model in (REPO / "models" / "pretrained.npz", tmp_path / "seeing.npz")]
         assert trials[0].outcome == trials[1].outcome
         assert trials[0].distance_m == trials[1].distance_m > 0.0
+
+
+def test_the_frontier_path_keeps_to_the_middle_of_a_door():
+    """A wall across a room with a 1.2 m door at its left end; the frontier lies beyond.
+    The shortest way grazes the door's jamb at the inflation edge; the planner's keeps
+    farther off it (a path hugging the edge had pressed the robot against a
+    maze's wall tip until the way out was given up on)."""
+    import dataclasses
+
+    import numpy as np
+
+    from cae_explore.mapping import GridParams, OccupancyGrid
+    from cae_explore.planning.frontier import FrontierParams, plan_to_frontier
+    grid = OccupancyGrid(GridParams(resolution=0.05), origin=(0.0, 0.0), size=(8.0, 8.0))
+    grid.logodds[0:120, :] = -5.0  # known free up to y = 6 m, unknown beyond
+    grid.logodds[80, 24:160] = 5.0  # the wall at y = 4 m from x = 1.2 m to the far side
+    grid.logodds[0:120, 0] = grid.logodds[0:120, 159] = 5.0  # side walls
+    grid.observed[0:120, :] = True
+    grid._data = None
+    robot, goal = np.array([6.0, 1.0]), np.array([0.6, 7.5])
+    params = FrontierParams()
+    shortest = plan_to_frontier(grid, robot, goal, dataclasses.replace(params,
+                                                                      clearance_weight=0.0))
+    wide = plan_to_frontier(grid, robot, goal, params)
+    def off_the_jamb(path):  # m, the path's least distance to the wall's tip
+        return float(np.hypot(*(path - [1.2, 4.0]).T).min())
+    assert off_the_jamb(wide) > off_the_jamb(shortest) + 0.1
+    assert off_the_jamb(wide) < 0.6  # (through the door, not elsewhere)

@@ -1,8 +1,9 @@
 """While following a path to a frontier, the explorer weighs the open candidates against
 the frontier by the same heuristic, and leaves the frontier only for a clearly cheaper one;
 with no frontier left and a candidate open it goes back to the candidates. ``unreachable``
-only when the map says so: frontiers given up on are tried again first, and a goal the
-map cuts off is declared with candidates still open.
+only when the map says so: frontiers given up on are tried again first (up to
+``frontier.attempts`` times each), and a goal the map cuts off is declared with candidates
+still open. A best candidate that leads back loses to a frontier that leads on.
 
 The map: a corridor known up to an L-bend (y 1-3 m, then north at x 6-8 m, unknown
 beyond y 6 m), the goal 14 m beyond the bend, the robot 3 m into the corridor.
@@ -83,26 +84,72 @@ def test_no_frontier_left_with_a_candidate_open_goes_back_to_the_candidates():
 
 
 
-def test_frontiers_given_up_on_are_tried_again_before_unreachable_once_per_progress():
+def test_frontiers_given_up_on_are_tried_again_before_unreachable_up_to_their_attempts():
     explorer = Explorer(GOAL, ExplorerParams())
     explorer.grid = l_bend_grid()
     fp = explorer.params.frontier
     bend = plan_to_frontier(explorer.grid, ROBOT, GOAL, fp)[-1]
-    explorer.state, explorer._frontier_excluded = "frontier", [bend.copy()]
-    t, decision = 0.0, None
-    while t <= fp.give_up_after + 3 * fp.replan_period and explorer.outcome is None:
-        decision = explorer._follow_frontier(t, ROBOT)  # (no candidate open)
-        t += 0.1
-    assert explorer.outcome is None and decision.state == "frontier"
-    assert explorer._frontier_excluded == [] and explorer.frontier_path is not None
-    assert np.hypot(*(explorer.frontier_path[-1] - bend)) < fp.exclusion_radius
-    # Given up on again with no progress since: now the run ends.
-    explorer._frontier_excluded, explorer.frontier_path = [bend.copy()], None
-    start = t
-    while t <= start + fp.give_up_after + 3 * fp.replan_period and explorer.outcome is None:
-        explorer._follow_frontier(t, ROBOT)
-        t += 0.1
+    explorer.state = "frontier"
+    t = 0.0
+    for attempt in range(1, fp.attempts + 1):
+        explorer._give_up_frontier(bend + 0.3 * attempt)  # (it moves as the map grows)
+        explorer.frontier_path, start, decision = None, t, None
+        while t <= start + fp.give_up_after + 3 * fp.replan_period and explorer.outcome is None:
+            decision = explorer._follow_frontier(t, ROBOT)  # (no candidate open)
+            t += 0.1
+        if attempt < fp.attempts:  # tried again: the path to the bend is followed
+            assert explorer.outcome is None and decision.state == "frontier"
+            assert explorer._frontier_excluded == [] and explorer.frontier_path is not None
+            assert np.hypot(*(explorer.frontier_path[-1] - bend)) < fp.exclusion_radius
+    # Given up on ``attempts`` times, the bend stays excluded: now the run ends.
     assert explorer.outcome == "unreachable"
+    assert explorer._frontier_failures[0][1] == fp.attempts
+
+
+def test_a_frontier_reached_is_never_tried_again():
+    explorer = Explorer(GOAL, ExplorerParams())
+    explorer.grid = l_bend_grid()
+    fp = explorer.params.frontier
+    explorer._give_up_frontier(plan_to_frontier(explorer.grid, ROBOT, GOAL, fp)[-1],
+                               arrived=True)
+    assert not explorer._forget_exclusions(0.0, ROBOT)
+
+
+def selecting_with(candidate_xy, robot=ROBOT + [2.0, 0.0]):
+    """An explorer at ``robot`` (5 m into the corridor) choosing among the open
+    candidates (only ``candidate_xy``) on the L-bend's map (the selection alone: a scan
+    would add candidates of its own)."""
+    explorer = Explorer(GOAL, ExplorerParams())
+    explorer.grid = l_bend_grid()
+    explorer.store.add([candidate_xy], 0, 0.0)
+    explorer.state = "select"
+    explorer._select(10.0, robot, goal_in_sight=False)
+    return explorer
+
+
+def test_with_only_a_candidate_leading_back_the_frontier_on_the_way_is_followed():
+    """The one open candidate lies 4.4 m back down the corridor, away from the goal; the
+    bend's frontier leads on: the selection follows the frontier, not the candidate."""
+    robot = ROBOT + [2.0, 0.0]
+    explorer = selecting_with([0.6, 2.0], robot)
+    assert explorer.state == "frontier" and explorer.waypoint_id is None
+    assert explorer.frontier_path[-1][1] > 5.5  # up the bend
+    assert len(explorer.store.open_indices()) == 1
+    decision = explorer._follow_frontier(10.0, robot)
+    assert decision.state == "frontier" and decision.waypoint[0] > robot[0]
+
+
+def test_a_candidate_a_little_way_back_is_still_taken():
+    """Within ``backtrack_margin`` of the robot's own distance to the goal, the candidate
+    is no detour worth a frontier plan."""
+    explorer = selecting_with([0.6, 2.0], ROBOT)
+    assert explorer.state == "drive" and explorer.frontier_path is None
+
+
+def test_a_candidate_on_the_way_is_taken_over_the_frontier():
+    explorer = selecting_with([7.0, 4.0])  # in the bend, toward the goal
+    assert explorer.state == "drive" and explorer.frontier_path is None
+    assert explorer.waypoint_id == int(explorer.store.ids[-1])
 
 
 def test_a_goal_the_map_cuts_off_is_unreachable_with_candidates_still_open():

@@ -30,7 +30,7 @@ from ..frames import to_local, to_parent
 from ..params import check_number
 from ..robot import TURTLEBOT2
 from .explorer import DONE, DRIVE, Decision
-from .graph import grid_graph, trace_path
+from .graph import clearance_cost, grid_graph, trace_path
 from .store import CandidateStore
 
 
@@ -74,11 +74,8 @@ def shortest_path(world, start_xy, goal_xy, params=DijkstraParams()):
     dist, _ = world.field.lookup(centres)
     edge = params.robot_radius + params.inflation + world.field.error
     free = dist > edge
-    cost = None
-    if params.clearance_weight > 0 and params.preferred_clearance > edge:
-        short = np.clip((params.preferred_clearance - dist) / (params.preferred_clearance - edge),
-                        0.0, 1.0)
-        cost = (1.0 + params.clearance_weight * short).reshape(ny, nx)
+    cost = clearance_cost(dist.reshape(ny, nx), edge, params.preferred_clearance,
+                          params.clearance_weight)
     graph = grid_graph(free.reshape(ny, nx), res, cost)
 
     def cell(p):

@@ -82,6 +82,9 @@ class ExplorerParams:
             window, whatever the robot does, takes the next step of the recovery ladder.
         back_off_distance: the ladder's ``back_off`` drives back along the robot's own
             track to its last point this far from the robot, m (our choice).
+        backtrack_margin: a best candidate farther than the robot from the goal (over the
+            map) by this leads back, and the best frontier is weighed against it, m (our
+            choice).
         map_update_distance, map_update_angle (rad), map_update_period: a scan goes into
             the map only when the robot has moved or turned this much, or this long has
             passed, since the last one that did (gmapping's linearUpdate, angularUpdate
@@ -105,6 +108,7 @@ class ExplorerParams:
     look_around_time: float = 8.0
     waypoint_timeout: float = 60.0
     back_off_distance: float = 2.0
+    backtrack_margin: float = 3.0
     map_update_distance: float = 0.0
     map_update_angle: float = 0.0
     map_update_period: float = 0.0
@@ -122,7 +126,7 @@ class ExplorerParams:
         for name in ("goal_tolerance", "reach_radius", "goal_sight_range", "reselect_period",
                      "progress_timeout", "progress_delta", "frozen_window", "frozen_spread",
                      "blacklist_radius", "look_around_time", "waypoint_timeout",
-                     "back_off_distance"):
+                     "back_off_distance", "backtrack_margin"):
             check_number(f"explorer.{name}", getattr(self, name), 0, 1e6, low_open=True)
         check_number("explorer.map_update_distance", self.map_update_distance, 0, 10, "m")
         check_number("explorer.map_update_angle", self.map_update_angle, 0, math.pi, "rad")
@@ -188,9 +192,12 @@ class Explorer:
         self._frontier_excluded = []   # frontier targets reached or given up on
         self._frontier_arrived = []  # those of them reached: looked at from up close, and
         # still frontiers, they are no way on (never forgotten, see _forget_exclusions)
+        self._frontier_failures = []  # [xy (2,), times given up on] per frontier given
+        # up on (stalled or overdue), for _forget_exclusions
         self._forgot_at = None  # time the exclusions were last forgotten (None: never)
         self._path_to_goal = False  # the path followed leads to the goal, not a frontier
         self._sealed_since = None  # time since which no way over the map reaches the goal
+        self._ranking = None  # the last ranking of the open candidates (open_costs)
         self._sealed_checked = -math.inf  # time of the last frontier plan checking that
         self._frontier_planned = self._frontier_since = -math.inf
         self._frontier_committed = False  # escaping a local optimum: follow to the end
@@ -324,6 +331,7 @@ class Explorer:
                                       self.goal, self.grid, self.blacklist, detail=True)
             costs = ranking.costs
             self._costs_memo = memo = (key, data, costs)
+            self._ranking = ranking
             # (The best candidate's cost without its robot distance: driving toward any
             # candidate is no progress.)
             self._measured.update(goal_distance=ranking.to_goal, best_cost=float(
@@ -382,7 +390,7 @@ class Explorer:
         self.recoveries.append([float(time), step, None])
         self._history.clear()
         if self.state == FRONTIER and self.frontier_path is not None:
-            self._frontier_excluded.append(self.frontier_path[-1].copy())
+            self._give_up_frontier(self.frontier_path[-1])
         self._drop_path()
         if step == "frontier":
             self._escape(time, robot)
@@ -577,9 +585,36 @@ class Explorer:
                 self.state, self._look_started, self._looked = LOOK_AROUND, time, True
             return
         idx, costs = self.open_costs(robot)
+        if self._frontier_instead(time, robot, int(np.argmin(costs))):
+            return
         best = idx[int(np.argmin(costs))]
         self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)
+
+    def _frontier_instead(self, time, robot, best):
+        """Whether the best frontier of the built map is followed instead of the best
+        candidate (``best``, its index in the last ranking), which then leads back: its
+        distance to the goal exceeds the robot's own by ``backtrack_margin`` (both as the
+        heuristic measures them). The frontier wins when the heuristic costs it below
+        ``switch_ratio`` x the candidate (the same hysteresis that :meth:`_leave_frontier`
+        applies the other way). At the corridor's bypass, whose way on no scan showed as
+        a candidate, the robot had turned back 28 m for a dead end's candidate with the
+        frontier in the bypass open."""
+        ranking = self._ranking
+        if not (math.isfinite(ranking.to_goal) and ranking.goal_distances[best]
+                > ranking.to_goal + self.params.backtrack_margin):
+            return False
+        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
+                                self._frontier_excluded)
+        if path is None:
+            return False
+        cost = point_costs(self.params.selection, path[-1], self.store, robot, self.goal,
+                           self.grid, self.blacklist)[0]
+        if cost >= self.params.selection.switch_ratio * ranking.costs[best]:
+            return False
+        self.state = FRONTIER
+        self._follow_path(time, robot, path)
+        return True
 
     def _follow_frontier(self, time, robot):
         """Drive along a path to the best frontier of the built map (re-planned), or end
@@ -595,10 +630,8 @@ class Explorer:
                 self._frontier_anchor, self._frontier_moved = robot.copy(), time
             stalled = time - self._frontier_moved > fp.stall_time
             overdue = time - self._frontier_since > p.waypoint_timeout
-            if arrived or overdue or stalled:  # mapped, or cannot be reached: never again
-                self._frontier_excluded.append(target.copy())
-                if arrived:
-                    self._frontier_arrived.append(target.copy())
+            if arrived or overdue or stalled:  # mapped, or cannot be reached for now
+                self._give_up_frontier(target, arrived)
                 path = None
                 if self._frontier_committed and not arrived:  # the escape failed: back
                     self._drop_path()  # to the candidates
@@ -706,24 +739,50 @@ class Explorer:
         self._frontier_since = self._frontier_planned = self._frontier_moved = time
         self._frontier_anchor = robot.copy()
 
+    def _give_up_frontier(self, target, arrived=False):
+        """Exclude the frontier ``target`` ``(2,)`` (m): reached, for good, or given up on,
+        counted (the same frontier: within ``frontier.exclusion_radius`` of one given up
+        on before, as the map grows it moves)."""
+        target = np.array(target, np.float64)
+        self._frontier_excluded.append(target)
+        if arrived:
+            self._frontier_arrived.append(target.copy())
+            return
+        for entry in self._frontier_failures:
+            if np.hypot(*(entry[0] - target)) < self.params.frontier.exclusion_radius:
+                entry[1] += 1
+                return
+        self._frontier_failures.append([target.copy(), 1])
+
+    def _excluded_for_good(self):
+        """The frontiers never tried again: those reached, and those given up on
+        ``frontier.attempts`` times."""
+        attempts = self.params.frontier.attempts
+        return self._frontier_arrived + [xy for xy, n in self._frontier_failures
+                                         if n >= attempts]
+
     def _forget_exclusions(self, time, robot):
-        """Before ``unreachable``: whether the map still has a frontier once the frontiers
-        given up on (stalled or overdue, not those reached) are forgotten, which then are
-        (and the path to it is taken). Given up on is not for good: a frontier stalled at
-        a wall's tip on the way was the only way out of a maze, and the goal was declared
-        unreachable with it open. A frontier reached and still one (a corner of a sealed
-        box no beam reaches) stays excluded. Once per progress: forgetting again with no
-        progress since the last time ends the run."""
-        if len(self._frontier_excluded) == len(self._frontier_arrived):
-            return False
+        """Before ``unreachable``: whether the map still has a frontier once frontiers
+        given up on are forgotten, which then are (and the path to it is taken). Given up
+        on is not for good: a frontier stalled at a wall's tip on the way was the only
+        way out of a maze, and people in a corridor had the robot give up on the only way
+        on; both times the goal was declared unreachable with it open. With progress since
+        the last forgetting, every frontier given up on is forgotten; without, those given
+        up on fewer than ``frontier.attempts`` times (a bound on the retries, each of
+        which costs at most ``waypoint_timeout``). A frontier reached and still one (a
+        corner of a sealed box no beam reaches) stays excluded."""
         progressed = -math.inf if self.progress is None else self.progress.last_progress
-        if self._forgot_at is not None and progressed <= self._forgot_at:
+        keep = (self._frontier_arrived if self._forgot_at is None or progressed > self._forgot_at
+                else self._excluded_for_good())
+        radius = self.params.frontier.exclusion_radius
+        def kept(xy):
+            return any(np.hypot(*(xy - k)) < radius for k in keep)
+        if all(kept(xy) for xy in self._frontier_excluded):
             return False
-        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
-                                self._frontier_arrived)
+        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier, keep)
         if path is None:
             return False
-        self._frontier_excluded = [p.copy() for p in self._frontier_arrived]
+        self._frontier_excluded = [xy.copy() for xy in keep]
         self._forgot_at = time
         self._follow_path(time, robot, path)
         return True

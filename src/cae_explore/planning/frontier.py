@@ -10,10 +10,11 @@ from frontiers alone):
    is, unknown if all are, free otherwise; free cells closer than ``robot_radius +
    inflation`` to an occupied cell are not traversable.
 2. Frontier cells are traversable cells with an unknown 4-neighbour.
-3. Dijkstra from the robot's cell over traversable cells (8-connected); among the
-   reachable frontier cells farther than ``min_distance`` from the robot and from every
-   excluded point, the one with the least ``path length + goal_weight x straight
-   distance to the goal`` is chosen.
+3. Dijkstra from the robot's cell over traversable cells (8-connected; a step nearer
+   than ``preferred_clearance`` to an occupied cell costs more, so that paths keep to the
+   middle of doors and off wall tips); among the reachable frontier cells farther than
+   ``min_distance`` from the robot and from every excluded point, the one with the
+   least ``path length + goal_weight x straight distance to the goal`` is chosen.
 4. With ``through_vacated`` and no frontier reachable, the plan is made once more with
    occupied cells that were free at an earlier scan taken as free: in a building full of
    people those are mostly people seen standing in a passage, or the trace of one walking
@@ -31,10 +32,10 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 from scipy.sparse.csgraph import dijkstra
 
-from ..params import check_bool, check_number
+from ..params import check_bool, check_int, check_number
 from ..robot import TURTLEBOT2
 from ..sim.geometry import nearest_on_segments
-from .graph import cell_centres, grid_graph, pool_blocks, trace_path
+from .graph import cell_centres, clearance_cost, grid_graph, pool_blocks, trace_path
 
 
 @dataclass(frozen=True)
@@ -65,6 +66,17 @@ class FrontierParams:
         vacated_give_up: s; the run also ends ``unreachable`` when for this long every
             plan found a frontier only through once-free occupied cells (step 4). People
             leave a doorway within it; walls do not. Our choice.
+        preferred_clearance, clearance_weight: a step nearer than preferred_clearance
+            to an occupied cell costs more, by up to ``1 + clearance_weight`` times at the
+            traversable cells' edge (:func:`~.graph.clearance_cost`), so that a path keeps
+            to the middle of a door: one hugging the inflation edge had pressed the robot
+            against a maze's wall tip until the frontier was given up on. Our choice:
+            the Dijkstra baseline's 0.6 m and 3 (on the true map) sent the paths round
+            the TurtleBot3 world's pillars instead of between them, 4x slower.
+        attempts: before ``unreachable``, a frontier given up on (stalled or overdue)
+            fewer than this many times is tried again even without progress since the
+            last retry (people in a corridor had made the robot give up twice on the
+            only way on, and the goal was declared unreachable with it open). Our choice.
     """
 
     resolution: float = 0.2
@@ -81,14 +93,19 @@ class FrontierParams:
     give_up_after: float = 20.0
     through_vacated: bool = True
     vacated_give_up: float = 60.0
+    preferred_clearance: float = 0.45
+    clearance_weight: float = 1.0
+    attempts: int = 3
 
     def __post_init__(self):
         check_bool("frontier.through_vacated", self.through_vacated)
+        check_int("frontier.attempts", self.attempts, 1, 100)
         for name in ("resolution", "robot_radius", "lookahead", "replan_period",
                      "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
         for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius",
-                     "give_up_after", "vacated_give_up", "carrot_min"):
+                     "give_up_after", "vacated_give_up", "carrot_min",
+                     "preferred_clearance", "clearance_weight"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
 
 
@@ -118,7 +135,7 @@ def plan_to_goal(grid, robot_xy, goal_xy, params=FrontierParams(), within=1.0):
     cells = _traversable(grid.to_msg_data(), grid, params)
     if cells is None:
         return None
-    traversable, unknown, centres, res = cells
+    traversable, unknown, centres, res, cost = cells
     start = _nearest_traversable(traversable, centres, robot_xy)
     if start is None:
         return None
@@ -126,7 +143,7 @@ def plan_to_goal(grid, robot_xy, goal_xy, params=FrontierParams(), within=1.0):
     near = np.flatnonzero(traversable.ravel() & (gap <= within))
     if len(near) == 0:
         return None
-    lengths, pred = dijkstra(grid_graph(traversable, res), directed=False, indices=start,
+    lengths, pred = dijkstra(grid_graph(traversable, res, cost), directed=False, indices=start,
                              return_predecessors=True)
     near = near[np.isfinite(lengths[near])]
     if len(near) == 0:
@@ -135,9 +152,10 @@ def plan_to_goal(grid, robot_xy, goal_xy, params=FrontierParams(), within=1.0):
 
 
 def _traversable(data, grid, params):
-    """``(traversable, unknown, centres, res)`` of the pooled map (planning cells ``(ny,
-    nx)`` bool each, their centres ``(ny * nx, 2)`` m, the cell m), or None for an empty
-    map: free cells farther than ``robot_radius + inflation`` from an occupied one."""
+    """``(traversable, unknown, centres, res, cost)`` of the pooled map (planning cells
+    ``(ny, nx)`` bool each, their centres ``(ny * nx, 2)`` m, the cell m, and the cells'
+    step costs for :func:`~.graph.grid_graph`, None for all 1), or None for an empty map:
+    free cells farther than ``robot_radius + inflation`` from an occupied one."""
     cells = pool_blocks(data, max(1, int(round(params.resolution / grid.resolution))))
     if cells is None:
         return None
@@ -145,8 +163,10 @@ def _traversable(data, grid, params):
     ny, nx = occupied.shape
     free = ~occupied & ~unknown
     clearance = distance_transform_edt(~occupied) * res
-    traversable = free & (clearance > params.robot_radius + params.inflation)
-    return traversable, unknown, cell_centres(grid.origin, res, ny, nx), res
+    edge = params.robot_radius + params.inflation
+    traversable = free & (clearance > edge)
+    cost = clearance_cost(clearance, edge, params.preferred_clearance, params.clearance_weight)
+    return traversable, unknown, cell_centres(grid.origin, res, ny, nx), res, cost
 
 
 def _plan(data, grid, robot_xy, goal_xy, params, excluded):
@@ -154,12 +174,12 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     cells = _traversable(data, grid, params)
     if cells is None:
         return None
-    traversable, unknown, centres, res = cells
+    traversable, unknown, centres, res, cost = cells
     frontier = traversable & _touches(unknown)
     start = _nearest_traversable(traversable, centres, robot_xy)
     if start is None or not frontier.any():
         return None
-    lengths, pred = dijkstra(grid_graph(traversable, res), directed=False, indices=start,
+    lengths, pred = dijkstra(grid_graph(traversable, res, cost), directed=False, indices=start,
                              return_predecessors=True)
     options = np.flatnonzero(frontier.ravel() & np.isfinite(lengths))
     if len(options) == 0:

@@ -37,6 +37,18 @@ def grid_graph(free, res, cell_cost=None, extra_edges=None):
     return coo_matrix((costs, (rows, cols)), shape=(nodes, nodes)).tocsr()
 
 
+def clearance_cost(clearance, edge, preferred, weight):
+    """``(NY, NX)`` cell costs for :func:`grid_graph` from each cell's ``clearance`` (m to
+    the nearest obstacle, same shape): 1 at ``preferred`` m and beyond, rising linearly to
+    ``1 + weight`` at the ``edge`` of the traversable cells (m); None (every cell 1) when
+    ``weight`` is 0 or ``preferred`` is not beyond ``edge``. A path then keeps to the
+    middle of a passage and swings wide round a wall's tip where there is room."""
+    if weight <= 0 or preferred <= edge:
+        return None
+    short = np.clip((preferred - clearance) / (preferred - edge), 0.0, 1.0)
+    return 1.0 + weight * short
+
+
 def trace_path(pred, source, target):
     """Node indices from ``source`` to ``target`` through Dijkstra's predecessors."""
     path = [target]
