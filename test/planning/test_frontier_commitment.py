@@ -11,6 +11,7 @@ beyond y 6 m), the goal 14 m beyond the bend, the robot 3 m into the corridor.
 import math
 
 import numpy as np
+import pytest
 
 from cae_explore.mapping import GridParams, OccupancyGrid
 from cae_explore.perception import check_scan
@@ -115,23 +116,28 @@ def test_a_frontier_reached_is_never_tried_again():
     assert not explorer._forget_exclusions(0.0, ROBOT)
 
 
-def selecting_with(candidate_xy, robot=ROBOT + [2.0, 0.0]):
-    """An explorer at ``robot`` (5 m into the corridor) choosing among the open
-    candidates (only ``candidate_xy``) on the L-bend's map (the selection alone: a scan
-    would add candidates of its own)."""
+def selecting_with(candidate_xy, robot=ROBOT + [2.0, 0.0], came_from=None):
+    """An explorer at ``robot`` (5 m into the corridor), having come from ``came_from``
+    (2.5 m back down the corridor unless given), choosing among the open candidates (only
+    ``candidate_xy``) on the L-bend's map (the selection alone: a scan would add
+    candidates of its own)."""
     explorer = Explorer(GOAL, ExplorerParams())
     explorer.grid = l_bend_grid()
+    came_from = robot - [2.5, 0.0] if came_from is None else np.asarray(came_from)
+    explorer.trajectory = [(0.0, *came_from), (5.0, *robot)]
     explorer.store.add([candidate_xy], 0, 0.0)
     explorer.state = "select"
     explorer._select(10.0, robot, goal_in_sight=False)
     return explorer
 
 
-def test_with_only_a_candidate_leading_back_the_frontier_on_the_way_is_followed():
-    """The one open candidate lies 4.4 m back down the corridor, away from the goal; the
-    bend's frontier leads on: the selection follows the frontier, not the candidate."""
+@pytest.mark.parametrize("came_from", [None, ROBOT + [4.5, 0.0]])
+def test_with_only_a_candidate_leading_back_the_frontier_on_the_way_is_followed(came_from):
+    """The one open candidate lies 4.4 m back down the corridor, farther from the goal
+    than the robot by more than ``backtrack_margin``; the bend's frontier leads on: the
+    selection follows the frontier, not the candidate, whichever way the robot came."""
     robot = ROBOT + [2.0, 0.0]
-    explorer = selecting_with([0.6, 2.0], robot)
+    explorer = selecting_with([0.6, 2.0], robot, came_from)
     assert explorer.state == "frontier" and explorer.waypoint_id is None
     assert explorer.frontier_path[-1][1] > 5.5  # up the bend
     assert len(explorer.store.open_indices()) == 1
@@ -139,11 +145,20 @@ def test_with_only_a_candidate_leading_back_the_frontier_on_the_way_is_followed(
     assert decision.state == "frontier" and decision.waypoint[0] > robot[0]
 
 
-def test_a_candidate_a_little_way_back_is_still_taken():
-    """Within ``backtrack_margin`` of the robot's own distance to the goal, the candidate
-    is no detour worth a frontier plan."""
-    explorer = selecting_with([0.6, 2.0], ROBOT)
+def test_a_candidate_a_little_way_back_is_taken_on_the_way_the_robot_came():
+    """Within ``backtrack_margin`` of the robot's own distance to the goal, and ahead on
+    the way the robot was going (it came from the bend), the candidate is no turn back
+    worth a frontier plan."""
+    explorer = selecting_with([0.6, 2.0], ROBOT, came_from=ROBOT + [2.5, 0.0])
     assert explorer.state == "drive" and explorer.frontier_path is None
+
+
+def test_a_candidate_behind_the_robot_loses_to_a_cheaper_frontier_ahead():
+    """The same candidate behind the robot, which came up the corridor: the cheaper
+    frontier wins (in a corridor loop the robot had turned back for such a candidate and
+    driven the loop's first side twice)."""
+    explorer = selecting_with([0.6, 2.0], ROBOT, came_from=ROBOT - [2.5, 0.0])
+    assert explorer.state == "frontier" and explorer.frontier_path[-1][1] > 5.5
 
 
 def test_a_candidate_on_the_way_is_taken_over_the_frontier():

@@ -83,8 +83,8 @@ class ExplorerParams:
         back_off_distance: the ladder's ``back_off`` drives back along the robot's own
             track to its last point this far from the robot, m (our choice).
         backtrack_margin: a best candidate farther than the robot from the goal (over the
-            map) by this leads back, and the best frontier is weighed against it, m (our
-            choice).
+            map) by this leads back, m; the best frontier is weighed against it, as
+            against one behind the robot (our choice).
         map_update_distance, map_update_angle (rad), map_update_period: a scan goes into
             the map only when the robot has moved or turned this much, or this long has
             passed, since the last one that did (gmapping's linearUpdate, angularUpdate
@@ -413,12 +413,12 @@ class Explorer:
 
     def _track_back(self, robot):
         """``(2,)`` the last point of the robot's track at least ``back_off_distance``
-        from it (the first point when none is), m."""
+        from it (the first point when none is; the robot's own before any), m."""
         reach = self.params.back_off_distance
         for _, x, y in reversed(self.trajectory):
             if math.hypot(x - robot[0], y - robot[1]) >= reach:
                 return np.array([x, y])
-        return np.array(self.trajectory[0][1:])
+        return np.array(self.trajectory[0][1:]) if self.trajectory else np.array(robot)
 
     def _match(self, time, odom_pose, beams, hits):
         """The scan-matched map pose, from the hits that are not on people: a person
@@ -585,24 +585,30 @@ class Explorer:
                 self.state, self._look_started, self._looked = LOOK_AROUND, time, True
             return
         idx, costs = self.open_costs(robot)
-        if self._frontier_instead(time, robot, int(np.argmin(costs))):
+        k = int(np.argmin(costs))
+        if self._frontier_instead(time, robot, k, self.store.xy[idx[k]]):
             return
-        best = idx[int(np.argmin(costs))]
+        best = idx[k]
         self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)
 
-    def _frontier_instead(self, time, robot, best):
+    def _frontier_instead(self, time, robot, best, best_xy):
         """Whether the best frontier of the built map is followed instead of the best
-        candidate (``best``, its index in the last ranking), which then leads back: its
-        distance to the goal exceeds the robot's own by ``backtrack_margin`` (both as the
-        heuristic measures them). The frontier wins when the heuristic costs it below
-        ``switch_ratio`` x the candidate (the same hysteresis that :meth:`_leave_frontier`
-        applies the other way). At the corridor's bypass, whose way on no scan showed as
-        a candidate, the robot had turned back 28 m for a dead end's candidate with the
-        frontier in the bypass open."""
+        candidate (``best``, its index in the last ranking, at ``best_xy`` ``(2,)`` m) when
+        that candidate turns the robot back: it lies behind the robot (more than 90
+        degrees off the way it came, :meth:`_behind`), or it leads back, its distance to the goal exceeding
+        the robot's own by ``backtrack_margin`` (both as the heuristic measures them). The
+        frontier wins when the heuristic costs it below the candidate; back to the
+        candidates takes one ``switch_ratio`` x cheaper (:meth:`_leave_frontier`), so the
+        two do not alternate. At the corridor's bypass, whose way on no scan showed as a
+        candidate, the robot had turned back 28 m for a dead end's candidate with the
+        frontier in the bypass open; in a corridor loop, with the last candidate ahead
+        reached, it turned back for one 3 m behind and drove the loop's first side twice."""
         ranking = self._ranking
-        if not (math.isfinite(ranking.to_goal) and ranking.goal_distances[best]
-                > ranking.to_goal + self.params.backtrack_margin):
+        goal_distance = ranking.goal_distances[best]
+        leads_back = (math.isfinite(ranking.to_goal)
+                      and goal_distance > ranking.to_goal + self.params.backtrack_margin)
+        if not (leads_back or self._behind(robot, best_xy)):
             return False
         path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
                                 self._frontier_excluded)
@@ -610,11 +616,22 @@ class Explorer:
             return False
         cost = point_costs(self.params.selection, path[-1], self.store, robot, self.goal,
                            self.grid, self.blacklist)[0]
-        if cost >= self.params.selection.switch_ratio * ranking.costs[best]:
+        if cost >= ranking.costs[best]:
             return False
         self.state = FRONTIER
         self._follow_path(time, robot, path)
         return True
+
+    def _behind(self, robot, xy):
+        """Whether the point ``xy`` ``(2,)`` (map frame, m) lies more than 90 degrees off
+        the way the robot at ``robot`` came: from its track's last point
+        ``back_off_distance`` away (the heading itself swings as the robot turns toward a
+        waypoint; by it, a cave's robot turned back for a frontier and drove twice the
+        way). False before the robot has come that far."""
+        came = robot - self._track_back(robot)
+        if np.hypot(*came) < 0.5 * self.params.back_off_distance:
+            return False
+        return float(np.dot(np.asarray(xy) - robot, came)) < 0.0
 
     def _follow_frontier(self, time, robot):
         """Drive along a path to the best frontier of the built map (re-planned), or end
