@@ -17,7 +17,7 @@ Each contact is put in one class, from the walker who made it:
 
     tools/env.sh python experiments/shield_contacts/shield_contacts.py \
         models/pretrained.npz worlds/env2.yaml --episodes 100 --people truth \
-        [--first-seed 2147484648] [--set turn_at_walls=false]
+        [--first-seed 2147484648] [--set turn_at_walls=false] [--turn-back-reach 1.5]
 """
 import argparse
 import math
@@ -57,8 +57,24 @@ def classify(history):
     return "other"
 
 
+class TurnBackShield(Shield):
+    """The shield, also predicting every moving person within ``reach`` m of the robot
+    turning back now (walkers reverse at the ends of their beats, in open space too)."""
+
+    def __init__(self, params, reach):
+        super().__init__(params)
+        self.reach = reach
+
+    def _turned_back(self, xy, vel, radius, points):
+        turned, who = super()._turned_back(xy, vel, radius, points)
+        speed = np.hypot(vel[:, 0], vel[:, 1])
+        near = np.flatnonzero((speed > 0.1) & (np.hypot(xy[:, 0], xy[:, 1]) < self.reach))
+        back = xy[None, near] - self.times[:, None, None] * vel[None, near]
+        return np.concatenate([turned, back], axis=1), np.concatenate([who, near])
+
+
 def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300,
-        tracker_settings=None):
+        tracker_settings=None, turn_back_reach=0.0):
     actor = NumpyActor.load(model)
     limits = actor.observation
     env = NavigationEnv(world, observation=actor.observation,
@@ -67,7 +83,9 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
     for k in range(episodes):
         obs, _ = env.reset(seed=first_seed + k)
         layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
-        shield = Shield(ShieldParams(**{"v_max": limits.v_max, "w_max": limits.w_max, **settings}))
+        params = ShieldParams(**{"v_max": limits.v_max, "w_max": limits.w_max, **settings})
+        shield = (TurnBackShield(params, turn_back_reach) if turn_back_reach > 0.0
+                  else Shield(params))
         history = []
         while True:
             now = env.steps * env.dt
@@ -114,13 +132,17 @@ def main():
                         help="ShieldParams fields, as YAML values (turn_at_walls=false)")
     parser.add_argument("--tracker-set", nargs="*", default=[], metavar="FIELD=VALUE",
                         help="PeopleParams fields, as YAML values (confirm_hits=2)")
+    parser.add_argument("--turn-back-reach", type=float, default=0.0, metavar="M",
+                        help="also predict every moving person this near turning back now")
     args = parser.parse_args()
     def fields(items):
         return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in items)}
     events, classes = run(args.model, args.world, args.episodes, args.people, fields(args.set),
-                          args.first_seed, args.max_steps, fields(args.tracker_set))
+                          args.first_seed, args.max_steps, fields(args.tracker_set),
+                          args.turn_back_reach)
     n = sum(events.values())
-    settings = ' '.join(args.set + args.tracker_set)
+    settings = ' '.join(args.set + args.tracker_set + (
+        [f"turn_back_reach={args.turn_back_reach}"] if args.turn_back_reach else []))
     print(f"{args.model} {args.world} people={args.people} {settings} episodes={n} "
           + " ".join(f"{e}={events[e] / n:.2f}" for e in ("goal", "collision", "timeout"))
           + " contacts: " + " ".join(f"{c}={classes[c]}" for c in ("behind", "turned", "other")))
