@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags, read_bag
+from cae_explore.analysis.bags import BagError, analyze_bag, analyze_bags, read_bag, status_series
 from cae_explore.runner import run_trial
 
 from repo_paths import REPO
@@ -34,6 +34,17 @@ def test_the_picture_draws_the_map_frame_path_not_the_drifting_odometry(run):
     drawn = read_bag(bag).trajectory
     path = np.array([(x, y) for _, x, y in explorer.trajectory])
     assert drawn.shape == path.shape and np.allclose(drawn, path)
+
+
+def test_the_status_series_runs_to_the_outcome(run, tmp_path):
+    result, bag, _ = run
+    series, outcome = status_series(bag)
+    assert outcome == "reached" and series.shape[1] == 2 and len(series) > 10
+    assert np.all(np.diff(series[:, 0]) > 0)  # elapsed s, rising
+    assert series[-1, 0] == pytest.approx(result.time_s, abs=0.11)
+    assert series[-1, 1] == pytest.approx(result.map_area_m2, rel=0.01)
+    with pytest.raises(BagError, match="no such bag"):
+        status_series(tmp_path / "none.bag")
 
 
 def test_truncated_and_missing_bags_are_named_and_others_still_analysed(run, tmp_path):

@@ -1,4 +1,5 @@
 """The suite's table: trials scored against each pair's truth."""
+import numpy as np
 import pytest
 
 from cae_explore.analysis.suite import score, suite_table
@@ -80,3 +81,16 @@ def test_a_small_part_of_the_suite_runs_through_bench(repo, tmp_path):
     sealed = next(r for r in results if r["world"] == "sealed_room_0")
     assert cae["declared"] == (sealed["outcome"] == "unreachable")
     assert cae["timeouts"] == (sealed["outcome"] == "timeout")
+
+
+def test_the_declaration_is_timed_against_the_reachable_part_explored():
+    from cae_explore.analysis.suite import declaration_bound
+    t = np.arange(0.0, 60.1, 0.5)
+    area = np.minimum(100.0, 5.0 * t)  # all known at 20 s, 95 % at 19 s
+    declared, explored, ratio = declaration_bound(np.column_stack([t, area]))
+    assert (declared, explored) == (60.0, 19.0) and ratio == pytest.approx(60.0 / 19.0)
+    assert declaration_bound(np.column_stack([t, area]), share=1.0)[1] == 20.0
+    with pytest.raises(ValueError, match="share"):
+        declaration_bound(np.column_stack([t, area]), share=0.0)
+    with pytest.raises(ValueError, match="no status"):
+        declaration_bound(np.zeros((0, 2)))

@@ -205,6 +205,31 @@ class BagRun:
     candidate_states: np.ndarray
 
 
+def status_series(path):
+    """``(N, 2)`` the run's ``/cae_explorer/status`` as ``(elapsed s, map_area m^2)`` rows up
+    to its first outcome, and that outcome (``""`` for none); raises :class:`BagError`."""
+    path = Path(path)
+    if not path.is_file():
+        raise BagError(f"{path}: no such bag")
+    rows, outcome = [], ""
+    try:
+        with AnyReader([path]) as reader:
+            wanted = [c for c in reader.connections if c.topic == STATUS_TOPIC]
+            if not wanted:
+                raise BagError(f"{path}: lacks the topic {STATUS_TOPIC}")
+            for conn, _, raw in reader.messages(connections=wanted):
+                msg = reader.deserialize(raw, conn.msgtype)
+                rows.append((float(msg.elapsed), float(msg.map_area)))
+                if msg.outcome:
+                    outcome = msg.outcome
+                    break
+    except BagError:
+        raise
+    except Exception as exc:  # rosbags raises its own kinds for a damaged file
+        raise BagError(f"{path}: cannot be read ({exc})") from None
+    return np.array(rows, np.float64).reshape(-1, 2), outcome
+
+
 def analyze_bag(path):
     """One results row from a bag; raises :class:`BagError` naming the file and the problem."""
     return read_bag(path).row

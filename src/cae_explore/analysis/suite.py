@@ -15,6 +15,8 @@ import math
 import statistics
 from collections import defaultdict
 
+import numpy as np
+
 
 def read_csv(path):
     with open(path, newline="") as f:
@@ -91,3 +93,22 @@ def suite_table(results, manifest):
                          f"{s['wrongly_declared']} | {s['timeouts']} | {s['collisions']} | "
                          f"{s['median_ratio']:.2f} | {s['worst_ratio']:.2f} | {longest} |")
     return "\n".join(lines) + "\n"
+
+
+def declaration_bound(series, share=0.95):
+    """How soon after the reachable part was explored a goal was declared ``unreachable``.
+
+    ``series``: ``(N, 2)`` ``(elapsed s, map_area m^2)`` of a run's status, to its outcome
+    (:func:`~cae_explore.analysis.bags.status_series`). The reachable part counts as
+    explored (every reachable frontier driven to) when the known area first reaches
+    ``share`` of the run's final area: our measure, as the time that driving to every
+    reachable frontier would take is known only once they have been. Returns
+    ``(declared s, explored s, declared / explored)``."""
+    series = np.asarray(series, np.float64).reshape(-1, 2)
+    if len(series) == 0:
+        raise ValueError("no status messages")
+    if not 0.0 < share <= 1.0:
+        raise ValueError(f"share must be in (0, 1], got {share}")
+    declared, final = float(series[-1, 0]), float(series[-1, 1])
+    explored = float(series[np.argmax(series[:, 1] >= share * final), 0])
+    return declared, explored, declared / explored if explored > 0 else math.inf
