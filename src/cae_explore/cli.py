@@ -444,9 +444,9 @@ def _save_run_files(out, result, explorer, sim):
     import numpy as np
 
     from .frames import to_parent
-    from .sim.picture import draw_world
+    from .sim.picture import draw_world, picture_scale
     explorer.grid.save(out / "map.yaml")
-    canvas = draw_world(sim.world, scale=12)
+    canvas = draw_world(sim.world, scale=picture_scale(sim.world.bounds))
     start = sim.world.start if sim.world.start else (0.0, 0.0, 0.0)
     path = np.asarray([t[1:] for t in explorer.trajectory], np.float64).reshape(-1, 2)
     canvas.polyline(to_parent(start, path), "path", 2)

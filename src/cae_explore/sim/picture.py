@@ -77,6 +77,15 @@ class Canvas:
         write_png(path, self.rgb)
 
 
+def picture_scale(bounds, longest=800, least=12.0, most=80.0):
+    """px per m for a picture of ``bounds`` ``(x0, y0, x1, y1)`` (m) whose longer side is
+    about ``longest`` px, within ``[least, most]``: a fixed 12 px per m had drawn a 10 m
+    world 120 px across."""
+    x0, y0, x1, y1 = bounds
+    side = max(x1 - x0, y1 - y0, 1e-6)
+    return float(min(max(longest / side, least), most))
+
+
 def draw_world(world, scale=20.0):
     """A :class:`Canvas` with the world's static geometry, start and goal."""
     canvas = Canvas(world.bounds, scale)
