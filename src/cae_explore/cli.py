@@ -194,6 +194,10 @@ def _train_parser(sub):
                   "share of each batch from the demonstrations at the start", metavar="F")
     _field_option(tr, TrainConfig, "demo_steps",
                   "steps over which that share falls to 0", metavar="STEPS")
+    _field_option(tr, TrainConfig, "shield",
+                  "pass every action through the people tracker, the time-to-collision "
+                  "shield and the safety layer, as the policy node drives; the replay keeps "
+                  "the action sent")
     _field_option(tr, TrainConfig, "snapshot_every",
                   "also keep the numpy actor every STEPS steps in OUT/snapshots/; 0: none",
                   metavar="STEPS")
@@ -259,7 +263,7 @@ def _train_config(args):
                          c_warning=args.ttc_costs[1], k_att=args.k_att,
                          timeout_penalty=args.timeout_penalty,
                          demo_episodes=args.demo_episodes, demo_fraction=args.demo_fraction,
-                         demo_steps=args.demo_steps,
+                         demo_steps=args.demo_steps, shield=args.shield,
                          td3=TD3Config(exploration_noise=args.exploration_noise,
                                        batch_size=args.batch_size, hidden1=args.hidden1,
                                        hidden2=args.hidden2))

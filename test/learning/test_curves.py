@@ -219,3 +219,37 @@ def test_a_training_run_with_demonstrations_and_other_network_sizes(tmp_path, ca
               progress=False)
     with pytest.raises(ParameterError, match="train.demo_fraction"):
         TrainConfig(world=world, out=str(tmp_path / "x"), demo_fraction=1.5)
+
+
+def test_shielded_training_keeps_the_actions_the_robot_was_sent(tmp_path, monkeypatch):
+    """``train --shield``: each action passes the tracker, the shield and the safety layer;
+    the replay holds the action sent, which differs from the actor's where a layer
+    changed it, and is always within [-1, 1]."""
+    import json
+
+    from cae_explore.cli import main
+    from cae_explore.policy import shielded
+    from cae_explore.policy.td3 import ReplayBuffer
+    stored, sent = [], []
+    add = ReplayBuffer.add
+
+    def keep(self, obs, action, *rest):
+        stored.append(np.array(action))
+        return add(self, obs, action, *rest)
+    step = shielded.ShieldedDrive.step
+
+    def note(self, action):
+        out = step(self, action)
+        sent.append((np.array(action), out[0]))
+        return out
+    monkeypatch.setattr(ReplayBuffer, "add", keep)
+    monkeypatch.setattr(shielded.ShieldedDrive, "step", note)
+    out = tmp_path / "shielded"
+    main(["train", "pretrain", "--world", str(REPO / "worlds" / "train_dynamic.yaml"),
+          "--out", str(out), "--steps", "300", "--no-progress", "--shield",
+          "--batch-size", "64"])
+    assert json.loads((out / "config.json").read_text())["shield"] is True
+    assert len(sent) == 300 and len(stored) == 300
+    assert all(np.array_equal(s, kept) for (_, s), kept in zip(sent, stored))
+    assert all(np.all(np.abs(s) <= 1.0) for _, s in sent)
+    assert any(not np.allclose(a, s, atol=1e-3) for a, s in sent)  # the layers acted

@@ -96,6 +96,12 @@ class TrainConfig:
     demo_episodes: int = 0
     demo_fraction: float = 0.25
     demo_steps: int = 20_000
+    # Shielded training: every action passes the laser tracker and the time-to-collision
+    # shield, then the safety layer, as the policy node drives (safety.Shield), and the
+    # replay keeps the action the robot was sent (backing off as standing: the actor's
+    # speeds start at 0). Our choice, after shielded reinforcement learning (Alshiekh et
+    # al. 2018): the critic does not learn that moving among people means contact.
+    shield: bool = False
     td3: TD3Config = field(default_factory=TD3Config)
 
     def __post_init__(self):
@@ -122,4 +128,5 @@ class TrainConfig:
         check_int("train.demo_episodes", self.demo_episodes, 0, 10 ** 6)
         check_number("train.demo_fraction", self.demo_fraction, 0, 1)
         check_int("train.demo_steps", self.demo_steps, 0, 10 ** 9)
+        check_bool("train.shield", self.shield)
         check_choice("train.ttc_zone_speed", self.ttc_zone_speed, set(TTC_ZONE_SPEEDS))

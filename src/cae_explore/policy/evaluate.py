@@ -19,11 +19,10 @@ import numpy as np
 
 from ..params import check_int
 from ..perception.people import PeopleParams
-from ..safety import SafetyLayer, SafetyParams, Shield, ShieldParams, people_now
 from .actor import NumpyActor
 from .config import EVAL_MAX_STEPS
 from .env import NavigationEnv
-from .observation import scale_action
+from .shielded import ShieldedDrive
 
 UNSEEN_SEED = 2 ** 31
 VALIDATION_SEED = UNSEEN_SEED + 10 ** 6
@@ -48,31 +47,21 @@ def evaluate(model_path, world_path, episodes=100, seed=UNSEEN_SEED, max_steps=E
     actor = NumpyActor.load(model_path)
     env = NavigationEnv(world_path, observation=actor.observation, max_steps=max_steps,
                         people=PeopleParams() if shield else None)
-    limits = actor.observation
     safety = safety or shield
-    if safety:  # the layers' defaults, within the model's own speed limits
-        safety_params = SafetyParams(v_max=limits.v_max, w_max=limits.w_max)
-        shield_params = ShieldParams(v_max=limits.v_max, w_max=limits.w_max)
+    drive = ShieldedDrive(env, shield=shield) if safety else None
     if goal_range is not None:
         env.set_goal_range(*goal_range)
     events, times, closest = [], [], math.inf
     rows = []
     for k in range(episodes):
         obs, _ = env.reset(seed=seed + k)
-        layer = SafetyLayer(safety_params) if safety else None
-        guard = Shield(shield_params) if shield else None
+        if drive is not None:
+            drive.reset()
         ep_closest = math.inf
         while True:
             action = actor(obs)
-            if layer is not None:  # the scan and odometry are this step's: never stale
-                now = env.steps * env.dt
-                v, w = scale_action(action, limits)
-                points = env.beams.points()
-                if guard is not None:
-                    v, w = guard.command(v, w, env.odom_pose, points,
-                                         people_now(env.hazards, env.result.time), layer.previous)
-                v, w = layer.filter(now, v, w, points, now, now)
-                obs, _, terminated, truncated, info = env.drive(v, w)
+            if drive is not None:
+                _, (obs, _, terminated, truncated, info) = drive.step(action)
             else:
                 obs, _, terminated, truncated, info = env.step(action)
             if len(env.result.pedestrians):

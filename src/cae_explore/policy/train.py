@@ -25,7 +25,9 @@ from .actor import PolicyModelError
 from .env import NavigationEnv
 from .observation import ObservationParams, widen_first_layer
 from .privileged import HorizonTeacher, TeacherParams
+from ..perception.people import PeopleParams
 from .rewards import RewardParams
+from .shielded import ShieldedDrive
 from .td3 import TD3, ReplayBuffer
 
 CSV_FIELDS = ["episode", "steps", "return", "length", "event", "wall_s"]
@@ -45,7 +47,8 @@ def train(config, progress=True):
                                              k_att=config.k_att,
                                              ttc_zone_speed=config.ttc_zone_speed,
                                              timeout_penalty=config.timeout_penalty,
-                                             gamma=config.td3.gamma))
+                                             gamma=config.td3.gamma),
+                          people=PeopleParams() if config.shield else None)
     agent = TD3(env.observation_space.shape[0], config.td3, seed=config.seed)
     buffer = ReplayBuffer(agent.obs_size, config.td3.buffer_size, config.seed)
     rng = np.random.default_rng(config.seed)
@@ -81,6 +84,7 @@ def train(config, progress=True):
              and steps < config.demo_steps else None)
     bar = _progress(config.steps, steps) if progress else None
     wall0 = time.perf_counter()
+    guard = ShieldedDrive(env) if config.shield else None
     obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
     ep_return, ep_len, recent = 0.0, 0, []
     warm = steps < config.td3.learning_starts and config.init is None
@@ -93,7 +97,10 @@ def train(config, progress=True):
         else:
             action = agent.act(obs) + rng.normal(0.0, config.td3.exploration_noise, 2)
             action = np.clip(action, -1.0, 1.0).astype(np.float32)
-        next_obs, reward, terminated, truncated, info = env.step(action)
+        if guard is None:
+            next_obs, reward, terminated, truncated, info = env.step(action)
+        else:
+            action, (next_obs, reward, terminated, truncated, info) = guard.step(action)
         index = buffer.add(obs, action, reward, next_obs, terminated)
         recent.append(index)
         recent = recent[-(env.reward_params.attribution_steps + 1):]
@@ -113,6 +120,8 @@ def train(config, progress=True):
                           "wall_s": round(wall_before + time.perf_counter() - wall0, 1)})
             obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
             ep_return, ep_len, recent = 0.0, 0, []
+            if guard is not None:
+                guard.reset()
         if bar is not None:
             bar.update(1)
         wall_s = wall_before + time.perf_counter() - wall0
