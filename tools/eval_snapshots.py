@@ -9,6 +9,7 @@ Writes ``RUN/snapshots.csv`` (a row per snapshot and world) and prints the snaps
 the best mean success over env1 and env2.
 
 Run: tools/env.sh python tools/eval_snapshots.py RUN [--episodes N] [--steps STEPS...]
+[--shield]
 (``--steps``: judge only the snapshots of those step counts; ``snapshots.csv`` then holds
 only them.)
 """
@@ -34,6 +35,9 @@ def main():
     parser.add_argument("run", type=Path, help="a training run's output directory")
     parser.add_argument("--episodes", type=int, default=50, help="per snapshot and world")
     parser.add_argument("--steps", type=int, nargs="+", help="only these snapshots")
+    parser.add_argument("--shield", action="store_true",
+                        help="drive through the tracker, the shield and the safety layer, as "
+                             "eval-avoid --shield on (for a model trained with --shield)")
     args = parser.parse_args()
     snapshots = sorted((args.run / "snapshots").glob("actor_*.npz"))
     if not snapshots:
@@ -53,7 +57,8 @@ def main():
     for snapshot in snapshots:
         steps = steps_of(snapshot)
         for world in worlds:
-            s = evaluate(snapshot, world, args.episodes, seed=VALIDATION_SEED)
+            s = evaluate(snapshot, world, args.episodes, seed=VALIDATION_SEED,
+                         shield=args.shield)
             rows.append({"steps": steps, "world": s.world, "episodes": s.episodes,
                          "success": s.success, "collision": s.collision, "timeout": s.timeout})
             print(json.dumps(rows[-1]), flush=True)
