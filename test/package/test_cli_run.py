@@ -10,6 +10,7 @@ from repo_paths import REPO
 
 
 def test_a_small_worlds_run_picture_is_drawn_large_enough(tmp_path):
+    pytest.importorskip("rosbags")  # run --out writes a bag (the runtime lacks rosbags)
     out = tmp_path / "run"
     assert cli.main(["run", str(REPO / "test" / "data" / "u_trap.yaml"), "--time-limit", "60",
                      "--out", str(out)]) in (0, None)
