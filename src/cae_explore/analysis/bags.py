@@ -18,6 +18,7 @@ module.
 """
 import json
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -205,28 +206,37 @@ class BagRun:
     candidate_states: np.ndarray
 
 
+@contextmanager
+def _open_bag(path):
+    """An ``AnyReader`` on the bag ``path``; any failure raised as :class:`BagError` naming
+    the file (rosbags raises several types for truncated or corrupt files)."""
+    if not path.is_file():
+        raise BagError(f"{path}: no such bag")
+    try:
+        with AnyReader([path]) as reader:
+            yield reader
+    except BagError:
+        raise
+    except Exception as exc:
+        raise BagError(f"{path}: unreadable or truncated bag ({type(exc).__name__}: {exc})") \
+            from None
+
+
 def status_series(path):
     """``(N, 2)`` the run's ``/cae_explorer/status`` as ``(elapsed s, map_area m^2)`` rows up
     to its first outcome, and that outcome (``""`` for none); raises :class:`BagError`."""
     path = Path(path)
-    if not path.is_file():
-        raise BagError(f"{path}: no such bag")
     rows, outcome = [], ""
-    try:
-        with AnyReader([path]) as reader:
-            wanted = [c for c in reader.connections if c.topic == STATUS_TOPIC]
-            if not wanted:
-                raise BagError(f"{path}: lacks the topic {STATUS_TOPIC}")
-            for conn, _, raw in reader.messages(connections=wanted):
-                msg = reader.deserialize(raw, conn.msgtype)
-                rows.append((float(msg.elapsed), float(msg.map_area)))
-                if msg.outcome:
-                    outcome = msg.outcome
-                    break
-    except BagError:
-        raise
-    except Exception as exc:  # rosbags raises its own kinds for a damaged file
-        raise BagError(f"{path}: cannot be read ({exc})") from None
+    with _open_bag(path) as reader:
+        wanted = [c for c in reader.connections if c.topic == STATUS_TOPIC]
+        if not wanted:
+            raise BagError(f"{path}: lacks the topic {STATUS_TOPIC}")
+        for conn, _, raw in reader.messages(connections=wanted):
+            msg = reader.deserialize(raw, conn.msgtype)
+            rows.append((float(msg.elapsed), float(msg.map_area)))
+            if msg.outcome:
+                outcome = msg.outcome
+                break
     return np.array(rows, np.float64).reshape(-1, 2), outcome
 
 
@@ -238,49 +248,41 @@ def analyze_bag(path):
 def read_bag(path):
     """A :class:`BagRun` from a bag; raises :class:`BagError` naming the file and the problem."""
     path = Path(path)
-    if not path.is_file():
-        raise BagError(f"{path}: no such bag")
-    try:
-        with AnyReader([path]) as reader:
-            topics = {c.topic for c in reader.connections}
-            missing = {ODOM_TOPIC, STATUS_TOPIC} - topics
-            if missing:
-                raise BagError(f"{path}: lacks the topics {sorted(missing)}")
-            info, odom, status, grid, candidates, path_msg = {}, [], None, None, None, None
-            contacts, truth, peds, end = [], {}, {}, None
-            wanted = [c for c in reader.connections if c.topic in
-                      (ODOM_TOPIC, STATUS_TOPIC, INFO_TOPIC, MAP_TOPIC, CANDIDATES_TOPIC,
-                       CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC, TRAJECTORY_TOPIC)]
-            for conn, _, raw in reader.messages(connections=wanted):
-                msg = reader.deserialize(raw, conn.msgtype)
-                if conn.topic == ODOM_TOPIC:
-                    if end is None:  # (standing still after the end)
-                        odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
-                elif conn.topic == STATUS_TOPIC:
-                    if end is None:  # the run ends at its first outcome
-                        status = msg
-                        end = _seconds(msg.header.stamp) if msg.outcome else None
-                elif conn.topic == CONTACTS_TOPIC:
-                    contacts.append(_seconds(msg.header.stamp))
-                elif conn.topic == TRUTH_TOPIC:
-                    p = msg.pose.pose.position
-                    truth[_seconds(msg.header.stamp)] = (p.x, p.y)
-                elif conn.topic == PEDESTRIANS_TOPIC:
-                    peds[_seconds(msg.header.stamp)] = [
-                        (q.position.x, q.position.y, q.radius) for q in msg.pedestrians]
-                elif conn.topic == INFO_TOPIC:
-                    info = json.loads(msg.data)
-                elif conn.topic == MAP_TOPIC:
-                    grid = msg
-                elif conn.topic == CANDIDATES_TOPIC:
-                    candidates = msg
-                elif conn.topic == TRAJECTORY_TOPIC:
-                    path_msg = msg
-    except BagError:
-        raise
-    except Exception as exc:  # rosbags raises several types for truncated or corrupt files
-        raise BagError(f"{path}: unreadable or truncated bag ({type(exc).__name__}: {exc})") \
-            from None
+    with _open_bag(path) as reader:
+        topics = {c.topic for c in reader.connections}
+        missing = {ODOM_TOPIC, STATUS_TOPIC} - topics
+        if missing:
+            raise BagError(f"{path}: lacks the topics {sorted(missing)}")
+        info, odom, status, grid, candidates, path_msg = {}, [], None, None, None, None
+        contacts, truth, peds, end = [], {}, {}, None
+        wanted = [c for c in reader.connections if c.topic in
+                  (ODOM_TOPIC, STATUS_TOPIC, INFO_TOPIC, MAP_TOPIC, CANDIDATES_TOPIC,
+                   CONTACTS_TOPIC, TRUTH_TOPIC, PEDESTRIANS_TOPIC, TRAJECTORY_TOPIC)]
+        for conn, _, raw in reader.messages(connections=wanted):
+            msg = reader.deserialize(raw, conn.msgtype)
+            if conn.topic == ODOM_TOPIC:
+                if end is None:  # (standing still after the end)
+                    odom.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
+            elif conn.topic == STATUS_TOPIC:
+                if end is None:  # the run ends at its first outcome
+                    status = msg
+                    end = _seconds(msg.header.stamp) if msg.outcome else None
+            elif conn.topic == CONTACTS_TOPIC:
+                contacts.append(_seconds(msg.header.stamp))
+            elif conn.topic == TRUTH_TOPIC:
+                p = msg.pose.pose.position
+                truth[_seconds(msg.header.stamp)] = (p.x, p.y)
+            elif conn.topic == PEDESTRIANS_TOPIC:
+                peds[_seconds(msg.header.stamp)] = [
+                    (q.position.x, q.position.y, q.radius) for q in msg.pedestrians]
+            elif conn.topic == INFO_TOPIC:
+                info = json.loads(msg.data)
+            elif conn.topic == MAP_TOPIC:
+                grid = msg
+            elif conn.topic == CANDIDATES_TOPIC:
+                candidates = msg
+            elif conn.topic == TRAJECTORY_TOPIC:
+                path_msg = msg
     if status is None or len(odom) < 2:
         raise BagError(f"{path}: no exploration status or too little odometry recorded")
     xy = np.array(odom)

@@ -197,7 +197,6 @@ class Explorer:
         self._forgot_at = None  # time the exclusions were last forgotten (None: never)
         self._path_to_goal = False  # the path followed leads to the goal, not a frontier
         self._sealed_since = None  # time since which no way over the map reaches the goal
-        self._ranking = None  # the last ranking of the open candidates (open_costs)
         self._sealed_checked = -math.inf  # time of the last frontier plan checking that
         self._frontier_planned = self._frontier_since = -math.inf
         self._frontier_committed = False  # escaping a local optimum: follow to the end
@@ -206,7 +205,7 @@ class Explorer:
         self._vacated_since = None  # time of the first of the plans in a row that found
         # a frontier only through once-free occupied cells (None: the last plan did not)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
-        self._costs_memo = None  # (key, map data, costs) of the last open_costs call
+        self._costs_memo = None  # (key, map data, Ranking) of the last open_costs call
         self.progress = None  # ProgressMonitor, from the first update
         self._measured = {}  # progress measures taken since the last update's watch
         self.recoveries = []  # [time s, step, outcome]: each recovery step from a stall;
@@ -330,13 +329,12 @@ class Explorer:
             ranking = candidate_costs(self.params.selection, self.store, idx, robot,
                                       self.goal, self.grid, self.blacklist, detail=True)
             costs = ranking.costs
-            self._costs_memo = memo = (key, data, costs)
-            self._ranking = ranking
+            self._costs_memo = memo = (key, data, ranking)
             # (The best candidate's cost without its robot distance: driving toward any
             # candidate is no progress.)
             self._measured.update(goal_distance=ranking.to_goal, best_cost=float(
                 (costs - ranking.near).min()) if len(costs) else None)
-        return idx, memo[2]
+        return idx, memo[2].costs
 
     def stall_report(self, time):
         """``(since_progress s, longest_no_progress s, stalls, recovery, recovery_outcome)``
@@ -596,18 +594,18 @@ class Explorer:
         """Whether the best frontier of the built map is followed instead of the best
         candidate (``best``, its index in the last ranking, at ``best_xy`` ``(2,)`` m) when
         that candidate turns the robot back: it lies behind the robot (more than 90
-        degrees off the way it came, :meth:`_behind`), or it leads back, its distance to the goal exceeding
-        the robot's own by ``backtrack_margin`` (both as the heuristic measures them). The
-        frontier wins when the heuristic costs it below the candidate; back to the
-        candidates takes one ``switch_ratio`` x cheaper (:meth:`_leave_frontier`), so the
-        two do not alternate. At the corridor's bypass, whose way on no scan showed as a
-        candidate, the robot had turned back 28 m for a dead end's candidate with the
-        frontier in the bypass open; in a corridor loop, with the last candidate ahead
-        reached, it turned back for one 3 m behind and drove the loop's first side twice."""
-        ranking = self._ranking
-        goal_distance = ranking.goal_distances[best]
-        leads_back = (math.isfinite(ranking.to_goal)
-                      and goal_distance > ranking.to_goal + self.params.backtrack_margin)
+        degrees off the way it came, :meth:`_behind`), or it leads back, its distance to
+        the goal exceeding the robot's own by ``backtrack_margin`` (both as the heuristic
+        measures them). The frontier wins when the heuristic costs it below the
+        candidate; back to the candidates takes one ``switch_ratio`` x cheaper
+        (:meth:`_leave_frontier`), so the two do not alternate. At the corridor's bypass,
+        whose way on no scan showed as a candidate, the robot had turned back 28 m for a
+        dead end's candidate with the frontier in the bypass open; in a corridor loop,
+        with the last candidate ahead reached, it turned back for one 3 m behind and
+        drove the loop's first side twice."""
+        ranking = self._costs_memo[2]  # (open_costs ranked them just before)
+        leads_back = (math.isfinite(ranking.to_goal) and ranking.goal_distances[best]
+                      > ranking.to_goal + self.params.backtrack_margin)
         if not (leads_back or self._behind(robot, best_xy)):
             return False
         path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
@@ -627,7 +625,7 @@ class Explorer:
         the way the robot at ``robot`` came: from its track's last point
         ``back_off_distance`` away (the heading itself swings as the robot turns toward a
         waypoint; by it, a cave's robot turned back for a frontier and drove twice the
-        way). False before the robot has come that far."""
+        way). False before the robot has come half that far."""
         came = robot - self._track_back(robot)
         if np.hypot(*came) < 0.5 * self.params.back_off_distance:
             return False

@@ -21,11 +21,11 @@ import numpy as np
 import torch
 
 from ..errors import ParameterError
+from ..perception.people import PeopleParams
 from .actor import PolicyModelError
 from .env import NavigationEnv
 from .observation import ObservationParams, widen_first_layer
 from .privileged import HorizonTeacher, TeacherParams
-from ..perception.people import PeopleParams
 from .rewards import RewardParams
 from .shielded import ShieldedDrive
 from .td3 import TD3, ReplayBuffer
