@@ -34,7 +34,7 @@ seed: 0                     # recorded in /cae_explore/run_info
 shield: true                # controller simple: its commands pass the time-to-collision shield
 # goal: [x, y]              # in map_frame; otherwise /move_base_simple/goal (RViz 2D Nav Goal)
 # --- the exploration (cae_explore.planning.ExplorerParams)
-method: cae                 # cae (cluster points + CAE heuristic) | gdae (POIs + GDAE heuristic)
+method: cae                 # cae (cluster points + CAE heuristic) | gdae (POIs + GDAE heuristic) | frontier (frontiers alone)
 goal_tolerance: 1.0         # the goal counts as reached this near, m (GDAE 1.5)
 reach_radius: 0.75          # a waypoint counts as reached this near, m
 goal_sight_range: 5.0       # the goal itself becomes the waypoint when visible this near, m

@@ -3,10 +3,10 @@
 Commands:
     train pretrain --world W --out DIR [--steps N] [--seed S] ...
     train transfer --init CHECKPOINT --world W --out DIR [--reward transfer|static] ...
-    run WORLD [--method cae|gdae|dijkstra] [--seed N] [--time-limit S] [--out DIR]
+    run WORLD [--method cae|gdae|frontier|dijkstra] [--seed N] [--time-limit S] [--out DIR]
         [--controller policy|simple] [--model NPZ]
         (headless trial: one JSON line; with --out: the bag, the map, a picture, summary.json)
-    bench WORLD... --methods cae gdae dijkstra --trials N --workers K --out DIR [--bags]
+    bench WORLD... --methods cae gdae frontier dijkstra --trials N --workers K --out DIR [--bags]
         [--address HOST:PORT]     (trials as Ray tasks, here or on a cluster; rerun to resume)
     sweep RECIPE --out DIR [--workers K] [--address HOST:PORT]
                                   (a grid of train options x seeds, each trained, then scored
@@ -33,7 +33,7 @@ from .policy.config import EVAL_MAX_STEPS
 from .policy.rewards import REWARD_KINDS, TTC_ZONE_SPEEDS
 from .resources import data_file
 
-METHODS = ("cae", "gdae", "dijkstra")
+METHODS = ("cae", "gdae", "frontier", "dijkstra")
 
 
 def main(argv=None):

@@ -52,7 +52,8 @@ def run_trial(world, method="cae", seed=0, start=None, goal=None, time_limit=600
 
     Args:
         world: a World or a path to a world file.
-        method: ``cae``, ``gdae`` or ``dijkstra`` (plans on the full map: the baseline).
+        method: ``cae``, ``gdae``, ``frontier`` (see :class:`ExplorerParams`) or
+            ``dijkstra`` (plans on the full map: the baseline).
         start, goal: override the world's, world frame.
         time_limit: simulated seconds before ``timeout``.
         dt: control period, s (one scan per step).

@@ -9,9 +9,9 @@ MANIFEST = [{"world": "u_trap_0", "kind": "u_trap", "reachable": "1", "shortest_
              "shortest_m": "inf"}]
 
 
-def trial(world, method, outcome, distance, collisions=0):
+def trial(world, method, outcome, distance, collisions=0, time=0.0):
     return {"world": world, "method": method, "outcome": outcome, "distance_m": str(distance),
-            "collisions": str(collisions)}
+            "collisions": str(collisions), "time_s": str(time)}
 
 
 def test_trials_are_scored_against_the_truth_and_the_baseline():
@@ -19,19 +19,32 @@ def test_trials_are_scored_against_the_truth_and_the_baseline():
                trial("u_trap_0", "dijkstra", "reached", 12.0),
                trial("u_trap_0", "cae", "reached", 22.0),
                trial("u_trap_0", "cae", "unreachable", 5.0),
-               trial("sealed_room_0", "cae", "unreachable", 40.0),
+               trial("sealed_room_0", "cae", "unreachable", 40.0, time=90.0),
                trial("sealed_room_0", "cae", "timeout", 300.0, collisions=1)]
     cae = score(results, MANIFEST)[("cae", "all")]
     assert (cae["reached"], cae["reachable"], cae["declared"], cae["unreachable"]) == (1, 2, 1, 2)
     assert cae["wrongly_declared"] == 1 and cae["timeouts"] == 1 and cae["collisions"] == 1
     assert cae["median_ratio"] == pytest.approx(2.0)  # 22 m against the baseline's 11 m
     assert score(results, MANIFEST)[("cae", "sealed_room")]["declared"] == 1
-    assert "| cae | all | 4 | 1/2 | 1/2 | 1 | 1 | 1 | 2.00 | 2.00 | - |" in suite_table(
-        results, MANIFEST)  # (rows from before the progress watch: not measured)
+    assert "| cae | all | 4 | 1/2 | 1/2 | 1 | 1 | 1 | 2.00 | 2.00 | - | - |" in suite_table(
+        results, MANIFEST)  # (no frontier explorer, rows from before the progress watch)
     results[2]["longest_no_progress_s"], results[4]["longest_no_progress_s"] = "35.5", "80.2"
     results[0]["longest_no_progress_s"] = "nan"  # (the baseline has no watch)
     assert score(results, MANIFEST)[("cae", "all")]["longest_no_progress"] == pytest.approx(80.2)
-    assert "| 2.00 | 2.00 | 80 |" in suite_table(results, MANIFEST)
+    assert "| 2.00 | 2.00 | - | 80 |" in suite_table(results, MANIFEST)
+
+
+def test_a_declaration_is_timed_against_the_frontier_explorers_on_its_world():
+    results = [trial("sealed_room_0", "frontier", "unreachable", 30.0, time=50.0),
+               trial("sealed_room_0", "frontier", "unreachable", 30.0, time=70.0),
+               trial("sealed_room_0", "frontier", "timeout", 300.0, time=600.0),  # not one
+               trial("sealed_room_0", "cae", "unreachable", 40.0, time=90.0),
+               trial("sealed_room_0", "cae", "unreachable", 40.0, time=60.0),
+               trial("sealed_room_0", "cae", "timeout", 40.0, time=600.0)]  # not declared
+    table = score(results, MANIFEST)
+    assert table[("cae", "all")]["worst_declare_ratio"] == pytest.approx(1.5)  # 90 s / 60 s
+    assert table[("frontier", "all")]["worst_declare_ratio"] == pytest.approx(70 / 60)
+    assert "| 1.50 |" in suite_table(results, MANIFEST)
 
 
 def test_a_world_outside_the_suite_is_named():

@@ -15,6 +15,19 @@ def test_u_trap_is_escaped(method):
     assert result.collisions == 0
 
 
+def test_the_frontier_explorer_reaches_a_goal_from_frontiers_alone():
+    result, explorer, _ = run_trial(REPO / "test" / "data" / "u_trap.yaml", method="frontier",
+                                    seed=0, time_limit=300)
+    assert result.outcome == "reached", result
+    assert result.candidates == 0 and explorer.store.generated == 0
+
+
+def test_the_frontier_explorer_ends_a_sealed_goal_unreachable():
+    result, _, _ = run_trial(REPO / "test" / "data" / "sealed_room.yaml", method="frontier",
+                             seed=0, time_limit=300)
+    assert result.outcome == "unreachable", result
+
+
 def test_corridor_goal_is_reached():
     result, explorer, _ = run_trial(REPO / "worlds" / "corridor.yaml", method="cae", seed=0,
                                     time_limit=600)

@@ -179,3 +179,33 @@ def test_a_goal_the_map_cuts_off_is_unreachable_with_candidates_still_open():
     assert explorer.outcome == "unreachable"
     assert t - 10.0 >= fp.give_up_after
     assert len(explorer.store.open_indices()) >= 1
+
+
+def test_with_the_goal_cut_off_the_frontier_is_followed_over_a_candidate_on_the_way():
+    """When the rankings find no way to the goal over the map (``_sealed_since`` set), no
+    candidate can lead there: the selection follows the frontier (round a sealed room the
+    candidates had taken the robot round it twice)."""
+    explorer = Explorer(GOAL, ExplorerParams())
+    explorer.grid = l_bend_grid()
+    explorer.trajectory = [(0.0, *(ROBOT - [2.5, 0.0])), (5.0, *ROBOT)]
+    explorer.store.add([[7.0, 4.0]], 0, 0.0)  # in the bend: taken when a way is found
+    explorer.state, explorer._sealed_since = "select", 5.0
+    explorer._select(10.0, ROBOT, goal_in_sight=False)
+    assert explorer.state == "frontier" and explorer.waypoint_id is None
+    assert explorer.frontier_path[-1][1] > 5.5
+
+
+def test_a_ranking_that_finds_the_way_again_brings_back_the_candidates():
+    """Following the frontier while the goal was cut off, the periodic check ranks the
+    candidates for the map's verdict instead of weighing them; once a ranking finds a way
+    (the bend's unknown end is open), a clearly cheaper candidate wins as before."""
+    explorer = following_a_frontier([7.0, 10.0])
+    explorer._sealed_since = 0.0
+    decision = explorer.update(10.0, (*ROBOT, 0.0), scan())  # the check is due
+    assert decision.state == "frontier" and explorer.frontier_path is not None
+    t = 10.1
+    while explorer.state == "frontier" and t < 10.0 + 2 * explorer.params.reselect_period:
+        decision = explorer.update(t, (*ROBOT, 0.0), scan())
+        t += 0.1
+    assert explorer._sealed_since is None
+    assert decision.state == "drive" and explorer.frontier_path is None

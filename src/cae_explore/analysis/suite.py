@@ -6,9 +6,11 @@ trials. Per method: the share of reachable trials reached, of unreachable ones d
 ``unreachable`` (and how many of the reachable ones were declared so: wrongly), time-outs,
 collisions, the distance driven over the Dijkstra baseline's on the same world (its
 mean over its reached trials; the shortest way's length where the baseline did not run or
-reach), median and worst over the reached trials, and the longest time any trial went
-without progress (the explorer's progress watch; ``-`` where not measured); then the same
-per kind of world.
+reach), median and worst over the reached trials, the worst time to declare a sealed goal
+``unreachable`` over the ``frontier`` explorer's on the same world (the time driving to
+every reachable frontier takes: its mean over its declared trials; ``-`` where it did not
+run), and the longest time any trial went without progress (the explorer's progress
+watch; ``-`` where not measured); then the same per kind of world.
 """
 import csv
 import math
@@ -37,6 +39,11 @@ def score(results, manifest):
         if r["method"] == "dijkstra" and r["outcome"] == "reached":
             baseline[r["world"]].append(float(r["distance_m"]))
 
+    exhausted = defaultdict(list)  # world: the frontier explorer's declaration times, s
+    for r in results:
+        if r["method"] == "frontier" and r["outcome"] == "unreachable":
+            exhausted[r["world"]].append(float(r["time_s"]))
+
     def reference(world):
         if baseline[world]:
             return statistics.fmean(baseline[world])
@@ -52,6 +59,8 @@ def score(results, manifest):
         sealed = [t for t in trials if not int(truth[t["world"]]["reachable"])]
         ratios = [float(t["distance_m"]) / reference(t["world"])
                   for t in reachable if t["outcome"] == "reached"]
+        declare_ratios = [float(t["time_s"]) / statistics.fmean(exhausted[t["world"]])
+                          for t in sealed if t["outcome"] == "unreachable" and exhausted[t["world"]]]
         # (Rows from before the watch, and the baseline's, have none: NaN or missing.)
         stalls = [float(t["longest_no_progress_s"]) for t in trials
                   if t.get("longest_no_progress_s") not in (None, "")]
@@ -67,6 +76,7 @@ def score(results, manifest):
             "collisions": sum(int(t["collisions"]) > 0 for t in trials),
             "median_ratio": statistics.median(ratios) if ratios else float("nan"),
             "worst_ratio": max(ratios) if ratios else float("nan"),
+            "worst_declare_ratio": max(declare_ratios) if declare_ratios else float("nan"),
             "longest_no_progress": max(stalls) if stalls else float("nan"),
         }
     return table
@@ -77,8 +87,8 @@ def suite_table(results, manifest):
     table = score(results, manifest)
     head = ("| method | kind | trials | reachable reached | unreachable declared | "
             "wrongly unreachable | time-outs | collisions | distance / Dijkstra's, median | "
-            "worst | longest without progress, s |")
-    lines = [head, "|" + "---|" * 11]
+            "worst | declared / frontier's, worst | longest without progress, s |")
+    lines = [head, "|" + "---|" * 12]
     kinds = sorted({k for _, k in table} - {"all"})
     for method in sorted({m for m, _ in table}):
         for kind in ["all"] + kinds:
@@ -89,9 +99,12 @@ def suite_table(results, manifest):
             declared = f"{s['declared']}/{s['unreachable']}" if s["unreachable"] else "-"
             longest = s["longest_no_progress"]
             longest = f"{longest:.0f}" if math.isfinite(longest) else "-"
+            declare = s["worst_declare_ratio"]
+            declare = f"{declare:.2f}" if math.isfinite(declare) else "-"
             lines.append(f"| {method} | {kind} | {s['trials']} | {reached} | {declared} | "
                          f"{s['wrongly_declared']} | {s['timeouts']} | {s['collisions']} | "
-                         f"{s['median_ratio']:.2f} | {s['worst_ratio']:.2f} | {longest} |")
+                         f"{s['median_ratio']:.2f} | {s['worst_ratio']:.2f} | {declare} | "
+                         f"{longest} |")
     return "\n".join(lines) + "\n"
 
 
@@ -101,8 +114,9 @@ def declaration_bound(series, share=0.95):
     ``series``: ``(N, 2)`` ``(elapsed s, map_area m^2)`` of a run's status, to its outcome
     (:func:`~cae_explore.analysis.bags.status_series`). The reachable part counts as
     explored (every reachable frontier driven to) when the known area first reaches
-    ``share`` of the run's final area: our measure, as the time that driving to every
-    reachable frontier would take is known only once they have been. Returns
+    ``share`` of the run's final area: a stricter measure than the ``frontier``
+    explorer's time (:func:`score`), as the last frontiers, along the sealed walls, add
+    little area. Returns
     ``(declared s, explored s, declared / explored)``."""
     series = np.asarray(series, np.float64).reshape(-1, 2)
     if len(series) == 0:

@@ -59,13 +59,18 @@ from .store import FAILED, OPEN, VISITED, CandidateStore, StoreParams
 SELECT, DRIVE, LOOK_AROUND, FRONTIER, DONE = "select", "drive", "look_around", "frontier", "done"
 # The recovery ladder from a stall (see Explorer._recover), one rung per stall in a row.
 RECOVERY_STEPS = ("switch", "frontier", "back_off", "blacklist")
+EXPLORER_METHODS = ("cae", "gdae", "frontier")
 MATCH_PEOPLE = PeopleParams()  # person-sized segments, as the tracker finds them
 
 
 @dataclass(frozen=True)
 class ExplorerParams:
     """Attributes (m, s unless said):
-        method: ``cae`` (clusters + our heuristic) or ``gdae`` (POIs + GDAE's heuristic).
+        method: ``cae`` (clusters + our heuristic), ``gdae`` (POIs + GDAE's heuristic) or
+            ``frontier`` (no scan candidates: from frontier to frontier of the built map,
+            as explore_lite explores, each chosen by the frontier planner's cost, until
+            the goal is in sight or no frontier is left; a baseline, and the measure of
+            how long driving to every reachable frontier takes).
         goal_tolerance: the goal counts as reached this near (GDAE 1.5 m).
         reach_radius: a waypoint counts as reached this near (GDAE 1.0 m).
         goal_sight_range: the goal becomes the waypoint when in line of sight this near.
@@ -122,7 +127,7 @@ class ExplorerParams:
     progress: ProgressParams = field(default_factory=ProgressParams)
 
     def __post_init__(self):
-        check_choice("explorer.method", self.method, {"cae", "gdae"})
+        check_choice("explorer.method", self.method, set(EXPLORER_METHODS))
         for name in ("goal_tolerance", "reach_radius", "goal_sight_range", "reselect_period",
                      "progress_timeout", "progress_delta", "frozen_window", "frozen_spread",
                      "blacklist_radius", "look_around_time", "waypoint_timeout",
@@ -132,7 +137,8 @@ class ExplorerParams:
         check_number("explorer.map_update_angle", self.map_update_angle, 0, math.pi, "rad")
         check_number("explorer.map_update_period", self.map_update_period, 0, 60, "s")
         if self.selection is None:  # each method uses its own heuristic unless told
-            object.__setattr__(self, "selection", SelectionParams(heuristic=self.method))
+            heuristic = "gdae" if self.method == "gdae" else "cae"  # (frontier: unused)
+            object.__setattr__(self, "selection", SelectionParams(heuristic=heuristic))
 
     def for_robot(self, radius):
         """These parameters for a robot of footprint ``radius``, m (the candidates'
@@ -257,7 +263,7 @@ class Explorer:
                                  open_range=beams.range_max)
             except MapBoundsError:
                 return self.finish("map_limit")
-        if not checking:
+        if not checking and self.params.method != "frontier":
             found = (cluster_candidates(beams, self.params.clusters)
                      if self.params.method == "cae" else gdae_points(beams, self.params.poi))
             self.store.add(to_odom(found.xy), found.kind, time)
@@ -290,7 +296,9 @@ class Explorer:
             self.state = SELECT
         if checking and self.state == DRIVE:  # (still driving: not stuck, nothing reached)
             self._checked_at = time
-            if self._cheaper_exists(robot):
+            if self.waypoint_id is not None and self._frontier_while_sealed(time, robot):
+                pass  # (now on the way to a frontier)
+            elif self._cheaper_exists(robot):
                 self.state = SELECT
         if mapped and self._selection_due() and not goal_in_sight():
             return self._deferred()  # the next scan ranks the candidates (see above)
@@ -535,6 +543,10 @@ class Explorer:
         idx = self.store.open_indices()
         if self._frontier_committed or self._path_to_goal or not len(idx):
             return False  # (on the goal's own way over the map: no candidate is better)
+        if self._sealed_since is not None:  # (see _frontier_while_sealed)
+            if checking:
+                self.open_costs(robot)  # the ranking's map distance: still no way?
+            return False
         if self.frontier_path is None:
             return True
         if not checking:
@@ -573,6 +585,8 @@ class Explorer:
         if goal_in_sight:
             self.waypoint, self.waypoint_id = self.goal.copy(), None
             self._begin_drive(time)
+            return
+        if self._frontier_while_sealed(time, robot):
             return
         idx = self.store.open_indices()
         if len(idx) == 0:
@@ -617,6 +631,24 @@ class Explorer:
         if cost >= ranking.costs[best]:
             return False
         self.state = FRONTIER
+        self._follow_path(time, robot, path)
+        return True
+
+    def _frontier_while_sealed(self, time, robot):
+        """Whether a path to the best frontier is followed (from now on) because the
+        rankings find no way to the goal over the map, unknown cells passable
+        (``_sealed_since``): then no candidate can lead there, and only closing the
+        frontiers can show a way or prove there is none. Candidates again once a ranking
+        finds a way (checked each ``reselect_period`` on the way, :meth:`_leave_frontier`)
+        or no frontier is reachable. Round a sealed room the candidates had taken the
+        robot round it twice, to 2.1x the time the frontiers alone took (our choice)."""
+        if self._sealed_since is None:
+            return False
+        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
+                                self._frontier_excluded)
+        if path is None:
+            return False
+        self.state, self.waypoint_id = FRONTIER, None
         self._follow_path(time, robot, path)
         return True
 
