@@ -47,8 +47,6 @@ blacklist_radius: 1.5       # m round the robot given up on at a local optimum
 look_around_time: 8.0       # s turning on the spot when no candidate is open
 waypoint_timeout: 60.0      # s on one waypoint before giving up on it
 back_off_distance: 2.0      # m back along the robot's track: the recovery ladder's back_off
-backtrack_margin: 3.0       # m: a best candidate this much farther than the robot from the
-                            # goal (or behind the robot) is weighed against the best frontier
 map_update_distance: 0.0    # m moved since the last map update that triggers one
 map_update_angle: 0.0       # rad turned since then that triggers one
 map_update_period: 0.0      # s since then that triggers one (0, 0, 0: every scan)

@@ -3,7 +3,8 @@ the frontier by the same heuristic, and leaves the frontier only for a clearly c
 with no frontier left and a candidate open it goes back to the candidates. ``unreachable``
 only when the map says so: frontiers given up on are tried again first (up to
 ``frontier.attempts`` times each), and a goal the map cuts off is declared with candidates
-still open. A best candidate that leads back loses to a frontier that leads on.
+still open. The best candidate and the map's best frontier are weighed by the same
+heuristic, and the cheaper is followed.
 
 The map: a corridor known up to an L-bend (y 1-3 m, then north at x 6-8 m, unknown
 beyond y 6 m), the goal 14 m beyond the bend, the robot 3 m into the corridor.
@@ -134,8 +135,8 @@ def selecting_with(candidate_xy, robot=ROBOT + [2.0, 0.0], came_from=None):
 @pytest.mark.parametrize("came_from", [None, ROBOT + [4.5, 0.0]])
 def test_with_only_a_candidate_leading_back_the_frontier_on_the_way_is_followed(came_from):
     """The one open candidate lies 4.4 m back down the corridor, farther from the goal
-    than the robot by more than ``backtrack_margin``; the bend's frontier leads on: the
-    selection follows the frontier, not the candidate, whichever way the robot came."""
+    than the robot; the bend's frontier leads on: the selection follows the frontier, not
+    the candidate, whichever way the robot came."""
     robot = ROBOT + [2.0, 0.0]
     explorer = selecting_with([0.6, 2.0], robot, came_from)
     assert explorer.state == "frontier" and explorer.waypoint_id is None
@@ -143,14 +144,6 @@ def test_with_only_a_candidate_leading_back_the_frontier_on_the_way_is_followed(
     assert len(explorer.store.open_indices()) == 1
     decision = explorer._follow_frontier(10.0, robot)
     assert decision.state == "frontier" and decision.waypoint[0] > robot[0]
-
-
-def test_a_candidate_a_little_way_back_is_taken_on_the_way_the_robot_came():
-    """Within ``backtrack_margin`` of the robot's own distance to the goal, and ahead on
-    the way the robot was going (it came from the bend), the candidate is no turn back
-    worth a frontier plan."""
-    explorer = selecting_with([0.6, 2.0], ROBOT, came_from=ROBOT + [2.5, 0.0])
-    assert explorer.state == "drive" and explorer.frontier_path is None
 
 
 def test_a_candidate_behind_the_robot_loses_to_a_cheaper_frontier_ahead():
@@ -161,8 +154,18 @@ def test_a_candidate_behind_the_robot_loses_to_a_cheaper_frontier_ahead():
     assert explorer.state == "frontier" and explorer.frontier_path[-1][1] > 5.5
 
 
-def test_a_candidate_on_the_way_is_taken_over_the_frontier():
-    explorer = selecting_with([7.0, 4.0])  # in the bend, toward the goal
+def test_a_frontier_cheaper_than_a_candidate_on_the_way_is_followed():
+    """A candidate in the bend, toward the goal: the bend's open end, nearer the goal,
+    costs less by the same heuristic, and is followed."""
+    explorer = selecting_with([7.0, 4.0])
+    assert explorer.state == "frontier" and explorer.waypoint_id is None
+    assert explorer.frontier_path[-1][1] > 5.5
+
+
+def test_a_candidate_cheaper_than_the_best_frontier_is_taken():
+    """A scan's candidate lies out at the laser's reach, beyond the map's frontier (the
+    bend's open end), nearer the goal: it costs less, and the robot drives to it."""
+    explorer = selecting_with([7.0, 7.0])
     assert explorer.state == "drive" and explorer.frontier_path is None
     assert explorer.waypoint_id == int(explorer.store.ids[-1])
 

@@ -87,9 +87,6 @@ class ExplorerParams:
             window, whatever the robot does, takes the next step of the recovery ladder.
         back_off_distance: the ladder's ``back_off`` drives back along the robot's own
             track to its last point this far from the robot, m (our choice).
-        backtrack_margin: a best candidate farther than the robot from the goal (over the
-            map) by this leads back, m; the best frontier is weighed against it, as
-            against one behind the robot (our choice).
         map_update_distance, map_update_angle (rad), map_update_period: a scan goes into
             the map only when the robot has moved or turned this much, or this long has
             passed, since the last one that did (gmapping's linearUpdate, angularUpdate
@@ -113,7 +110,6 @@ class ExplorerParams:
     look_around_time: float = 8.0
     waypoint_timeout: float = 60.0
     back_off_distance: float = 2.0
-    backtrack_margin: float = 3.0
     map_update_distance: float = 0.0
     map_update_angle: float = 0.0
     map_update_period: float = 0.0
@@ -131,7 +127,7 @@ class ExplorerParams:
         for name in ("goal_tolerance", "reach_radius", "goal_sight_range", "reselect_period",
                      "progress_timeout", "progress_delta", "frozen_window", "frozen_spread",
                      "blacklist_radius", "look_around_time", "waypoint_timeout",
-                     "back_off_distance", "backtrack_margin"):
+                     "back_off_distance"):
             check_number(f"explorer.{name}", getattr(self, name), 0, 1e6, low_open=True)
         check_number("explorer.map_update_distance", self.map_update_distance, 0, 10, "m")
         check_number("explorer.map_update_angle", self.map_update_angle, 0, math.pi, "rad")
@@ -598,29 +594,25 @@ class Explorer:
             return
         idx, costs = self.open_costs(robot)
         k = int(np.argmin(costs))
-        if self._frontier_instead(time, robot, k, self.store.xy[idx[k]]):
+        if self._frontier_instead(time, robot, k):
             return
         best = idx[k]
         self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)
 
-    def _frontier_instead(self, time, robot, best, best_xy):
+    def _frontier_instead(self, time, robot, best):
         """Whether the best frontier of the built map is followed instead of the best
-        candidate (``best``, its index in the last ranking, at ``best_xy`` ``(2,)`` m) when
-        that candidate turns the robot back: it lies behind the robot (more than 90
-        degrees off the way it came, :meth:`_behind`), or it leads back, its distance to
-        the goal exceeding the robot's own by ``backtrack_margin`` (both as the heuristic
-        measures them). The frontier wins when the heuristic costs it below the
-        candidate; back to the candidates takes one ``switch_ratio`` x cheaper
-        (:meth:`_leave_frontier`), so the two do not alternate. At the corridor's bypass,
-        whose way on no scan showed as a candidate, the robot had turned back 28 m for a
-        dead end's candidate with the frontier in the bypass open; in a corridor loop,
-        with the last candidate ahead reached, it turned back for one 3 m behind and
-        drove the loop's first side twice."""
-        ranking = self._costs_memo[2]  # (open_costs ranked them just before)
-        leads_back = (math.isfinite(ranking.to_goal) and ranking.goal_distances[best]
-                      > ranking.to_goal + self.params.backtrack_margin)
-        if not (leads_back or self._behind(robot, best_xy)):
+        candidate (``best``, its index in the last ranking): when the heuristic costs the
+        frontier below it. Back to the candidates takes one ``switch_ratio`` x cheaper
+        (:meth:`_leave_frontier`), so the two do not alternate. A scan's candidates lie
+        within the laser's range, and none may show the way on: at the corridor's bypass
+        the robot had turned back 28 m for a dead end's candidate with the frontier in
+        the bypass open, and in a corridor loop it drove the loop's first side twice.
+        Weighed only for a candidate that turned the robot back (behind it, or farther
+        from the goal than the robot), the suite's worst pair was 2.0x the Dijkstra
+        baseline's distance; weighed at every selection, 1.4x (our choice). CAE's
+        selection only: GDAE's chooses among its points of interest by its heuristic."""
+        if self.params.method != "cae":
             return False
         path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
                                 self._frontier_excluded)
@@ -628,7 +620,7 @@ class Explorer:
             return False
         cost = point_costs(self.params.selection, path[-1], self.store, robot, self.goal,
                            self.grid, self.blacklist)[0]
-        if cost >= ranking.costs[best]:
+        if cost >= self._costs_memo[2].costs[best]:  # (open_costs ranked them just before)
             return False
         self.state = FRONTIER
         self._follow_path(time, robot, path)
@@ -651,17 +643,6 @@ class Explorer:
         self.state, self.waypoint_id = FRONTIER, None
         self._follow_path(time, robot, path)
         return True
-
-    def _behind(self, robot, xy):
-        """Whether the point ``xy`` ``(2,)`` (map frame, m) lies more than 90 degrees off
-        the way the robot at ``robot`` came: from its track's last point
-        ``back_off_distance`` away (the heading itself swings as the robot turns toward a
-        waypoint; by it, a cave's robot turned back for a frontier and drove twice the
-        way). False before the robot has come half that far."""
-        came = robot - self._track_back(robot)
-        if np.hypot(*came) < 0.5 * self.params.back_off_distance:
-            return False
-        return float(np.dot(np.asarray(xy) - robot, came)) < 0.0
 
     def _follow_frontier(self, time, robot):
         """Drive along a path to the best frontier of the built map (re-planned), or end

@@ -87,15 +87,11 @@ class Ranking(NamedTuple):
             m (what driving toward any of them lowers).
         to_goal: the robot's distance to the goal, m: over the map where the heuristic
             measures over it (the same Dijkstra), else straight.
-        goal_distances: ``(K,)`` each one's distance to the goal as the heuristic
-            measures it, m (over the map, or straight; plus ``unreachable_cost`` where no
-            path over the map reaches).
     """
 
     costs: np.ndarray
     near: np.ndarray
     to_goal: float
-    goal_distances: np.ndarray
 
 
 def candidate_costs(params, store, indices, robot_xy, goal_xy, grid, blacklist=(),
@@ -122,7 +118,7 @@ def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=(), detail
     c = np.asarray(xy, np.float64).reshape(-1, 2)
     to_goal = float(np.hypot(*(np.asarray(goal_xy) - robot_xy)))
     if len(c) == 0:  # nothing open (the status and candidate topics ask anyway)
-        return Ranking(np.zeros(0), np.zeros(0), to_goal, np.zeros(0)) if detail else np.zeros(0)
+        return Ranking(np.zeros(0), np.zeros(0), to_goal) if detail else np.zeros(0)
     d_rc = np.hypot(*(c - robot_xy).T)
     d_cg = np.hypot(*(c - goal_xy).T)
     if params.heuristic == "gdae":
@@ -130,7 +126,7 @@ def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=(), detail
         near = np.tanh(np.exp((d_rc / l1) ** 2) / math.exp((l2 / l1) ** 2)) * l2
         info = np.minimum(50.0, np.exp(_window_values(grid, c, 7, gdae=True)))
         cost = near + d_cg + info
-        return Ranking(cost, near, to_goal, d_cg) if detail else cost
+        return Ranking(cost, near, to_goal) if detail else cost
     if params.distance == "map" and grid is not None:
         # (The robot's own distance from the same Dijkstra, when asked.)
         asked = np.vstack([c, np.reshape(robot_xy, (1, 2))]) if detail else c
@@ -151,7 +147,7 @@ def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=(), detail
     for x, y, radius in blacklist:
         inside = np.hypot(c[:, 0] - x, c[:, 1] - y) < radius
         cost += np.where(inside, params.failed_penalty * 3, 0.0)
-    return Ranking(cost, near, to_goal, d_cg) if detail else cost
+    return Ranking(cost, near, to_goal) if detail else cost
 
 
 def _window_values(grid, xy, half, gdae):
