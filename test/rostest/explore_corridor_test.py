@@ -2,8 +2,8 @@
 """rostest node: explore.launch runs to the expected outcome, its bag analyses to the same
 run, the headless runner agrees, and nothing listens beyond loopback.
 
-Parameters: ``~world`` (the world file the launch runs), ``~expect`` (outcome, default
-``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
+Parameters: ``~world`` (the world file the launch runs), ``~method`` (the explorer's,
+default ``cae``), ``~expect`` (outcome, default ``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
 for the laser-profile tests), ``~pedestrians`` (false: the world was run without its people),
 ``~shield`` (false: the launch ran without the time-to-collision shield),
 ``~compare_headless`` (the headless trial of the same world,
@@ -92,7 +92,8 @@ class ExploreCorridorTest(unittest.TestCase):
         print("explore_corridor: status %.3f m, bag %.3f m, row %s"
               % (reported, row["distance_m"], row))
         world = os.path.basename(rospy.get_param("~world")).rsplit(".", 1)[0]
-        self.assertEqual((row["outcome"], row["world"], row["method"]), (expect, world, "cae"))
+        method = rospy.get_param("~method", "cae")
+        self.assertEqual((row["outcome"], row["world"], row["method"]), (expect, world, method))
         self.assertEqual(row["collisions"], int(expect == "collision"), row)
         self.assertLessEqual(abs(row["distance_m"] - reported), max(0.02 * reported, 0.3),
                              "bag %.2f m vs status %.2f m" % (row["distance_m"], reported))
@@ -108,7 +109,8 @@ class ExploreCorridorTest(unittest.TestCase):
         world = load_world(rospy.get_param("~world"))
         if not rospy.get_param("~pedestrians", True):  # as the launch ran it
             world = dataclasses.replace(world, pedestrians=[])
-        headless, _, _ = run_trial(world, method="cae", seed=0, policy=model, time_limit=limit,
+        headless, _, _ = run_trial(world, method=rospy.get_param("~method", "cae"), seed=0,
+                                   policy=model, time_limit=limit,
                                    shield=rospy.get_param("~shield", True))
         print("explore_corridor: headless %s" % (headless,))
         self.assertEqual(headless.outcome, row["outcome"], headless)
