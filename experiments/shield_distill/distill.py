@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""Distil the shielded driver into a policy that sees the tracked people (DAgger).
+
+The teacher is what the robot already drives with: the pretrained actor (laser bins,
+goal, previous action) whose command passes the time-to-collision shield (on the laser
+tracker's people and its hypotheses of people out of view) and the safety layer, as
+``eval-avoid --shield on`` drives (env1 1.00, env2 0.94 on the test seeds). Unlike
+``../imitation/`` (a teacher that sees the simulator's truth), this teacher sees only what
+the robot sees, so a student given the tracker's people can in principle do what it does
+without the shield. The student starts as the pretrained actor widened to the people
+(zero weights on them: it first acts as the teacher's actor does).
+
+Iteration ``i`` drives ``--episodes`` episodes; each step the teacher's command is worked
+out (its shield and safety layer kept on the commands actually sent), and the teacher
+drives with probability ``beta_decay ** i``, the student (through the safety layer
+alone) otherwise. Every visited observation is labelled with the teacher's command
+(the actor's units; a back-off as standing, since the actor's speeds start at 0); then
+the student is fitted to all labels so far (``../imitation/imitation.py``'s fit).
+
+Run: tools/env.sh python experiments/shield_distill/distill.py --out runs/distill_s0 --seed 0
+Writes ``OUT/iterations.csv``, ``OUT/snapshots/actor_STEPS.npz`` and ``OUT/actor.npz``;
+resumes after the last finished iteration.
+"""
+import argparse
+import json
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "src"))
+sys.path.insert(0, str(REPO / "experiments" / "imitation"))
+
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
+
+from cae_explore.perception.people import PeopleParams  # noqa: E402
+from cae_explore.policy.actor import NumpyActor  # noqa: E402
+from cae_explore.policy.config import TD3Config  # noqa: E402
+from cae_explore.policy.env import NavigationEnv  # noqa: E402
+from cae_explore.policy.observation import (ObservationParams, scale_action,  # noqa: E402
+                                            unscale_action)
+from cae_explore.policy.td3 import TD3  # noqa: E402
+from cae_explore.policy.train import (check_observation, load_checkpoint,  # noqa: E402
+                                      widen_agent)
+from cae_explore.safety import (SafetyLayer, SafetyParams, Shield, ShieldParams,  # noqa: E402
+                                people_now)
+from imitation import _fit, _save_iteration  # noqa: E402
+
+
+class ShieldedTeacher:
+    """The pretrained actor through the shield and the safety layer, on ``env``'s state:
+    :meth:`command` gives its ``(v, w)`` (m/s, rad/s); :meth:`sent` tells its layers what
+    was driven (the student's command, when the student drives)."""
+
+    def __init__(self, actor, env):
+        self.actor, self.env = actor, env
+        self.base = actor.observation.size  # the student's observation starts with theirs
+        limits = env.obs_params
+        self.shield = Shield(ShieldParams(v_max=limits.v_max, w_max=limits.w_max))
+        self.layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
+
+    def command(self, obs):
+        """``(v, w, own)``: the command sent, and the actor's own ``(2,)`` (its units)."""
+        env = self.env
+        now = env.steps * env.dt
+        own = self.actor(obs[:self.base])
+        v, w = scale_action(own, env.obs_params)
+        points = env.beams.points()
+        v, w = self.shield.command(v, w, env.odom_pose, points,
+                                   people_now(env.hazards, env.result.time), self.layer.previous)
+        return (*self.layer.filter(now, v, w, points, now, now), own)
+
+
+def collect(env, student, teacher_actor, beta, episodes, rng):
+    observations, labels, changed, events = [], [], [], []
+    limits = env.obs_params
+    for _ in range(episodes):
+        obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
+        teacher = ShieldedTeacher(teacher_actor, env)
+        own_layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
+        while True:
+            v, w, own = teacher.command(obs)
+            observations.append(obs)
+            labels.append(unscale_action(max(v, 0.0), w, limits).clip(-1.0, 1.0))
+            changed.append(np.abs(labels[-1] - own).max() > 0.05)  # the layers stepped in
+            if rng.random() >= beta:  # the student drives, through the safety layer alone
+                now = env.steps * env.dt
+                v, w = scale_action(student.act(obs), limits)
+                v, w = own_layer.filter(now, v, w, env.beams.points(), now, now)
+                teacher.layer.previous = (v, w)
+            obs, _, terminated, truncated, info = env.drive(v, w)
+            if terminated or truncated:
+                events.append(info["event"])
+                break
+    return (np.array(observations, np.float32), np.array(labels, np.float32),
+            np.array(changed, bool), events)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--world", default=str(REPO / "worlds" / "train_dynamic.yaml"))
+    parser.add_argument("--init", default=str(REPO / "models" / "pretrained_checkpoint.pt"))
+    parser.add_argument("--teacher", default=str(REPO / "models" / "pretrained.npz"))
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--people", type=int, default=4)
+    parser.add_argument("--iterations", type=int, default=6)
+    parser.add_argument("--episodes", type=int, default=60)
+    parser.add_argument("--epochs", type=int, default=10)
+    parser.add_argument("--batch-size", type=int, default=256)
+    parser.add_argument("--lr", type=float, default=1e-4)
+    parser.add_argument("--beta-decay", type=float, default=0.5)
+    parser.add_argument("--max-steps", type=int, default=300)
+    parser.add_argument("--changed-weight", type=int, default=1,
+                        help="labels where the shield or the safety layer changed the actor's "
+                             "command count this many times in the fit (rare, and they are "
+                             "what the student must learn)")
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    torch.manual_seed(args.seed)
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "config.json").write_text(json.dumps({k: str(v) if isinstance(v, Path) else v
+                                                 for k, v in vars(args).items()}, indent=2))
+    observation = ObservationParams(people=args.people)
+    env = NavigationEnv(args.world, observation=observation, max_steps=args.max_steps,
+                        people=PeopleParams())
+    teacher_actor = NumpyActor.load(args.teacher)
+    checkpoint = out / "checkpoint.pt"
+    resumed = checkpoint.exists()
+    state = load_checkpoint(checkpoint if resumed else args.init)
+    if resumed:
+        check_observation(checkpoint, state, observation)
+    else:
+        check_observation(args.init, state, observation, new_people_ok=True)
+        state = {**state, "agent": widen_agent(state["agent"], observation)}
+    agent = TD3(observation.size, TD3Config(**state["agent"]["config"]), seed=args.seed)
+    agent.load_state_dict(state["agent"], networks_only=True)
+    optimiser = torch.optim.Adam(agent.actor.parameters(), lr=args.lr)
+    first, steps, episodes_done = 0, 0, 0
+    obs_all = np.zeros((0, observation.size), np.float32)
+    act_all = np.zeros((0, 2), np.float32)
+    changed_all = np.zeros(0, bool)
+    if resumed:
+        first, steps, episodes_done = state["iteration"], state["steps"], state["episode"]
+        with np.load(out / "data.npz") as data:
+            obs_all, act_all = data["obs"], data["action"]
+        changed_all = np.load(out / "changed.npy")
+    for iteration in range(first, args.iterations):
+        rng = np.random.default_rng([args.seed, iteration])
+        beta = args.beta_decay ** iteration
+        new_obs, new_act, new_changed, events = collect(env, agent, teacher_actor, beta,
+                                                        args.episodes, rng)
+        steps += len(new_obs)
+        episodes_done += len(events)
+        obs_all = np.concatenate([obs_all, new_obs])
+        act_all = np.concatenate([act_all, new_act])
+        changed_all = np.concatenate([changed_all, new_changed])
+        np.save(out / "changed.npy", changed_all)
+        extra = np.repeat(np.flatnonzero(changed_all), args.changed_weight - 1)
+        fit_idx = np.concatenate([np.arange(len(obs_all)), extra])
+        loss = _fit(agent.actor, optimiser, obs_all[fit_idx],
+                    np.clip(act_all[fit_idx], -0.98, 0.98), args.epochs, args.batch_size, rng)
+        agent.actor_target.load_state_dict(agent.actor.state_dict())
+        row = {"iteration": iteration + 1, "beta": round(beta, 4), "episodes": len(events),
+               "goal": events.count("goal"), "collision": events.count("collision"),
+               "timeout": events.count("timeout"), "steps": steps,
+               "samples": len(obs_all), "loss": round(loss, 5), "wall_s": 0.0}
+        _save_iteration(out, agent, observation, obs_all, act_all, row, episodes_done)
+        print(row, "changed by the layers:", int(changed_all.sum()), flush=True)
+
+
+if __name__ == "__main__":
+    main()
