@@ -292,9 +292,9 @@ class Explorer:
             self.state = SELECT
         if checking and self.state == DRIVE:  # (still driving: not stuck, nothing reached)
             self._checked_at = time
-            if self.waypoint_id is not None and self._frontier_while_sealed(time, robot):
-                pass  # (now on the way to a frontier)
-            elif self._cheaper_exists(robot):
+            # (with the goal cut off, a frontier replaces the candidate: _frontier_while_sealed)
+            to_frontier = self.waypoint_id is not None and self._frontier_while_sealed(time, robot)
+            if not to_frontier and self._cheaper_exists(robot):
                 self.state = SELECT
         if mapped and self._selection_due() and not goal_in_sight():
             return self._deferred()  # the next scan ranks the candidates (see above)
