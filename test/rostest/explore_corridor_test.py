@@ -3,12 +3,12 @@
 run, the headless runner agrees, and nothing listens beyond loopback.
 
 Parameters: ``~world`` (the world file the launch runs), ``~method`` (the explorer's,
-default ``cae``), ``~expect`` (outcome, default ``reached``), ``~sim_time_limit`` (s), ``~bag``, ``~check_bag`` (false: only the outcome,
-for the laser-profile tests), ``~pedestrians`` (false: the world was run without its people),
-``~shield`` (false: the launch ran without the time-to-collision shield),
-``~compare_headless`` (the headless trial of the same world,
-method and seed with the same model: ``outcome``, the same outcome and contacts; ``all``,
-also time and distance within 10 %; ``""``: none).
+default ``cae``), ``~expect`` (outcome, default ``reached``), ``~sim_time_limit`` (s),
+``~bag``, ``~check_bag`` (false: only the outcome, for the laser-profile tests),
+``~pedestrians`` (false: the world was run without its people), ``~shield`` (false: the
+launch ran without the time-to-collision shield), ``~compare_headless`` (the headless
+trial of the same world, method and seed with the same model: ``outcome``, the same
+outcome and contacts; ``all``, also time and distance within 10 %; ``""``: none).
 
 Waits for the explorer's outcome, stops ``rosbag record`` (which closes the bag), then
 reads the bag with ``cae_explore.analysis.bags`` (rosbags), as ``cae-explore analyze`` does.
