@@ -208,6 +208,7 @@ class Explorer:
         # a frontier only through once-free occupied cells (None: the last plan did not)
         self._frontier_anchor, self._frontier_moved = np.zeros(2), -math.inf  # stall watch
         self._costs_memo = None  # (key, map data, Ranking) of the last open_costs call
+        self._frontier_memo = None  # (key, map data, path) of the last best_frontier call
         self.progress = None  # ProgressMonitor, from the first update
         self._measured = {}  # progress measures taken since the last update's watch
         self.recoveries = []  # [time s, step, outcome]: each recovery step from a stall;
@@ -339,6 +340,20 @@ class Explorer:
             self._measured.update(goal_distance=ranking.to_goal, best_cost=float(
                 (costs - ranking.near).min()) if len(costs) else None)
         return idx, memo[2].costs
+
+    def _best_frontier(self, robot):
+        """:func:`~.frontier.plan_to_frontier` from ``robot`` past the frontiers excluded,
+        remembered until the robot, the map or the exclusions change: a selection may
+        ask twice (with the goal cut off, then against the best candidate)."""
+        data = self.grid.to_msg_data()  # replaced, not changed in place, when the map changes
+        key = (float(robot[0]), float(robot[1]),
+               tuple(tuple(xy) for xy in self._frontier_excluded))
+        memo = self._frontier_memo
+        if memo is None or memo[0] != key or memo[1] is not data:
+            path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
+                                    self._frontier_excluded)
+            self._frontier_memo = memo = (key, data, path)
+        return memo[2]
 
     def stall_report(self, time):
         """``(since_progress s, longest_no_progress s, stalls, recovery, recovery_outcome)``
@@ -502,8 +517,7 @@ class Explorer:
         self.state = SELECT
         # Out of the local optimum along the built map, to the frontier that best leads to
         # the goal, ignoring the candidates round here until it is reached (our choice).
-        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
-                                self._frontier_excluded)
+        path = self._best_frontier(robot)
         if path is not None:
             self.state, self._frontier_committed = FRONTIER, True
             self._follow_path(time, robot, path)
@@ -614,8 +628,7 @@ class Explorer:
         selection only: GDAE's chooses among its points of interest by its heuristic."""
         if self.params.method != "cae":
             return False
-        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
-                                self._frontier_excluded)
+        path = self._best_frontier(robot)
         if path is None:
             return False
         cost = point_costs(self.params.selection, path[-1], self.store, robot, self.goal,
@@ -636,8 +649,7 @@ class Explorer:
         robot round it twice, to 2.1x the time the frontiers alone took (our choice)."""
         if self._sealed_since is None:
             return False
-        path = plan_to_frontier(self.grid, robot, self.goal, self.params.frontier,
-                                self._frontier_excluded)
+        path = self._best_frontier(robot)
         if path is None:
             return False
         self.state, self.waypoint_id = FRONTIER, None
