@@ -24,6 +24,7 @@ resumes after the last finished iteration.
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
@@ -37,57 +38,33 @@ from cae_explore.perception.people import PeopleParams  # noqa: E402
 from cae_explore.policy.actor import NumpyActor  # noqa: E402
 from cae_explore.policy.config import TD3Config  # noqa: E402
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
-from cae_explore.policy.observation import (ObservationParams, scale_action,  # noqa: E402
-                                            unscale_action)
+from cae_explore.policy.observation import ObservationParams  # noqa: E402
+from cae_explore.policy.shielded import ShieldedDrive  # noqa: E402
 from cae_explore.policy.td3 import TD3  # noqa: E402
 from cae_explore.policy.train import (check_observation, load_checkpoint,  # noqa: E402
                                       widen_agent)
-from cae_explore.safety import (SafetyLayer, SafetyParams, Shield, ShieldParams,  # noqa: E402
-                                people_now)
 from imitation import _fit, _save_iteration  # noqa: E402
 
 
-class ShieldedTeacher:
-    """The pretrained actor through the shield and the safety layer, on ``env``'s state:
-    :meth:`command` gives its ``(v, w)`` (m/s, rad/s); :meth:`sent` tells its layers what
-    was driven (the student's command, when the student drives)."""
-
-    def __init__(self, actor, env):
-        self.actor, self.env = actor, env
-        self.base = actor.observation.size  # the student's observation starts with theirs
-        limits = env.obs_params
-        self.shield = Shield(ShieldParams(v_max=limits.v_max, w_max=limits.w_max))
-        self.layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
-
-    def command(self, obs):
-        """``(v, w, own)``: the command sent, and the actor's own ``(2,)`` (its units)."""
-        env = self.env
-        now = env.steps * env.dt
-        own = self.actor(obs[:self.base])
-        v, w = scale_action(own, env.obs_params)
-        points = env.beams.points()
-        v, w = self.shield.command(v, w, env.odom_pose, points,
-                                   people_now(env.hazards, env.result.time), self.layer.previous)
-        return (*self.layer.filter(now, v, w, points, now, now), own)
-
-
 def collect(env, student, teacher_actor, beta, episodes, rng):
+    """Drive ``episodes`` episodes, the teacher with probability ``beta`` each step;
+    returns the visited observations, the teacher's commands there (the actor's units),
+    whether the layers changed the teacher's actor's own, and each episode's outcome."""
     observations, labels, changed, events = [], [], [], []
-    limits = env.obs_params
+    base = teacher_actor.observation.size  # the student's observation starts with theirs
     for _ in range(episodes):
         obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
-        teacher = ShieldedTeacher(teacher_actor, env)
-        own_layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
+        teacher = ShieldedDrive(env)
+        alone = ShieldedDrive(env, shield=False)  # the student: the safety layer alone
         while True:
-            v, w, own = teacher.command(obs)
+            own = teacher_actor(obs[:base])
+            v, w = teacher.command(own)
             observations.append(obs)
-            labels.append(unscale_action(max(v, 0.0), w, limits).clip(-1.0, 1.0))
+            labels.append(teacher.sent(v, w))
             changed.append(np.abs(labels[-1] - own).max() > 0.05)  # the layers stepped in
-            if rng.random() >= beta:  # the student drives, through the safety layer alone
-                now = env.steps * env.dt
-                v, w = scale_action(student.act(obs), limits)
-                v, w = own_layer.filter(now, v, w, env.beams.points(), now, now)
-                teacher.layer.previous = (v, w)
+            if rng.random() >= beta:  # the student drives
+                v, w = alone.command(student.act(obs))
+                teacher.layer.previous = (v, w)  # (the teacher's layers follow what is sent)
             obs, _, terminated, truncated, info = env.drive(v, w)
             if terminated or truncated:
                 events.append(info["event"])
@@ -137,15 +114,17 @@ def main():
     agent = TD3(observation.size, TD3Config(**state["agent"]["config"]), seed=args.seed)
     agent.load_state_dict(state["agent"], networks_only=True)
     optimiser = torch.optim.Adam(agent.actor.parameters(), lr=args.lr)
-    first, steps, episodes_done = 0, 0, 0
+    first, steps, episodes_done, wall_before = 0, 0, 0, 0.0
     obs_all = np.zeros((0, observation.size), np.float32)
     act_all = np.zeros((0, 2), np.float32)
     changed_all = np.zeros(0, bool)
     if resumed:
         first, steps, episodes_done = state["iteration"], state["steps"], state["episode"]
+        wall_before = state["wall_s"]
         with np.load(out / "data.npz") as data:
             obs_all, act_all = data["obs"], data["action"]
         changed_all = np.load(out / "changed.npy")
+    wall0 = time.perf_counter()
     for iteration in range(first, args.iterations):
         rng = np.random.default_rng([args.seed, iteration])
         beta = args.beta_decay ** iteration
@@ -165,7 +144,8 @@ def main():
         row = {"iteration": iteration + 1, "beta": round(beta, 4), "episodes": len(events),
                "goal": events.count("goal"), "collision": events.count("collision"),
                "timeout": events.count("timeout"), "steps": steps,
-               "samples": len(obs_all), "loss": round(loss, 5), "wall_s": 0.0}
+               "samples": len(obs_all), "loss": round(loss, 5),
+               "wall_s": round(wall_before + time.perf_counter() - wall0, 1)}
         _save_iteration(out, agent, observation, obs_all, act_all, row, episodes_done)
         print(row, "changed by the layers:", int(changed_all.sum()), flush=True)
 

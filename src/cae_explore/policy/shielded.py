@@ -26,10 +26,9 @@ class ShieldedDrive:
         self.layer = SafetyLayer(self.safety_params)
         self.shield = None if self.shield_params is None else Shield(self.shield_params)
 
-    def step(self, action):
-        """One step: ``(sent, (obs, reward, terminated, truncated, info))``, ``sent`` the
-        action ``(2,)`` float32 the robot was driven by (a back-off as standing: the
-        actor's speeds start at 0)."""
+    def command(self, action):
+        """``(v, w)`` m/s and rad/s: what the layers send for the actor's ``action`` (its
+        tanh units) in the env's state now, without driving."""
         env = self.env
         now = env.steps * env.dt  # the scan and odometry are this step's: never stale
         v, w = scale_action(action, env.obs_params)
@@ -38,7 +37,15 @@ class ShieldedDrive:
             v, w = self.shield.command(v, w, env.odom_pose, points,
                                        people_now(env.hazards, env.result.time),
                                        self.layer.previous)
-        v, w = self.layer.filter(now, v, w, points, now, now)
-        result = env.drive(v, w)
-        sent = unscale_action(max(v, 0.0), w, env.obs_params).clip(-1.0, 1.0)
-        return sent, result
+        return self.layer.filter(now, v, w, points, now, now)
+
+    def sent(self, v, w):
+        """``(2,)`` float32 the command ``(v, w)`` in the actor's units (a back-off as
+        standing: the actor's speeds start at 0)."""
+        return unscale_action(max(v, 0.0), w, self.env.obs_params).clip(-1.0, 1.0)
+
+    def step(self, action):
+        """One step: ``(sent, (obs, reward, terminated, truncated, info))``, ``sent`` the
+        action the robot was driven by (:meth:`sent`)."""
+        v, w = self.command(action)
+        return self.sent(v, w), self.env.drive(v, w)
