@@ -2,7 +2,8 @@
 """How soon each sealed-room goal was declared ``unreachable``: the declaration's time
 against the time the run's known area first reached 95 % of its final area (the reachable
 part explored; ``cae_explore.analysis.suite.declaration_bound``), from the runs' bags.
-Target: at most 1.5x.
+A stricter measure than the suite table's, which sets the declaration against the
+``frontier`` explorer's time on the same world; the target is 1.5x either way.
 
 Run: tools/env.sh python tools/unreachable_bound.py RUN/bags/sealed_room_*_cae_*.bag
 """

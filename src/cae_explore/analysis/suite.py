@@ -39,10 +39,11 @@ def score(results, manifest):
         if r["method"] == "dijkstra" and r["outcome"] == "reached":
             baseline[r["world"]].append(float(r["distance_m"]))
 
-    exhausted = defaultdict(list)  # world: the frontier explorer's declaration times, s
+    declared = defaultdict(list)  # world: the frontier explorer's declaration times, s
     for r in results:
         if r["method"] == "frontier" and r["outcome"] == "unreachable":
-            exhausted[r["world"]].append(float(r["time_s"]))
+            declared[r["world"]].append(float(r["time_s"]))
+    exhausted = {world: statistics.fmean(times) for world, times in declared.items()}
 
     def reference(world):
         if baseline[world]:
@@ -59,8 +60,8 @@ def score(results, manifest):
         sealed = [t for t in trials if not int(truth[t["world"]]["reachable"])]
         ratios = [float(t["distance_m"]) / reference(t["world"])
                   for t in reachable if t["outcome"] == "reached"]
-        declare_ratios = [float(t["time_s"]) / statistics.fmean(exhausted[t["world"]])
-                          for t in sealed if t["outcome"] == "unreachable" and exhausted[t["world"]]]
+        declare_ratios = [float(t["time_s"]) / exhausted[t["world"]] for t in sealed
+                          if t["outcome"] == "unreachable" and t["world"] in exhausted]
         # (Rows from before the watch, and the baseline's, have none: NaN or missing.)
         stalls = [float(t["longest_no_progress_s"]) for t in trials
                   if t.get("longest_no_progress_s") not in (None, "")]
