@@ -4,6 +4,11 @@
 model: ""                 # required: an actor .npz from models/ (set by the launch file)
 stale_after: 0.5          # s (wall clock): scan or odometry older than this stops the robot, (0, 10]
 goal_tolerance: 0.3       # m: stop this near the local goal, [0, 10]
+turn_in_place_above: 1.5707963267948966  # rad: a goal beyond this bearing is turned to on
+                          #   the spot, (0, pi] (pi: never)
+turn_in_place_until: 0.5  # rad: ... until its bearing is within this, (0, turn_in_place_above]
+turn_in_place_clear: 1.5  # m: ... only with no laser hit nearer in the robot-wide lane
+                          #   toward it (or beyond the laser's field), [0, 100]
 max_odom_jump: 1.0        # m: odometry moving farther in one message is refused, (0, 1000]
 odom_settle_time: 1.0     # s (wall clock) the odometry after a refused jump must agree with
                           #   itself before it is taken as the new stream, [0, 60]

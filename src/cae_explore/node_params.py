@@ -144,6 +144,10 @@ class PolicyNodeParams:
         model: path of the actor ``.npz`` (required; the launch files set it).
         stale_after: s (wall clock); scan or odometry older than this: the driver sends zero.
         goal_tolerance: m; the driver stops this near the local goal.
+        turn_in_place_above, turn_in_place_until: rad; a goal beyond the first bearing is
+            turned to on the spot until within the second (:class:`DriverParams`).
+        turn_in_place_clear: m; ... only with no laser hit nearer in the robot-wide lane
+            toward it.
         max_odom_jump: m; odometry moving farther in one message is refused.
         odom_settle_time, max_no_return_time: s (wall clock), as the explorer's.
         laser_mount: ``parameters`` (the robot description's laser_*) or ``tf``.
@@ -171,6 +175,9 @@ class PolicyNodeParams:
     model: str = ""
     stale_after: float = DriverParams.stale_after
     goal_tolerance: float = DriverParams.goal_tolerance
+    turn_in_place_above: float = DriverParams.turn_in_place_above
+    turn_in_place_until: float = DriverParams.turn_in_place_until
+    turn_in_place_clear: float = DriverParams.turn_in_place_clear
     max_odom_jump: float = 1.0
     odom_settle_time: float = 1.0
     max_no_return_time: float = ScanHealthParams.max_no_return_time
@@ -208,7 +215,10 @@ class PolicyNodeParams:
     def driver(self, robot):
         """The :class:`DriverParams` for ``robot``."""
         return DriverParams.for_robot(robot, stale_after=self.stale_after,
-                                      goal_tolerance=self.goal_tolerance)
+                                      goal_tolerance=self.goal_tolerance,
+                                      turn_in_place_above=self.turn_in_place_above,
+                                      turn_in_place_until=self.turn_in_place_until,
+                                      turn_in_place_clear=self.turn_in_place_clear)
 
     def safety(self, robot):
         """The :class:`SafetyParams` for ``robot``."""

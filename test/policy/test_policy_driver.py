@@ -2,7 +2,9 @@
 import math
 
 import numpy as np
+import pytest
 
+from cae_explore.errors import ParameterError
 from cae_explore.perception import check_scan
 from cae_explore.policy import NumpyActor, ObservationParams
 from cae_explore.policy.driver import DriverParams, PolicyDriver
@@ -86,3 +88,50 @@ def test_motion_cue_driver_shows_the_bins_of_the_scan_a_tenth_of_a_second_before
     last = d.actor.seen[-1]
     # Now 2.3 m, and 0.1 s (4 scans) before 2.7 m; bins are range / range_cap (5 m).
     assert abs(last[10] - 2.3 / 5.0) < 1e-6 and abs(last[30] - 2.7 / 5.0) < 1e-6
+
+
+def test_a_goal_behind_the_robots_side_is_turned_to_on_the_spot_then_the_actor_drives():
+    d = PolicyDriver(ConstantActor([1.0, -1.0]), DriverParams(a_max=100.0, alpha_max=100.0))
+    yaw, t = 0.0, 0.0
+    turns = []
+    while True:  # goal at (-3, 2): 146 deg to the left
+        v, w = d.command(t, BEAMS, t, (0, 0, yaw), t, (-3.0, 2.0))
+        if not d.turning:
+            break
+        turns.append((v, w))
+        yaw += 0.1 * w
+        t += 0.1
+    assert turns and all(v == 0.0 and w == ObservationParams().w_max for v, w in turns)
+    bearing = math.atan2(2.0, -3.0) - yaw
+    assert abs(bearing) <= DriverParams().turn_in_place_until  # turned until within it
+    assert (v, w) == (ObservationParams().v_max, -ObservationParams().w_max)  # the actor's
+    # Hysteresis: the actor keeps driving until the bearing is past turn_in_place_above.
+    t += 0.1
+    assert d.command(t, BEAMS, t, (0, 0, yaw + 1.0), t, (-3.0, 2.0)) == (0.5, -1.0)
+    t += 0.1
+    v, w = d.command(t, BEAMS, t, (0, 0, yaw + 2.5), t, (-3.0, 2.0))
+    assert d.turning and v == 0.0 and w == -ObservationParams().w_max  # the nearer way round
+
+
+def test_turning_on_the_spot_can_be_switched_off_and_its_bearings_are_checked():
+    d = PolicyDriver(ConstantActor([1.0, 0.0]), DriverParams(turn_in_place_above=math.pi))
+    assert d.command(0.0, BEAMS, 0.0, (0, 0, 0), 0.0, (-3.0, 0.1))[0] > 0.0  # the actor's
+    for bad in (dict(turn_in_place_above=0.0), dict(turn_in_place_above=4.0),
+                dict(turn_in_place_until=2.0)):
+        with pytest.raises(ParameterError, match="turn_in_place"):
+            DriverParams(**bad)
+
+
+def test_no_turn_on_the_spot_toward_a_goal_whose_way_the_scan_shows_blocked():
+    """Goal 100 deg to the left, in a 270 deg scan: turned to with the way open; with a
+    wall 1 m off in its direction the actor drives on (round it, as it chooses)."""
+    angles = np.arange(-3 * math.pi / 4, 3 * math.pi / 4, math.pi / 180)
+    bearing = math.radians(100)
+    goal = (6.0 * math.cos(bearing), 6.0 * math.sin(bearing))
+    open_ranges = np.full(len(angles), 20.0)
+    blocked = np.where(np.abs(angles - bearing) < 0.5, 1.0, 20.0)  # a wall 1 m that way
+    for ranges, turns in ((open_ranges, True), (blocked, False)):
+        beams = check_scan(angles[0], math.pi / 180, 0.05, 30.0, ranges, angles[-1])
+        d = PolicyDriver(ConstantActor([1.0, -1.0]))
+        d.command(0.0, beams, 0.0, (0, 0, 0), 0.0, goal)
+        assert d.turning is turns

@@ -2,7 +2,8 @@
 
 The policy node calls :meth:`PolicyDriver.command` once per scan. It returns zero when
 there is no goal, when the scan or odometry is older than ``stale_after``, or when the
-goal is reached; otherwise the actor's action, scaled, limited to the robot's speeds and
+goal is reached; a turn on the spot toward a goal that lies behind the robot's side
+(``turn_in_place_above``); otherwise the actor's action, scaled, limited to the robot's speeds and
 to its accelerations since the last command, and never NaN or infinite (an actor's
 non-finite action is a stop, not a clipped speed).
 """
@@ -20,10 +21,27 @@ from .observation import MotionCue, observe, scale_action
 @dataclass(frozen=True)
 class DriverParams:
     """Attributes: stale_after (s), goal_tolerance (m, stop this near the local goal),
-    v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): TurtleBot2 limits."""
+    v_max (m/s), w_max (rad/s), a_max (m/s^2), alpha_max (rad/s^2): TurtleBot2 limits.
+
+    turn_in_place_above, turn_in_place_until (rad), turn_in_place_clear (m): a goal whose
+    bearing is beyond ``turn_in_place_above`` is turned to on the spot at the actor's full
+    turn rate, until its bearing is within ``turn_in_place_until``; then the actor drives
+    again (pi: never). Only while the way toward it is open: no laser hit in the
+    robot-wide lane toward the goal nearer than ``turn_in_place_clear`` (or the goal),
+    or the goal's direction outside the laser's field (turning shows it). The shipped
+    actor hardly turns toward a goal on the side of a wall: with a wall 3 m to its left
+    and a goal 45-150 deg to the left it turns at 0.14-0.3 rad/s at full speed, and in
+    the car park it drove 7 m away from a waypoint 100 deg to its left. Turning toward a
+    goal behind a car, without the lane check, the robot and the actor turned it to and
+    fro for 17 s (our choice).
+    robot_radius (m): the lane's half width."""
 
     stale_after: float = 0.5
     goal_tolerance: float = 0.3
+    turn_in_place_above: float = math.pi / 2
+    turn_in_place_until: float = 0.5
+    turn_in_place_clear: float = 1.5
+    robot_radius: float = TURTLEBOT2.radius
     v_max: float = TURTLEBOT2.v_max
     w_max: float = TURTLEBOT2.w_max
     a_max: float = TURTLEBOT2.a_max
@@ -33,7 +51,7 @@ class DriverParams:
     def for_robot(cls, robot, **settings):
         """The driver's parameters for ``robot``'s limits, the other fields from ``settings``."""
         return cls(v_max=robot.v_max, w_max=robot.w_max, a_max=robot.a_max,
-                   alpha_max=robot.alpha_max, **settings)
+                   alpha_max=robot.alpha_max, robot_radius=robot.radius, **settings)
 
     def __post_init__(self):
         check_number("policy.stale_after", self.stale_after, 0, 10, "s", low_open=True)
@@ -42,6 +60,12 @@ class DriverParams:
         check_number("policy.w_max", self.w_max, 0, 20, "rad/s", low_open=True)
         check_number("policy.a_max", self.a_max, 0, 100, "m/s^2", low_open=True)
         check_number("policy.alpha_max", self.alpha_max, 0, 100, "rad/s^2", low_open=True)
+        check_number("policy.turn_in_place_above", self.turn_in_place_above, 0, math.pi, "rad",
+                     low_open=True)
+        check_number("policy.turn_in_place_until", self.turn_in_place_until, 0,
+                     self.turn_in_place_above, "rad", low_open=True)
+        check_number("policy.turn_in_place_clear", self.turn_in_place_clear, 0, 100, "m")
+        check_number("policy.robot_radius", self.robot_radius, 0, 10, "m", low_open=True)
 
 
 class PolicyDriver:
@@ -51,6 +75,7 @@ class PolicyDriver:
         self.actor, self.params = actor, params
         self.previous = (0.0, 0.0)
         self.sent_at = None
+        self.turning = False  # turning on the spot toward a goal behind the robot's side
         self.motion = MotionCue(actor.observation)  # earlier scans' bins (motion_cue only)
 
     def command(self, now, beams, scan_time, pose, odom_time, goal_xy, people=None):
@@ -65,7 +90,13 @@ class PolicyDriver:
             return self._send(now, 0.0, 0.0, hard_stop=True)
         if math.hypot(goal_xy[0] - pose[0], goal_xy[1] - pose[1]) <= p.goal_tolerance:
             return self._send(now, 0.0, 0.0, hard_stop=False)
-        obs = observe(beams, to_local(pose, goal_xy), self.previous,
+        local = to_local(pose, goal_xy)
+        bearing = math.atan2(local[1], local[0])
+        self.turning = self._turn_to(beams, local, bearing)
+        if self.turning:
+            rate = min(p.w_max, self.actor.observation.w_max)  # (the actor's own turn rate)
+            return self._send(now, 0.0, math.copysign(rate, bearing), hard_stop=False)
+        obs = observe(beams, local, self.previous,
                       self.actor.observation, self.motion, scan_time,
                       None if people is None else list(people), pose)
         action = np.asarray(self.actor(obs), np.float64)
@@ -73,6 +104,20 @@ class PolicyDriver:
             return self._send(now, 0.0, 0.0, hard_stop=True)
         v, w = scale_action(action, self.actor.observation)
         return self._send(now, v, w, hard_stop=False)
+
+    def _turn_to(self, beams, local, bearing):
+        """Whether to turn on the spot toward the goal at ``local`` (robot frame, m),
+        ``bearing`` rad off the heading (see :class:`DriverParams`)."""
+        p = self.params
+        if abs(bearing) <= (p.turn_in_place_until if self.turning else p.turn_in_place_above):
+            return False
+        if not len(beams.angle) or not beams.angle[0] <= bearing <= beams.angle[-1]:
+            return True  # (out of the laser's field: turning shows it)
+        hits = beams.points()
+        along = hits[:, 0] * math.cos(bearing) + hits[:, 1] * math.sin(bearing)
+        across = hits[:, 1] * math.cos(bearing) - hits[:, 0] * math.sin(bearing)
+        reach = min(p.turn_in_place_clear, math.hypot(local[0], local[1]))
+        return not np.any((along > 0.0) & (along < reach) & (np.abs(across) < p.robot_radius))
 
     def _send(self, now, v, w, hard_stop):
         p = self.params
