@@ -212,3 +212,33 @@ def test_a_ranking_that_finds_the_way_again_brings_back_the_candidates():
         t += 0.1
     assert explorer._sealed_since is None
     assert decision.state == "drive" and explorer.frontier_path is None
+
+
+def corridor_known_to(x_end):
+    """A corridor along y 1-3 m, known (free, walled) from x 0 to ``x_end`` m."""
+    grid = OccupancyGrid(GridParams(resolution=0.1), origin=(0.0, 0.0), size=(60.0, 4.0))
+    free = np.zeros((40, 600), bool)
+    walls = np.zeros_like(free)
+    end = int(x_end * 10)
+    free[10:30, 1:end] = True
+    walls[9, 0:end] = walls[30, 0:end] = walls[10:30, 0] = True
+    grid.logodds[free] = -5.0
+    grid.logodds[walls] = 5.0
+    grid.observed[free | walls] = True
+    grid._data = None
+    return grid
+
+
+def test_a_frontier_moving_on_down_a_corridor_is_never_given_up_as_overdue():
+    """The robot drives down a corridor at 0.5 m/s for 100 s (past the 60 s waypoint
+    timeout) with the map growing ahead of it: the frontier it follows moves on with the
+    map, and is neither reached nor given up on."""
+    explorer = Explorer(np.array([58.0, 2.0]), ExplorerParams())
+    for k in range(51):
+        time = 2.0 * k
+        robot = np.array([3.0 + 0.5 * time, 2.0])
+        explorer.grid = corridor_known_to(robot[0] + 5.0)
+        explorer.state = "frontier"
+        decision = explorer._follow_frontier(time, robot)
+        assert decision is not None and decision.state == "frontier"
+    assert explorer._frontier_excluded == [] and explorer.frontier_path[-1][0] > 50.0

@@ -201,6 +201,7 @@ class Explorer:
         self._sealed_since = None  # time since which no way over the map reaches the goal
         self._sealed_checked = -math.inf  # time of the last frontier plan checking that
         self._frontier_planned = self._frontier_since = -math.inf
+        self._frontier_timed = np.zeros(2)  # the target when _frontier_since began
         self._frontier_committed = False  # escaping a local optimum: follow to the end
         self._frontier_failing_since = None  # time of the first of the plans in a row that
         # found no frontier (None: the last plan found one)
@@ -688,8 +689,9 @@ class Explorer:
             if self._path_to_goal:  # (the goal's way found before unreachable: see _way_on)
                 new, vacated = self._plan_to_goal(robot), False
             else:
-                new, vacated = plan_to_frontier_through(self.grid, robot, self.goal, fp,
-                                                        self._frontier_excluded)
+                new, vacated = plan_to_frontier_through(
+                    self.grid, robot, self.goal, fp, self._frontier_excluded,
+                    None if path is None else path[-1])
             self._frontier_planned = time
             if not vacated:
                 self._vacated_since = None
@@ -718,8 +720,12 @@ class Explorer:
                     return self.finish("unreachable")
                 new = self.frontier_path
             self._frontier_failing_since = None
-            if path is None or np.hypot(*(new[-1] - path[-1])) > fp.exclusion_radius:
-                self._frontier_since = time  # a new target: its own time allowance
+            # A new target has its own time allowance: one farther than exclusion_radius
+            # from where the allowance began. (From the last target instead, a frontier
+            # moving on down a corridor as the map grew stayed one target, and was given
+            # up on as overdue after waypoint_timeout with the robot on its way.)
+            if path is None or np.hypot(*(new[-1] - self._frontier_timed)) > fp.exclusion_radius:
+                self._frontier_since, self._frontier_timed = time, new[-1].copy()
                 self._frontier_anchor, self._frontier_moved = robot.copy(), time
             path = new
         self.frontier_path = path
@@ -777,7 +783,7 @@ class Explorer:
         self._path_to_goal = to_goal
         self.frontier_path = path
         self._frontier_since = self._frontier_planned = self._frontier_moved = time
-        self._frontier_anchor = robot.copy()
+        self._frontier_anchor, self._frontier_timed = robot.copy(), path[-1].copy()
 
     def _give_up_frontier(self, target, arrived=False):
         """Exclude the frontier ``target`` ``(2,)`` (m): reached, for good, or given up on,

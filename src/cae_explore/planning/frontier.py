@@ -14,7 +14,11 @@ from frontiers alone):
    than ``preferred_clearance`` to an occupied cell costs more, so that paths keep to the
    middle of doors and off wall tips); among the reachable frontier cells farther than
    ``min_distance`` from the robot and from every excluded point, the one with the
-   least ``path length + goal_weight x straight distance to the goal`` is chosen.
+   least ``path length + goal_weight x distance to the goal`` is chosen, the distance
+   measured over the built map, unknown cells passable, as the selection heuristic's
+   (:mod:`.geodesic`; ``goal_distance``). A re-plan keeps to the frontier being
+   followed (any frontier cell within ``exclusion_radius`` of its target) unless another
+   costs less than ``keep_ratio`` times as much.
 4. With ``through_vacated`` and no frontier reachable, the plan is made once more with
    occupied cells that were free at an earlier scan taken as free: in a building full of
    people those are mostly people seen standing in a passage, or the trace of one walking
@@ -32,9 +36,10 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 from scipy.sparse.csgraph import dijkstra
 
-from ..params import check_bool, check_int, check_number
+from ..params import check_bool, check_choice, check_int, check_number
 from ..robot import TURTLEBOT2
 from ..sim.geometry import nearest_on_segments
+from .geodesic import distances_to_goal
 from .graph import cell_centres, clearance_cost, grid_graph, pool_blocks, trace_path
 
 
@@ -43,7 +48,16 @@ class FrontierParams:
     """Attributes (m unless said):
         resolution: planning cell (the map is pooled to it).
         robot_radius, inflation: free cells this near an occupied one are not traversable.
-        goal_weight: weight of a frontier's straight distance to the goal in its cost.
+        goal_weight: weight of a frontier's distance to the goal in its cost.
+        goal_distance: ``map`` (over the built map, unknown cells passable, walls seen
+            so far in the way, at this resolution and clearance) or ``straight``. By a
+            straight line the unknown patches along the near side of the goal room's
+            wall had looked 3 m from the goal in the car park, and the robot followed
+            them along the wall, away from the room's door (our choice).
+        keep_ratio: a re-plan leaves the frontier being followed only for one whose cost
+            is below keep_ratio x its own, (0, 1] (1: the cheapest, always). In the car
+            park a re-plan 4 s after the first had turned the robot from the goal room's
+            open side to its closed one for a frontier about as cheap (our choice).
         min_distance: frontiers nearer the robot than this are not chosen.
         exclusion_radius: frontiers this near an excluded point are not chosen.
         lookahead: the waypoint is this far along the path (the carrot the controller
@@ -83,6 +97,8 @@ class FrontierParams:
     robot_radius: float = TURTLEBOT2.radius
     inflation: float = 0.08
     goal_weight: float = 1.0
+    goal_distance: str = "map"
+    keep_ratio: float = 0.8
     min_distance: float = 1.0
     exclusion_radius: float = 1.5
     lookahead: float = 1.2
@@ -99,6 +115,8 @@ class FrontierParams:
 
     def __post_init__(self):
         check_bool("frontier.through_vacated", self.through_vacated)
+        check_choice("frontier.goal_distance", self.goal_distance, {"map", "straight"})
+        check_number("frontier.keep_ratio", self.keep_ratio, 0, 1, low_open=True)
         check_int("frontier.attempts", self.attempts, 1, 100)
         for name in ("resolution", "robot_radius", "lookahead", "replan_period",
                      "stall_distance", "stall_time"):
@@ -109,21 +127,24 @@ class FrontierParams:
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
 
 
-def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
-    """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None."""
-    return plan_to_frontier_through(grid, robot_xy, goal_xy, params, excluded)[0]
+def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=(),
+                     following=None):
+    """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None;
+    ``following``: the target ``(2,)`` m of the path being followed (see ``keep_ratio``)."""
+    return plan_to_frontier_through(grid, robot_xy, goal_xy, params, excluded, following)[0]
 
 
-def plan_to_frontier_through(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
+def plan_to_frontier_through(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=(),
+                             following=None):
     """``(path, vacated)``: :func:`plan_to_frontier`'s path, and whether it leads through
     once-free occupied cells (step 4)."""
     data = grid.to_msg_data()
-    path = _plan(data, grid, robot_xy, goal_xy, params, excluded)
+    path = _plan(data, grid, robot_xy, goal_xy, params, excluded, following)
     if path is None and params.through_vacated:
         vacated = (data == 100) & grid.was_free
         if vacated.any():
             path = _plan(np.where(vacated, np.int8(0), data), grid, robot_xy, goal_xy, params,
-                         excluded)
+                         excluded, following)
             return path, path is not None
     return path, False
 
@@ -169,7 +190,7 @@ def _traversable(data, grid, params):
     return traversable, unknown, cell_centres(grid.origin, res, ny, nx), res, cost
 
 
-def _plan(data, grid, robot_xy, goal_xy, params, excluded):
+def _plan(data, grid, robot_xy, goal_xy, params, excluded, following=None):
     """Steps 1-3 on the OccupancyGrid-style ``data`` ``(H, W)`` laid out as ``grid``."""
     cells = _traversable(data, grid, params)
     if cells is None:
@@ -191,8 +212,21 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     if not keep.any():
         return None
     options, xy = options[keep], xy[keep]
-    cost = lengths[options] + params.goal_weight * np.hypot(*(xy - goal_xy).T)
-    target = options[int(np.argmin(cost))]
+    to_goal = np.hypot(*(xy - goal_xy).T)
+    if params.goal_distance == "map":  # (none can reach the goal: straight, as all equal)
+        over_map = distances_to_goal(grid, goal_xy, xy, params.resolution,
+                                     params.robot_radius + params.inflation)
+        to_goal = np.where(np.isfinite(over_map), over_map, to_goal + 1e3) \
+            if np.isfinite(over_map).any() else to_goal
+    cost = lengths[options] + params.goal_weight * to_goal
+    best = int(np.argmin(cost))
+    if following is not None:
+        same = np.hypot(*(xy - following).T) < params.exclusion_radius
+        if same.any():
+            kept = int(np.flatnonzero(same)[np.argmin(cost[same])])
+            if cost[best] >= params.keep_ratio * cost[kept]:
+                best = kept
+    target = options[best]
     return centres[trace_path(pred, start, target)]
 
 
