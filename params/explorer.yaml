@@ -114,7 +114,7 @@ frontier:                   # last resort before "unreachable": a path over the 
   inflation: 0.08           # m kept beyond ~robot/radius from occupied cells
   goal_weight: 1.0          # cost = path length + goal_weight x distance to goal
   goal_distance: map        # map: over the built map, unknown passable | straight
-  keep_ratio: 0.8           # a re-plan leaves the frontier followed only for one below this x its cost, (0, 1]
+  min_pocket_area: 1.0      # m^2: a smaller unknown patch (not the goal's) makes no frontier
   min_distance: 1.0         # m: nearer frontiers are not chosen
   exclusion_radius: 1.5     # m round frontiers reached or given up on
   lookahead: 1.2            # m along the path: the waypoint

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""CAE headless trials over values of one explorer parameter: how a setting moves the
-paper experiment's numbers before anyone changes a default.
+"""Headless trials over values of one explorer parameter: how a setting moves the paper
+experiment's numbers before anyone changes a default.
 
   tools/env.sh python experiments/explorer_sweeps/sweep_explorer.py WORLD... --param clusters.eps \
-      --values 0.5 1.0 2.0 [--trials 5] [--first-seed 0] [--workers 2] [--model M]
+      --values 0.5 1.0 2.0 [--trials 5] [--first-seed 0] [--workers 2] [--model M] \
+      [--method cae|gdae|frontier]
 
 ``--param`` is an ExplorerParams field (``look_around_time``) or one of a group
 (``clusters.eps``, ``store.merge_radius``, ``selection.w_robot``, ...). Prints a row per
@@ -25,9 +26,9 @@ from cae_explore.planning.explorer import ExplorerParams  # noqa: E402
 from cae_explore.runner import run_trial  # noqa: E402
 
 
-def with_value(param, value):
-    """ExplorerParams(method="cae") with ``param`` (``field`` or ``group.field``) set."""
-    params = ExplorerParams(method="cae")
+def with_value(param, value, method="cae"):
+    """ExplorerParams(method=method) with ``param`` (``field`` or ``group.field``) set."""
+    params = ExplorerParams(method=method)
     if "." in param:
         group, name = param.split(".", 1)
         return replace(params, **{group: replace(getattr(params, group), **{name: value})})
@@ -35,9 +36,9 @@ def with_value(param, value):
 
 
 def one_trial(job):
-    world, param, value, seed, model = job
-    result, _, _ = run_trial(REPO / "worlds" / f"{world}.yaml", method="cae", seed=seed,
-                             policy=model, explorer_params=with_value(param, value))
+    world, param, value, seed, model, method = job
+    result, _, _ = run_trial(REPO / "worlds" / f"{world}.yaml", method=method, seed=seed,
+                             policy=model, explorer_params=with_value(param, value, method))
     return world, value, seed, result
 
 
@@ -75,16 +76,17 @@ def main():
                              "on other seeds, say 100 on, and test it there)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--model", default=str(REPO / "models" / "pretrained.npz"))
+    parser.add_argument("--method", choices=("cae", "gdae", "frontier"), default="cae")
     args = parser.parse_args()
     for value in args.values:  # a bad name or value fails here, before any trial
         try:
-            with_value(args.param, value)
+            with_value(args.param, value, args.method)
         except (TypeError, AttributeError):
             parser.error(f"--param {args.param}: not a field of ExplorerParams or of one "
                          "of its groups (clusters, poi, store, selection, grid, frontier)")
         except ValueError as exc:  # ParameterError: out of range
             parser.error(str(exc))
-    jobs = [(w, args.param, v, s, args.model) for w in args.worlds for v in args.values
+    jobs = [(w, args.param, v, s, args.model, args.method) for w in args.worlds for v in args.values
             for s in range(args.first_seed, args.first_seed + args.trials)]
     with ProcessPoolExecutor(args.workers) as pool:
         rows = list(pool.map(one_trial, jobs))

@@ -1,11 +1,9 @@
 """Which frontier the planner chooses: by its path length plus its distance to the goal
-over the built map (walls seen so far in the way, unknown cells passable), and, on a
-re-plan, the frontier being followed unless another is clearly cheaper (``keep_ratio``).
+over the built map (walls seen so far in the way, unknown cells passable); small unknown
+patches (the inside of a box) make none.
 
 The maps: a known free hall (y 0-4 m) under a wall at y = 4 m, unknown beyond it.
 """
-from dataclasses import replace
-
 import numpy as np
 import pytest
 
@@ -38,35 +36,28 @@ def hall(wall_x=(0.0, 8.0), pocket=None):
 def test_a_patch_by_the_goals_wall_loses_to_the_way_round_it():
     """The unknown patch under the wall is 2.7 m from the goal in a straight line, but
     9 m round the wall's end: the frontier at the wall's end is taken."""
-    grid = hall(pocket=(3.7, 4.3, 3.0, 3.6))
+    grid = hall(pocket=(3.4, 4.6, 2.4, 3.4))  # 1.2 m^2
     robot, goal = np.array([7.0, 1.0]), np.array([4.0, 6.0])
     path = plan_to_frontier(grid, robot, goal, FrontierParams())
     assert path is not None and path[-1][0] > 7.9  # past the wall's end
     straight = plan_to_frontier(grid, robot, goal, FrontierParams(goal_distance="straight"))
-    assert abs(straight[-1][0] - 4.0) < 0.5 and straight[-1][1] < 3.7  # the patch
+    assert abs(straight[-1][0] - 4.0) < 1.0 and straight[-1][1] < 3.7  # the patch
 
 
-def test_a_re_plan_keeps_the_frontier_followed_unless_another_is_clearly_cheaper():
-    """The wall open at both ends (x 0-2 and 8-10 m), the goal north of its middle, the
-    robot a little east of the middle: the east end is cheaper by a little."""
-    grid = hall(wall_x=(2.0, 8.0))
-    robot, goal = np.array([5.6, 1.0]), np.array([5.0, 8.0])
-    params = FrontierParams()
-    first = plan_to_frontier(grid, robot, goal, params)
-    assert first[-1][0] > 6.0  # the east end
-    west = np.array([1.5, 3.9])
-    kept = plan_to_frontier(grid, robot, goal, params, following=west)
-    assert kept[-1][0] < 3.5  # still the west end, followed
-    assert plan_to_frontier(grid, robot, goal, replace(params, keep_ratio=1.0),
-                            following=west)[-1][0] > 6.0
-    # With the robot under the east end, the east end is clearly cheaper: left for it.
-    assert plan_to_frontier(grid, np.array([8.5, 1.0]), goal, params,
-                            following=west)[-1][0] > 6.0
+def test_a_small_unknown_patch_makes_no_frontier_unless_it_holds_the_goal():
+    """A 0.6 m x 0.6 m patch no ray crossed (the inside of a box): no frontier, and with
+    the hall's other frontier walled off, none at all; holding the goal, it is one."""
+    grid = hall(wall_x=(0.0, 10.0), pocket=(3.7, 4.3, 2.4, 3.0))
+    robot = np.array([7.0, 1.0])
+    assert plan_to_frontier(grid, robot, np.array([4.0, 8.0]), FrontierParams()) is None
+    path = plan_to_frontier(grid, robot, np.array([4.0, 2.7]), FrontierParams())
+    assert path is not None and np.hypot(*(path[-1] - [4.0, 2.7])) < 0.8
+    assert plan_to_frontier(grid, robot, np.array([4.0, 8.0]),
+                            FrontierParams(min_pocket_area=0.0)) is not None
 
 
 def test_the_frontier_choice_parameters_are_checked():
     with pytest.raises(ParameterError, match="goal_distance"):
         FrontierParams(goal_distance="geodesic")
-    for bad in (0.0, 1.5):
-        with pytest.raises(ParameterError, match="keep_ratio"):
-            FrontierParams(keep_ratio=bad)
+    with pytest.raises(ParameterError, match="min_pocket_area"):
+        FrontierParams(min_pocket_area=-1.0)

@@ -689,9 +689,8 @@ class Explorer:
             if self._path_to_goal:  # (the goal's way found before unreachable: see _way_on)
                 new, vacated = self._plan_to_goal(robot), False
             else:
-                new, vacated = plan_to_frontier_through(
-                    self.grid, robot, self.goal, fp, self._frontier_excluded,
-                    None if path is None else path[-1])
+                new, vacated = plan_to_frontier_through(self.grid, robot, self.goal, fp,
+                                                        self._frontier_excluded)
             self._frontier_planned = time
             if not vacated:
                 self._vacated_since = None

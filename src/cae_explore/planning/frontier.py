@@ -9,16 +9,15 @@ from frontiers alone):
 1. The map is pooled to ``resolution`` cells: a cell is occupied if any of its map cells
    is, unknown if all are, free otherwise; free cells closer than ``robot_radius +
    inflation`` to an occupied cell are not traversable.
-2. Frontier cells are traversable cells with an unknown 4-neighbour.
+2. Frontier cells are traversable cells with an unknown 4-neighbour, in an unknown patch
+   (4-connected) of at least ``min_pocket_area`` or holding the goal.
 3. Dijkstra from the robot's cell over traversable cells (8-connected; a step nearer
    than ``preferred_clearance`` to an occupied cell costs more, so that paths keep to the
    middle of doors and off wall tips); among the reachable frontier cells farther than
    ``min_distance`` from the robot and from every excluded point, the one with the
    least ``path length + goal_weight x distance to the goal`` is chosen, the distance
    measured over the built map, unknown cells passable, as the selection heuristic's
-   (:mod:`.geodesic`; ``goal_distance``). A re-plan keeps to the frontier being
-   followed (any frontier cell within ``exclusion_radius`` of its target) unless another
-   costs less than ``keep_ratio`` times as much.
+   (:mod:`.geodesic`; ``goal_distance``).
 4. With ``through_vacated`` and no frontier reachable, the plan is made once more with
    occupied cells that were free at an earlier scan taken as free: in a building full of
    people those are mostly people seen standing in a passage, or the trace of one walking
@@ -33,7 +32,7 @@ All in the grid's (odom) frame, m.
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.ndimage import distance_transform_edt
+from scipy.ndimage import distance_transform_edt, label
 from scipy.sparse.csgraph import dijkstra
 
 from ..params import check_bool, check_choice, check_int, check_number
@@ -54,10 +53,11 @@ class FrontierParams:
             straight line the unknown patches along the near side of the goal room's
             wall had looked 3 m from the goal in the car park, and the robot followed
             them along the wall, away from the room's door (our choice).
-        keep_ratio: a re-plan leaves the frontier being followed only for one whose cost
-            is below keep_ratio x its own, (0, 1] (1: the cheapest, always). In the car
-            park a re-plan 4 s after the first had turned the robot from the goal room's
-            open side to its closed one for a frontier about as cheap (our choice).
+        min_pocket_area: m^2; an unknown patch smaller than this that does not hold the
+            goal makes no frontier: the inside of a box, whose outline a grazing ray
+            opens for a scan now and then. In a sealed room the robot had driven to
+            and fro for 35 s by a box whose inside came and went as a frontier (our
+            choice).
         min_distance: frontiers nearer the robot than this are not chosen.
         exclusion_radius: frontiers this near an excluded point are not chosen.
         lookahead: the waypoint is this far along the path (the carrot the controller
@@ -98,7 +98,7 @@ class FrontierParams:
     inflation: float = 0.08
     goal_weight: float = 1.0
     goal_distance: str = "map"
-    keep_ratio: float = 0.8
+    min_pocket_area: float = 1.0
     min_distance: float = 1.0
     exclusion_radius: float = 1.5
     lookahead: float = 1.2
@@ -116,35 +116,31 @@ class FrontierParams:
     def __post_init__(self):
         check_bool("frontier.through_vacated", self.through_vacated)
         check_choice("frontier.goal_distance", self.goal_distance, {"map", "straight"})
-        check_number("frontier.keep_ratio", self.keep_ratio, 0, 1, low_open=True)
         check_int("frontier.attempts", self.attempts, 1, 100)
         for name in ("resolution", "robot_radius", "lookahead", "replan_period",
                      "stall_distance", "stall_time"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100, low_open=True)
         for name in ("inflation", "goal_weight", "min_distance", "exclusion_radius",
                      "give_up_after", "vacated_give_up", "carrot_min",
-                     "preferred_clearance", "clearance_weight"):
+                     "preferred_clearance", "clearance_weight", "min_pocket_area"):
             check_number(f"frontier.{name}", getattr(self, name), 0, 100)
 
 
-def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=(),
-                     following=None):
-    """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None;
-    ``following``: the target ``(2,)`` m of the path being followed (see ``keep_ratio``)."""
-    return plan_to_frontier_through(grid, robot_xy, goal_xy, params, excluded, following)[0]
+def plan_to_frontier(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
+    """The path ``(K, 2)`` (first point at the robot, last at the frontier), or None."""
+    return plan_to_frontier_through(grid, robot_xy, goal_xy, params, excluded)[0]
 
 
-def plan_to_frontier_through(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=(),
-                             following=None):
+def plan_to_frontier_through(grid, robot_xy, goal_xy, params=FrontierParams(), excluded=()):
     """``(path, vacated)``: :func:`plan_to_frontier`'s path, and whether it leads through
     once-free occupied cells (step 4)."""
     data = grid.to_msg_data()
-    path = _plan(data, grid, robot_xy, goal_xy, params, excluded, following)
+    path = _plan(data, grid, robot_xy, goal_xy, params, excluded)
     if path is None and params.through_vacated:
         vacated = (data == 100) & grid.was_free
         if vacated.any():
             path = _plan(np.where(vacated, np.int8(0), data), grid, robot_xy, goal_xy, params,
-                         excluded, following)
+                         excluded)
             return path, path is not None
     return path, False
 
@@ -190,13 +186,14 @@ def _traversable(data, grid, params):
     return traversable, unknown, cell_centres(grid.origin, res, ny, nx), res, cost
 
 
-def _plan(data, grid, robot_xy, goal_xy, params, excluded, following=None):
+def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     """Steps 1-3 on the OccupancyGrid-style ``data`` ``(H, W)`` laid out as ``grid``."""
     cells = _traversable(data, grid, params)
     if cells is None:
         return None
     traversable, unknown, centres, res, cost = cells
-    frontier = traversable & _touches(unknown)
+    frontier = traversable & _touches(_without_pockets(unknown, res, grid.origin, goal_xy,
+                                                       params.min_pocket_area))
     start = _nearest_traversable(traversable, centres, robot_xy)
     if start is None or not frontier.any():
         return None
@@ -219,14 +216,7 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded, following=None):
         to_goal = np.where(np.isfinite(over_map), over_map, to_goal + 1e3) \
             if np.isfinite(over_map).any() else to_goal
     cost = lengths[options] + params.goal_weight * to_goal
-    best = int(np.argmin(cost))
-    if following is not None:
-        same = np.hypot(*(xy - following).T) < params.exclusion_radius
-        if same.any():
-            kept = int(np.flatnonzero(same)[np.argmin(cost[same])])
-            if cost[best] >= params.keep_ratio * cost[kept]:
-                best = kept
-    target = options[best]
+    target = options[int(np.argmin(cost))]
     return centres[trace_path(pred, start, target)]
 
 
@@ -288,6 +278,21 @@ def _occupied_near(grid, points, margin):
         return np.zeros((0, 2))
     iy, ix = np.nonzero(grid.logodds[y0:y1, x0:x1] >= grid.params.occupied_logodds)
     return grid.origin + (np.column_stack([ix + x0, iy + y0]) + 0.5) * res
+
+
+def _without_pockets(unknown, res, origin, goal_xy, min_area):
+    """``unknown`` ``(ny, nx)`` without its 4-connected patches smaller than ``min_area``
+    m^2, except the one holding the goal (m, the grid's frame)."""
+    if min_area <= 0.0 or not unknown.any():
+        return unknown
+    labels, count = label(unknown)
+    sizes = np.bincount(labels.ravel(), minlength=count + 1) * res * res
+    keep = sizes >= min_area
+    keep[0] = False  # (the known cells)
+    gx, gy = np.floor((np.asarray(goal_xy) - origin) / res).astype(int)
+    if 0 <= gy < unknown.shape[0] and 0 <= gx < unknown.shape[1]:
+        keep[labels[gy, gx]] = labels[gy, gx] > 0
+    return keep[labels]
 
 
 def _touches(mask):
