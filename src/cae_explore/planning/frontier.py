@@ -210,9 +210,10 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
         return None
     options, xy = options[keep], xy[keep]
     to_goal = np.hypot(*(xy - goal_xy).T)
-    if params.goal_distance == "map":  # (none can reach the goal: straight, as all equal)
+    if params.goal_distance == "map":
         over_map = distances_to_goal(grid, goal_xy, xy, params.resolution,
                                      params.robot_radius + params.inflation)
+        # Those the map cuts off from the goal last; all cut off (a sealed goal): straight.
         to_goal = np.where(np.isfinite(over_map), over_map, to_goal + 1e3) \
             if np.isfinite(over_map).any() else to_goal
     cost = lengths[options] + params.goal_weight * to_goal
