@@ -213,9 +213,9 @@ def _plan(data, grid, robot_xy, goal_xy, params, excluded):
     if params.goal_distance == "map":
         over_map = distances_to_goal(grid, goal_xy, xy, params.resolution,
                                      params.robot_radius + params.inflation)
-        # Those the map cuts off from the goal last; all cut off (a sealed goal): straight.
-        to_goal = np.where(np.isfinite(over_map), over_map, to_goal + 1e3) \
-            if np.isfinite(over_map).any() else to_goal
+        # Those the map cuts off from the goal last, by their straight distance among
+        # themselves (all cut off, a sealed goal: as by a straight line).
+        to_goal = np.where(np.isfinite(over_map), over_map, to_goal + 1e3)
     cost = lengths[options] + params.goal_weight * to_goal
     target = options[int(np.argmin(cost))]
     return centres[trace_path(pred, start, target)]
