@@ -31,7 +31,7 @@ class DriverParams:
     or the goal's direction outside the laser's field (turning shows it). The shipped
     actor hardly turns toward a goal on the side of a wall: with a wall 3 m to its left
     and a goal 45-150 deg to the left it turns at 0.14-0.3 rad/s at full speed, and in
-    the car park it drove 7 m away from a waypoint 100 deg to its left. Turning toward a
+    the car park it drove 6.6 m away from a waypoint 100 deg to its left. Turning toward a
     goal behind a car, without the lane check, the robot and the actor turned it to and
     fro for 17 s (our choice).
     robot_radius (m): the lane's half width."""
