@@ -135,7 +135,9 @@ progress:                   # the stall watch: no progress for window s takes th
   cost_step: 0.5            # m the best candidate's cost (without its robot distance) must fall
 # selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8,
-#             distance: map, map_cell: 0.2, map_clearance: 0.257, unreachable_cost: 100.0}
+#             distance: map, robot_distance: map, map_cell: 0.2, map_clearance: 0.257,
+#             unreachable_cost: 100.0}
 #   (by default each method uses its own heuristic; distance: map measures cae's
 #   candidate-goal distance as the shortest path over the built map, unknown space
-#   passable; straight: a straight line)
+#   passable; straight: a straight line; robot_distance: map measures the robot-candidate
+#   distance over the map too)

@@ -9,6 +9,10 @@ turn_in_place_above: 1.5707963267948966  # rad: a goal beyond this bearing is tu
 turn_in_place_until: 0.5  # rad: ... until its bearing is within this, (0, turn_in_place_above]
 turn_in_place_clear: 1.5  # m: ... only with no laser hit nearer in the robot-wide lane
                           #   toward it (or beyond the laser's field), [0, 100]
+stuck_speed: 0.05         # m/s: an actor driving slower than this ... [0, 10]
+stuck_after: 3.0          # s: ... this long is taken over (the goal pursued) (0: never), [0, 1e6]
+stuck_clear: 0.8          # m: ... while the robot-wide lane toward the goal is free this far,
+                          #   [0, 100]
 max_odom_jump: 1.0        # m: odometry moving farther in one message is refused, (0, 1000]
 odom_settle_time: 1.0     # s (wall clock) the odometry after a refused jump must agree with
                           #   itself before it is taken as the new stream, [0, 60]

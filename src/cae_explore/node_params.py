@@ -148,6 +148,9 @@ class PolicyNodeParams:
             turned to on the spot until within the second (:class:`DriverParams`).
         turn_in_place_clear: m; ... only with no laser hit nearer in the robot-wide lane
             toward it.
+        stuck_speed, stuck_after, stuck_clear: m/s, s, m; an actor slower than the first
+            for the second is taken over (the goal pursued) while the robot-wide lane
+            toward the goal is free for the third (0 s: never).
         max_odom_jump: m; odometry moving farther in one message is refused.
         odom_settle_time, max_no_return_time: s (wall clock), as the explorer's.
         laser_mount: ``parameters`` (the robot description's laser_*) or ``tf``.
@@ -178,6 +181,9 @@ class PolicyNodeParams:
     turn_in_place_above: float = DriverParams.turn_in_place_above
     turn_in_place_until: float = DriverParams.turn_in_place_until
     turn_in_place_clear: float = DriverParams.turn_in_place_clear
+    stuck_speed: float = DriverParams.stuck_speed
+    stuck_after: float = DriverParams.stuck_after
+    stuck_clear: float = DriverParams.stuck_clear
     max_odom_jump: float = 1.0
     odom_settle_time: float = 1.0
     max_no_return_time: float = ScanHealthParams.max_no_return_time
@@ -218,7 +224,10 @@ class PolicyNodeParams:
                                       goal_tolerance=self.goal_tolerance,
                                       turn_in_place_above=self.turn_in_place_above,
                                       turn_in_place_until=self.turn_in_place_until,
-                                      turn_in_place_clear=self.turn_in_place_clear)
+                                      turn_in_place_clear=self.turn_in_place_clear,
+                                      stuck_speed=self.stuck_speed,
+                                      stuck_after=self.stuck_after,
+                                      stuck_clear=self.stuck_clear)
 
     def safety(self, robot):
         """The :class:`SafetyParams` for ``robot``."""

@@ -87,6 +87,26 @@ def test_a_goal_far_in_unknown_space_gets_the_distances_of_a_raster_that_holds_i
     assert to_goal[reached] == pytest.approx(best[reached], abs=1e-9)
 
 
+def test_a_wall_between_the_robot_and_a_candidate_costs_the_way_round_to_it():
+    walls = np.zeros((100, 100), bool)
+    walls[50, 0:80] = True                     # a wall at y = 5 m from x = 0 to 8 m
+    walls[:, 0] = True
+    grid = grid_with_walls(walls)
+    robot, goal = np.array([5.0, 2.0]), np.array([6.0, 9.0])
+    # (3, 6): just behind the wall, 4.5 m from the robot in a line, about 9.9 m round the
+    # wall's end; (9, 4): as near in a line and on the robot's side.
+    points = np.array([[3.0, 6.0], [9.0, 4.0]])
+    straight = candidate_costs(SelectionParams(robot_distance="straight", w_unknown=0.0),
+                               _store(points), np.arange(2), robot, goal, grid)
+    over_map = candidate_costs(SelectionParams(robot_distance="map", w_unknown=0.0),
+                               _store(points), np.arange(2), robot, goal, grid)
+    assert straight[0] < straight[1]           # by a straight line the one behind the wall
+    assert over_map[1] < over_map[0]           # over the map the one that can be driven to
+    way_round = np.hypot(8.3 - 5.0, 5.0 - 2.0) + np.hypot(8.3 - 3.0, 6.0 - 5.0)
+    extra = SelectionParams().w_robot * (way_round - np.hypot(2.0, 4.0))
+    assert over_map[0] - straight[0] > 0.9 * extra
+
+
 def test_a_candidate_sealed_off_by_walls_is_unreachable_and_costs_extra():
     walls = np.zeros((100, 100), bool)
     walls[60, 60:91] = walls[90, 60:91] = walls[60:91, 60] = walls[60:91, 90] = True  # a box
@@ -105,6 +125,8 @@ def test_a_candidate_sealed_off_by_walls_is_unreachable_and_costs_extra():
 def test_selection_distance_parameters_are_checked():
     with pytest.raises(ParameterError, match="selection.distance"):
         SelectionParams(distance="manhattan")
+    with pytest.raises(ParameterError, match="selection.robot_distance"):
+        SelectionParams(robot_distance="manhattan")
     with pytest.raises(ParameterError, match="selection.map_cell"):
         SelectionParams(map_cell=0.0)
     with pytest.raises(ParameterError, match="selection.unreachable_cost"):

@@ -48,11 +48,13 @@ def test_a_non_finite_action_is_a_stop_not_full_speed():
 
 
 def test_a_slower_robot_than_the_models_is_held_to_its_own_limits():
-    d = PolicyDriver(ConstantActor([1.0, 1.0]), DriverParams(v_max=0.2, w_max=0.5))
+    d = PolicyDriver(ConstantActor([1.0, 1.0]),  # (the pose given stands: never taken over)
+                     DriverParams(v_max=0.2, w_max=0.5, stuck_after=0.0))
     for k in range(40):  # the model asks for its full 0.5 m/s and 1 rad/s
         v, w = d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (5, 0))
     assert (v, w) == (0.2, 0.5)
-    d = PolicyDriver(ConstantActor([-1.0, -1.0]), DriverParams(v_max=0.2, w_max=0.5))
+    d = PolicyDriver(ConstantActor([-1.0, -1.0]),
+                     DriverParams(v_max=0.2, w_max=0.5, stuck_after=0.0))
     for k in range(40):
         v, w = d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (5, 0))
     assert w == -0.5 and 0.0 <= v <= 0.2
@@ -135,3 +137,43 @@ def test_no_turn_on_the_spot_toward_a_goal_whose_way_the_scan_shows_blocked():
         d = PolicyDriver(ConstantActor([1.0, -1.0]))
         d.command(0.0, beams, 0.0, (0, 0, 0), 0.0, goal)
         assert d.turning is turns
+
+
+def test_a_robot_standing_before_an_open_way_is_driven_on_then_handed_back_to_the_actor():
+    d = PolicyDriver(ConstantActor([-1.0, 0.0]), DriverParams(a_max=100.0, alpha_max=100.0))
+    goal, t = (3.0, 0.3), 0.0
+    while t < DriverParams().stuck_after - 0.05:  # the actor's own stop, for stuck_after s
+        assert d.command(t, BEAMS, t, (0, 0, 0), t, goal) == (0.0, 0.0)
+        t += 0.1
+    t += 0.1
+    v, w = d.command(t, BEAMS, t, (0, 0, 0), t, goal)
+    assert d.unsticking is not None and v > 0.4 and 0.0 < w < 0.5  # on toward the goal
+    t += 0.1
+    assert d.command(t, BEAMS, t, (0.5, 0, 0), t, goal)[0] > 0.4  # 0.5 m on: still
+    t += 0.1
+    assert d.command(t, BEAMS, t, (0.9, 0, 0), t, goal) == (0.0, 0.0)  # 0.9 m: the actor's
+    assert d.unsticking is None
+
+
+def test_no_take_over_when_switched_off_or_with_the_way_to_the_goal_blocked():
+    ranges = np.where(np.abs(np.radians(np.arange(-90, 91))) < 0.3, 0.6, 3.0)  # a box ahead
+    boxed = check_scan(-math.pi / 2, math.pi / 180, 0.05, 5.6, ranges, math.pi / 2)
+    for params, beams in ((DriverParams(stuck_after=0.0), BEAMS), (DriverParams(), boxed)):
+        d = PolicyDriver(ConstantActor([-1.0, 0.0]), params)
+        for k in range(60):
+            assert d.command(0.1 * k, beams, 0.1 * k, (0, 0, 0), 0.1 * k, (3.0, 0.3)) == (0, 0)
+        assert d.unsticking is None
+    for bad in (dict(stuck_speed=-0.1), dict(stuck_after=-1.0), dict(stuck_clear=-1.0)):
+        with pytest.raises(ParameterError, match="stuck"):
+            DriverParams(**bad)
+
+
+def test_a_new_goal_gives_the_actor_its_own_try_first():
+    d = PolicyDriver(ConstantActor([-1.0, 0.0]))
+    for k in range(25):  # 2.5 s before one goal, then another 2 m away for 2.5 s more
+        d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (3.0, 0.3))
+    for k in range(25, 50):
+        assert d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (3.0, 2.3)) == (0, 0)
+    for k in range(50, 62):  # stuck_after s before the new goal: taken over
+        d.command(0.1 * k, BEAMS, 0.1 * k, (0, 0, 0), 0.1 * k, (3.0, 2.3))
+    assert d.unsticking is not None

@@ -9,10 +9,13 @@ Two heuristics:
   and do not send the robot back where it was. With ``distance = "map"`` d(c, goal) is the
   shortest path over the built map, unknown space passable (:mod:`.geodesic`), so a
   candidate behind a wall seen so far, or at the mouth of a dead end, costs what the way
-  round costs; ``"straight"``: a straight line. d(robot, c) is always straight: a
-  candidate is made in the robot's line of sight (measuring it over the map too cost a
-  second Dijkstra, and over 30 trials it was not clearly better: car park
-  93.8 m against 102.6 m, cafeteria 9/10 against 8/10 reached, the corridor the same).
+  round costs; ``"straight"``: a straight line. With ``robot_distance = "map"``
+  d(robot, c) is measured over the map as well (a second Dijkstra, from the robot): a
+  candidate made through a gap stays in the store after the robot has driven on, and by
+  a straight line one behind a row of parked cars had looked 10 m away when the way round
+  was 14 m; the robot turned toward the cars and dithered for 20 s. Over the car park's
+  seeds 0-14 the mean distance fell from 84.3 m to 77.4 m; the corridor's and the
+  cafeteria's seeds 0-4 and the suite's reachable pairs drove the same.
 * ``gdae``: GDAE / IDLE's published form,
   ``tanh(exp((d_rc/l1)^2) / exp((l2/l1)^2)) l2 + d_cg + min(50, exp(mean map value))``
   over a 15 x 15 cell window, with map values unknown 0, free 1, obstacle 5.
@@ -43,6 +46,8 @@ class SelectionParams:
         switch_ratio: a new candidate replaces the current waypoint only if its cost is
             below switch_ratio x the current one (hysteresis), (0, 1].
         distance: ``map`` or ``straight``, how cae measures d(c, goal).
+        robot_distance: ``map`` or ``straight``, how cae measures d(robot, c) (our
+            choice, see above).
         map_cell: planning cell of the map distances, m.
         map_clearance: cells nearer an obstacle than this are not passable, m (the robot
             radius 0.177 plus 0.08, as the frontier planner's).
@@ -61,6 +66,7 @@ class SelectionParams:
     l2: float = 10.0
     switch_ratio: float = 0.8
     distance: str = "map"
+    robot_distance: str = "map"
     map_cell: float = 0.2
     map_clearance: float = 0.257
     unreachable_cost: float = 100.0
@@ -68,6 +74,7 @@ class SelectionParams:
     def __post_init__(self):
         check_choice("selection.heuristic", self.heuristic, {"cae", "gdae"})
         check_choice("selection.distance", self.distance, {"map", "straight"})
+        check_choice("selection.robot_distance", self.robot_distance, {"map", "straight"})
         check_number("selection.map_cell", self.map_cell, 0.01, 5, "m")
         check_number("selection.map_clearance", self.map_clearance, 0, 5, "m")
         check_number("selection.unreachable_cost", self.unreachable_cost, 0, 1e6, "m")
@@ -134,6 +141,10 @@ def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=(), detail
         if detail:
             over_map, to_goal = over_map[:-1], float(over_map[-1])
         d_cg = np.where(np.isfinite(over_map), over_map, d_cg + params.unreachable_cost)
+        if params.robot_distance == "map":
+            from_robot = distances_to_goal(grid, robot_xy, c, params.map_cell,
+                                           params.map_clearance)
+            d_rc = np.where(np.isfinite(from_robot), from_robot, d_rc)  # (costed goal-side)
     near = params.w_robot * d_rc
     cost = d_cg + near
     if grid is not None:

@@ -3,19 +3,26 @@
 The policy node calls :meth:`PolicyDriver.command` once per scan. It returns zero when
 there is no goal, when the scan or odometry is older than ``stale_after``, or when the
 goal is reached; a turn on the spot toward a goal that lies behind the robot's side
-(``turn_in_place_above``); otherwise the actor's action, scaled, limited to the robot's speeds and
-to its accelerations since the last command, and never NaN or infinite (an actor's
-non-finite action is a stop, not a clipped speed).
+(``turn_in_place_above``); the go-to-point controller's command where the actor has stood
+still too long (``stuck_after``); otherwise the actor's action, scaled, limited to the
+robot's speeds and to its accelerations since the last command, and never NaN or infinite
+(an actor's non-finite action is a stop, not a clipped speed).
 """
 import math
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..frames import to_local
 from ..params import check_number
+from ..planning.controller import GoToPointParams, pursue
 from ..robot import TURTLEBOT2
 from .observation import MotionCue, observe, scale_action
+
+
+STUCK_GOAL_MOVE = 0.5  # m a goal may move (a frontier path's carrot, re-planned) and still
+# be the one the actor stood before (our choice)
 
 
 @dataclass(frozen=True)
@@ -34,7 +41,21 @@ class DriverParams:
     the car park it drove 6.6 m away from a waypoint 100 deg to its left. Turning toward a
     goal behind a car, without the lane check, the robot and the actor turned it to and
     fro for 17 s (our choice).
-    robot_radius (m): the lane's half width."""
+    robot_radius (m): the lane's half width.
+
+    stuck_speed (m/s), stuck_after (s), stuck_clear (m): when the robot has stayed within
+    ``stuck_speed x stuck_after`` of where it is for the last ``stuck_after`` s (0: never),
+    not turning on the spot and with the same goal (a new one restarts the count: in the
+    TurtleBot3 world a goal that had just come behind the robot was pursued at once, into
+    the pillars), and the robot-wide lane toward the goal is free for
+    ``stuck_clear`` (or to the goal), the driver pursues the goal itself
+    (:func:`~cae_explore.planning.controller.pursue`, within the actor's speed limits)
+    until the robot is ``stuck_clear`` from where that began or the lane is blocked; then
+    the actor drives again. Among the TurtleBot3 world's pillars the shipped actor stood
+    for 14 s at 0.00-0.01 m/s, a goal 3.2 m ahead in plain sight and 0.5 rad off its
+    heading. Steering instead to any free heading, as the go-to-point controller does,
+    turned the Dijkstra baseline away from its path between two pillars, and it timed
+    out (our choice)."""
 
     stale_after: float = 0.5
     goal_tolerance: float = 0.3
@@ -42,6 +63,9 @@ class DriverParams:
     turn_in_place_until: float = 0.5
     turn_in_place_clear: float = 1.5
     robot_radius: float = TURTLEBOT2.radius
+    stuck_speed: float = 0.05
+    stuck_after: float = 3.0
+    stuck_clear: float = 0.8
     v_max: float = TURTLEBOT2.v_max
     w_max: float = TURTLEBOT2.w_max
     a_max: float = TURTLEBOT2.a_max
@@ -66,6 +90,9 @@ class DriverParams:
                      self.turn_in_place_above, "rad", low_open=True)
         check_number("policy.turn_in_place_clear", self.turn_in_place_clear, 0, 100, "m")
         check_number("policy.robot_radius", self.robot_radius, 0, 10, "m", low_open=True)
+        check_number("policy.stuck_speed", self.stuck_speed, 0, 10, "m/s")
+        check_number("policy.stuck_after", self.stuck_after, 0, 1e6, "s")
+        check_number("policy.stuck_clear", self.stuck_clear, 0, 100, "m")
 
 
 class PolicyDriver:
@@ -76,6 +103,11 @@ class PolicyDriver:
         self.previous = (0.0, 0.0)
         self.sent_at = None
         self.turning = False  # turning on the spot toward a goal behind the robot's side
+        self.unsticking = None  # (x, y) m where the driver began to pursue the goal in
+        # the actor's stead (stuck_after), or None
+        self._track = deque()  # (time s, x, y, goal x, goal y m) over the last stuck_after s
+        self._pursuit = GoToPointParams(v_max=min(params.v_max, actor.observation.v_max),
+                                        w_max=min(params.w_max, actor.observation.w_max))
         self.motion = MotionCue(actor.observation)  # earlier scans' bins (motion_cue only)
 
     def command(self, now, beams, scan_time, pose, odom_time, goal_xy, people=None):
@@ -94,6 +126,8 @@ class PolicyDriver:
         bearing = math.atan2(local[1], local[0])
         self.turning = self._turn_to(beams, local, bearing)
         if self.turning:
+            self._track.clear()  # (turning on the spot is no wedge)
+            self.unsticking = None
             rate = min(p.w_max, self.actor.observation.w_max)  # (the actor's own turn rate)
             return self._send(now, 0.0, math.copysign(rate, bearing), hard_stop=False)
         obs = observe(beams, local, self.previous,
@@ -103,6 +137,8 @@ class PolicyDriver:
         if not np.all(np.isfinite(action)):  # scaling would clip NaN into a speed: stop
             return self._send(now, 0.0, 0.0, hard_stop=True)
         v, w = scale_action(action, self.actor.observation)
+        if self._unstick(now, pose, goal_xy, beams, local, bearing):
+            v, w = pursue(self._pursuit, pose, goal_xy)
         return self._send(now, v, w, hard_stop=False)
 
     def _turn_to(self, beams, local, bearing):
@@ -113,11 +149,47 @@ class PolicyDriver:
             return False
         if not len(beams.angle) or not beams.angle[0] <= bearing <= beams.angle[-1]:
             return True  # (out of the laser's field: turning shows it)
+        return self._lane_free(beams, local, bearing, p.turn_in_place_clear)
+
+    def _unstick(self, now, pose, goal_xy, beams, local, bearing):
+        """Whether the driver pursues the goal in the actor's stead now: from when the robot
+        has stayed within ``stuck_speed x stuck_after`` m of where it is for the last
+        ``stuck_after`` s with the same goal (within ``STUCK_GOAL_MOVE``), until it has
+        come ``stuck_clear`` m from there or the lane toward the goal is blocked (see
+        :class:`DriverParams`)."""
+        p, track = self.params, self._track
+        if p.stuck_after <= 0.0:
+            return False
+        if self.unsticking is not None:
+            if (math.hypot(pose[0] - self.unsticking[0], pose[1] - self.unsticking[1])
+                    < p.stuck_clear and self._lane_free(beams, local, bearing, p.stuck_clear)):
+                return True
+            self.unsticking = None
+            track.clear()  # (a new window: the actor drives on from here)
+        if track and math.hypot(goal_xy[0] - track[-1][3], goal_xy[1] - track[-1][4]) > \
+                STUCK_GOAL_MOVE:
+            track.clear()  # (a new goal: the actor's own try at it first)
+        track.append((now, pose[0], pose[1], goal_xy[0], goal_xy[1]))
+        while len(track) > 1 and now - track[1][0] >= p.stuck_after:
+            track.popleft()  # (the first kept: the latest at least stuck_after old)
+        if now - track[0][0] < p.stuck_after:
+            return False
+        reach = max(math.hypot(x - pose[0], y - pose[1]) for _, x, y, _, _ in track)
+        if reach >= p.stuck_speed * p.stuck_after or \
+                not self._lane_free(beams, local, bearing, p.stuck_clear):
+            return False
+        self.unsticking = (pose[0], pose[1])
+        return True
+
+    def _lane_free(self, beams, local, bearing, clear):
+        """Whether no laser hit lies in the robot-wide lane toward the goal at ``local``
+        (robot frame, m; ``bearing`` rad) nearer than ``clear`` m or the goal."""
         hits = beams.points()
         along = hits[:, 0] * math.cos(bearing) + hits[:, 1] * math.sin(bearing)
         across = hits[:, 1] * math.cos(bearing) - hits[:, 0] * math.sin(bearing)
-        reach = min(p.turn_in_place_clear, math.hypot(local[0], local[1]))
-        return not np.any((along > 0.0) & (along < reach) & (np.abs(across) < p.robot_radius))
+        reach = min(clear, math.hypot(local[0], local[1]))
+        return not np.any((along > 0.0) & (along < reach)
+                          & (np.abs(across) < self.params.robot_radius))
 
     def _send(self, now, v, w, hard_stop):
         p = self.params

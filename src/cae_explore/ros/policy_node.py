@@ -124,6 +124,10 @@ class PolicyNode:
                 v, w = self._command(now, beams)
             reason = self.safety.last_reason
             shielded = self.shield.last_reason
+            unsticking = self.driver.unsticking is not None
+        if unsticking:
+            rospy.loginfo_throttle(5.0, "cae_policy: the robot stood still: driving on "
+                                   "toward the goal in the policy's stead")
         if reason in ("blocked", "not finite"):  # (stale is the watchdog's to report)
             rospy.logwarn_throttle(5.0, "cae_policy: safety layer: %s" % reason)
         if shielded is not None:
