@@ -50,6 +50,8 @@ back_off_distance: 2.0      # m back along the robot's track: the recovery ladde
 map_update_distance: 0.0    # m moved since the last map update that triggers one
 map_update_angle: 0.0       # rad turned since then that triggers one
 map_update_period: 0.0      # s since then that triggers one (0, 0, 0: every scan)
+known_way_ratio: 1.5        # CAE drives the goal's known way once its cell is known free
+                            #   and that way is at most this x the map distance (0: never), [0, 100]
 clusters:
   fov_deg: 180.0            # frontal field for candidates, deg
   bin_deg: 1.0              # canonical bin width, deg
@@ -133,7 +135,7 @@ progress:                   # the stall watch: no progress for window s takes th
   distance_step: 0.5        # m the map distance to the goal (or a frontier's path) must shrink
   area_step: 2.0            # m^2 the known area must grow
   cost_step: 0.5            # m the best candidate's cost (without its robot distance) must fall
-# selection: {heuristic: cae, w_robot: 0.5, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
+# selection: {heuristic: cae, w_robot: 1.0, w_unknown: 3.0, window: 1.5, visited_penalty: 4.0,
 #             failed_penalty: 30.0, penalty_sigma: 1.5, l1: 5.0, l2: 10.0, switch_ratio: 0.8,
 #             distance: map, robot_distance: map, map_cell: 0.2, map_clearance: 0.257,
 #             unreachable_cost: 100.0}

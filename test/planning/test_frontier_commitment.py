@@ -16,7 +16,7 @@ import pytest
 
 from cae_explore.mapping import GridParams, OccupancyGrid
 from cae_explore.perception import check_scan
-from cae_explore.planning import Explorer, ExplorerParams
+from cae_explore.planning import Explorer, ExplorerParams, SelectionParams
 from cae_explore.planning.frontier import plan_to_frontier
 
 ROBOT, GOAL = np.array([3.0, 2.0]), np.array([7.0, 20.0])
@@ -39,9 +39,9 @@ def l_bend_grid(closed=False):
     return grid
 
 
-def following_a_frontier(candidate_xy, closed=False):
+def following_a_frontier(candidate_xy, closed=False, params=ExplorerParams()):
     """An explorer following a path to the bend's frontier, one candidate open."""
-    explorer = Explorer(GOAL, ExplorerParams())
+    explorer = Explorer(GOAL, params)
     explorer.grid = l_bend_grid()
     path = plan_to_frontier(explorer.grid, ROBOT, GOAL, explorer.params.frontier)
     assert path is not None and path[-1][1] > 5.5
@@ -69,7 +69,11 @@ def test_a_candidate_back_down_the_corridor_does_not_take_the_robot_off_the_fron
 
 
 def test_a_clearly_cheaper_candidate_takes_the_robot_off_the_frontier():
-    explorer = following_a_frontier([7.0, 10.0])  # up the bend, 4 m nearer the goal
+    # Up the bend, 4 m nearer the goal; by the default weights (the robot's way counted in
+    # full) no candidate on the frontier's own way is clearly cheaper than it, so with the
+    # robot's way counted at half.
+    explorer = following_a_frontier([7.0, 10.0], params=ExplorerParams(
+        selection=SelectionParams(w_robot=0.5)))
     candidate = int(explorer.store.ids[-1])
     decision = explorer.update(10.0, (*ROBOT, 0.0), scan())
     assert decision.state == "drive" and explorer.waypoint_id == candidate
@@ -201,8 +205,10 @@ def test_with_the_goal_cut_off_the_frontier_is_followed_over_a_candidate_on_the_
 def test_a_ranking_that_finds_the_way_again_brings_back_the_candidates():
     """Following the frontier while the goal was cut off, the periodic check ranks the
     candidates for the map's verdict instead of weighing them; once a ranking finds a way
-    (the bend's unknown end is open), a clearly cheaper candidate wins as before."""
-    explorer = following_a_frontier([7.0, 10.0])
+    (the bend's unknown end is open), a clearly cheaper candidate wins as before (with
+    the robot's way at half weight, as in the test above)."""
+    explorer = following_a_frontier([7.0, 10.0], params=ExplorerParams(
+        selection=SelectionParams(w_robot=0.5)))
     explorer._sealed_since = 0.0
     decision = explorer.update(10.0, (*ROBOT, 0.0), scan())  # the check is due
     assert decision.state == "frontier" and explorer.frontier_path is not None

@@ -95,6 +95,12 @@ class ExplorerParams:
             cafeteria trial ~25% faster but changed the exploration (the selection reads
             the map), for the worse in 2 of 5 cafeteria runs; for lasers much faster
             than 10 Hz.
+        known_way_ratio: CAE drives the goal's own way over the known free cells of the
+            built map (the frontier planner's traversable cells) once the goal's cell is
+            known free and that way is at most this times the map distance to the goal
+            with unknown cells passable (0: never), instead of choosing among the
+            candidates: in the TurtleBot3 world, all of it mapped, the candidates left had
+            led the robot round the pillars away from a goal 2.5 m off (our choice).
     """
 
     method: str = "cae"
@@ -113,6 +119,7 @@ class ExplorerParams:
     map_update_distance: float = 0.0
     map_update_angle: float = 0.0
     map_update_period: float = 0.0
+    known_way_ratio: float = 1.5
     clusters: ClusterParams = field(default_factory=ClusterParams)
     poi: PoiParams = field(default_factory=PoiParams)
     store: StoreParams = field(default_factory=StoreParams)
@@ -132,6 +139,7 @@ class ExplorerParams:
         check_number("explorer.map_update_distance", self.map_update_distance, 0, 10, "m")
         check_number("explorer.map_update_angle", self.map_update_angle, 0, math.pi, "rad")
         check_number("explorer.map_update_period", self.map_update_period, 0, 60, "s")
+        check_number("explorer.known_way_ratio", self.known_way_ratio, 0, 100)
         if self.selection is None:  # each method uses its own heuristic unless told
             heuristic = "gdae" if self.method == "gdae" else "cae"  # (frontier: unused)
             object.__setattr__(self, "selection", SelectionParams(heuristic=heuristic))
@@ -608,12 +616,38 @@ class Explorer:
                 self.state, self._look_started, self._looked = LOOK_AROUND, time, True
             return
         idx, costs = self.open_costs(robot)
+        if self._known_way_to_goal(time, robot):
+            return
         k = int(np.argmin(costs))
         if self._frontier_instead(time, robot, k):
             return
         best = idx[k]
         self.waypoint, self.waypoint_id = self.store.xy[best].copy(), int(self.store.ids[best])
         self._begin_drive(time)
+
+    def _known_way_to_goal(self, time, robot):
+        """Whether the goal's way over the known free cells is followed from now on
+        instead of a candidate (``known_way_ratio``; CAE only). Asked only with the
+        goal's own cell known free, as the plan costs a Dijkstra over the map."""
+        p = self.params
+        if p.method != "cae" or p.known_way_ratio <= 0.0 or not self._goal_known_free():
+            return False
+        path = self._plan_to_goal(robot)
+        if path is None or len(path) < 2:
+            return False
+        length = float(np.hypot(*np.diff(path, axis=0).T).sum())
+        if length > p.known_way_ratio * self._costs_memo[2].to_goal:  # (just ranked)
+            return False
+        self.state, self.waypoint_id = FRONTIER, None
+        self._follow_path(time, robot, path, to_goal=True)
+        return True
+
+    def _goal_known_free(self):
+        """Whether the map cell holding the goal is known and free."""
+        data, grid = self.grid.to_msg_data(), self.grid
+        ix, iy = np.floor((self.goal - grid.origin) / grid.resolution).astype(int)
+        return bool(0 <= iy < data.shape[0] and 0 <= ix < data.shape[1]
+                    and data[iy, ix] == 0)
 
     def _frontier_instead(self, time, robot, best):
         """Whether the best frontier of the built map is followed instead of the best

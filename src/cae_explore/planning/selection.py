@@ -37,7 +37,10 @@ from .store import FAILED, VISITED
 class SelectionParams:
     """Attributes:
         heuristic: ``cae`` or ``gdae``.
-        w_robot: weight of the robot-candidate distance (cae).
+        w_robot: weight of the robot-candidate distance (cae). 1: with both distances
+            over the map, a candidate costs the length of the way through it (our choice;
+            over the car park's seeds 0-14, 74.7 m at 1 against 79.6 m at 0.5, the way
+            to the goal room crossing the rows of cars earlier).
         w_unknown: bonus (m) for a window round the candidate that is all unknown (cae).
         window: half-width of the map window round a candidate, m.
         visited_penalty, failed_penalty: height of the bump at a visited / failed place, m.
@@ -56,7 +59,7 @@ class SelectionParams:
     """
 
     heuristic: str = "cae"
-    w_robot: float = 0.5
+    w_robot: float = 1.0
     w_unknown: float = 3.0
     window: float = 1.5
     visited_penalty: float = 4.0
