@@ -5,7 +5,7 @@ import pytest
 from cae_explore.errors import ParameterError
 from cae_explore.mapping import GridParams, OccupancyGrid
 from cae_explore.planning import CandidateStore, SelectionParams, candidate_costs
-from cae_explore.planning.geodesic import distances_to_goal
+from cae_explore.planning.geodesic import distances_to_goal, map_distances
 
 
 def grid_with_walls(walls):
@@ -138,3 +138,14 @@ def _store(points):
     store.add(points, 0, 0.0)
     assert len(store) == len(points)
     return store
+
+
+def test_distances_from_two_sources_at_once_equal_one_source_at_a_time():
+    walls = np.zeros((100, 100), bool)
+    walls[50, 0:80] = True
+    grid = grid_with_walls(walls)
+    points = np.array([[3.0, 6.0], [9.0, 4.0], [1.0, 9.5]])
+    sources = np.array([[6.0, 9.0], [5.0, 2.0], [30.0, 40.0]])  # the last off the map
+    both = map_distances(grid, sources, points, 0.2, 0.25)
+    for k, source in enumerate(sources):
+        assert both[k] == pytest.approx(distances_to_goal(grid, source, points, 0.2, 0.25))

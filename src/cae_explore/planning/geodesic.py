@@ -35,9 +35,20 @@ def distances_to_goal(grid, goal_xy, points_xy, cell, clearance):
     Returns:
         ``(P,)`` m; ``inf`` where no path reaches.
     """
+    return map_distances(grid, [goal_xy], points_xy, cell, clearance)[0]
+
+
+def map_distances(grid, sources_xy, points_xy, cell, clearance):
+    """:func:`distances_to_goal` from each of several sources (the goal, the robot) at
+    once: one pooled raster and graph, one Dijkstra per source.
+
+    Returns:
+        ``(S, P)`` m for ``S`` sources ``(S, 2)`` and ``P`` points ``(P, 2)``.
+    """
+    sources = np.asarray(sources_xy, np.float64).reshape(-1, 2)
     points = np.asarray(points_xy, np.float64).reshape(-1, 2)
     if len(points) == 0:
-        return np.zeros(0)
+        return np.zeros((len(sources), 0))
     factor = max(1, int(round(cell / grid.resolution)))
     pooled = pool_blocks(grid.to_msg_data(), factor)
     res = grid.resolution * factor
@@ -55,27 +66,32 @@ def distances_to_goal(grid, goal_xy, points_xy, cell, clearance):
     dy, dx = np.mgrid[-reach:reach + 1, -reach:reach + 1]
     disk = np.hypot(dx, dy) * res <= clearance
     passable = ~binary_dilation(occupied, disk)
-    gx, gy = _cell(goal_xy, origin, res)
-    if 0 <= gx < nx and 0 <= gy < ny:
-        passable[gy, gx] = True  # where the paths start, blocked or not (a goal by a wall)
-        lengths = dijkstra(grid_graph(passable, res), directed=False, indices=gy * nx + gx)
-    else:
-        edge = np.zeros_like(passable)
-        edge[[0, -1], :] = edge[:, [0, -1]] = True
-        ey, ex = np.nonzero(edge & passable)
-        run_x, run_y = np.abs(ex - gx), np.abs(ey - gy)
-        octile = res * (np.abs(run_x - run_y) + np.sqrt(2.0) * np.minimum(run_x, run_y))
-        source = nx * ny  # a node of its own, joined to the edge cells
-        joins = (np.full(len(ey), source), ey * nx + ex, octile)
-        lengths = dijkstra(grid_graph(passable, res, extra_edges=joins), directed=False,
-                           indices=source)
+    edge = np.zeros_like(passable)
+    edge[[0, -1], :] = edge[:, [0, -1]] = True
+    ey, ex = np.nonzero(edge & passable)
+    nodes, joins = [], ([], [], [])
+    for sx, sy in zip(*_cell(sources, origin, res)):
+        if 0 <= sx < nx and 0 <= sy < ny:
+            passable[sy, sx] = True  # where the paths start, blocked or not (by a wall)
+            nodes.append(sy * nx + sx)
+        else:  # a node of its own, joined to the edge cells by the octile distance
+            run_x, run_y = np.abs(ex - sx), np.abs(ey - sy)
+            node = nx * ny + len(nodes)
+            nodes.append(node)
+            joins[0].append(np.full(len(ey), node))
+            joins[1].append(ey * nx + ex)
+            joins[2].append(res * (np.abs(run_x - run_y)
+                                   + np.sqrt(2.0) * np.minimum(run_x, run_y)))
+    extra = tuple(np.concatenate(j) for j in joins) if joins[0] else None
+    lengths = dijkstra(grid_graph(passable, res, extra_edges=extra), directed=False,
+                       indices=nodes).reshape(len(nodes), -1)
     ix, iy = _cell(points, origin, res)
-    own = lengths[iy * nx + ix]
-    best = np.full(len(points), np.inf)
+    own = lengths[:, iy * nx + ix]
+    best = np.full(own.shape, np.inf)
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
             jx, jy = np.clip(ix + dx, 0, nx - 1), np.clip(iy + dy, 0, ny - 1)
-            best = np.minimum(best, lengths[jy * nx + jx])
+            best = np.minimum(best, lengths[:, jy * nx + jx])
     return np.where(np.isfinite(own), own, best)
 
 

@@ -29,7 +29,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..params import check_choice, check_number
-from .geodesic import distances_to_goal
+from .geodesic import map_distances
 from .store import FAILED, VISITED
 
 
@@ -138,16 +138,16 @@ def point_costs(params, xy, store, robot_xy, goal_xy, grid, blacklist=(), detail
         cost = near + d_cg + info
         return Ranking(cost, near, to_goal) if detail else cost
     if params.distance == "map" and grid is not None:
-        # (The robot's own distance from the same Dijkstra, when asked.)
+        # (The robot's own distance from the same Dijkstra, when asked; the robot's
+        # distances from a second source on the same raster.)
         asked = np.vstack([c, np.reshape(robot_xy, (1, 2))]) if detail else c
-        over_map = distances_to_goal(grid, goal_xy, asked, params.map_cell, params.map_clearance)
+        sources = [goal_xy, robot_xy] if params.robot_distance == "map" else [goal_xy]
+        over_map = map_distances(grid, sources, asked, params.map_cell, params.map_clearance)
         if detail:
-            over_map, to_goal = over_map[:-1], float(over_map[-1])
-        d_cg = np.where(np.isfinite(over_map), over_map, d_cg + params.unreachable_cost)
-        if params.robot_distance == "map":
-            from_robot = distances_to_goal(grid, robot_xy, c, params.map_cell,
-                                           params.map_clearance)
-            d_rc = np.where(np.isfinite(from_robot), from_robot, d_rc)  # (costed goal-side)
+            over_map, to_goal = over_map[:, :-1], float(over_map[0, -1])
+        d_cg = np.where(np.isfinite(over_map[0]), over_map[0], d_cg + params.unreachable_cost)
+        if params.robot_distance == "map":  # (one cut off is costed goal-side)
+            d_rc = np.where(np.isfinite(over_map[1]), over_map[1], d_rc)
     near = params.w_robot * d_rc
     cost = d_cg + near
     if grid is not None:
