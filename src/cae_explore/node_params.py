@@ -220,36 +220,23 @@ class PolicyNodeParams:
 
     def driver(self, robot):
         """The :class:`DriverParams` for ``robot``."""
-        return DriverParams.for_robot(robot, stale_after=self.stale_after,
-                                      goal_tolerance=self.goal_tolerance,
-                                      turn_in_place_above=self.turn_in_place_above,
-                                      turn_in_place_until=self.turn_in_place_until,
-                                      turn_in_place_clear=self.turn_in_place_clear,
-                                      stuck_speed=self.stuck_speed,
-                                      stuck_after=self.stuck_after,
-                                      stuck_clear=self.stuck_clear)
+        return DriverParams.for_robot(robot, **self._settings_of(DriverParams, ""))
 
     def safety(self, robot):
         """The :class:`SafetyParams` for ``robot``."""
-        return SafetyParams.for_robot(robot, margin=self.safety_margin,
-                                      reaction_time=self.safety_reaction_time,
-                                      stale_after=self.safety_stale_after,
-                                      escape_turn=self.safety_escape_turn,
-                                      back_off_after=self.safety_back_off_after,
-                                      back_off_speed=self.safety_back_off_speed,
-                                      back_off_time=self.safety_back_off_time)
+        return SafetyParams.for_robot(robot, **self._settings_of(SafetyParams, "safety_"))
 
     def shield_params(self, robot, v_max=math.inf, w_max=math.inf):
         """The :class:`ShieldParams` for ``robot`` and a controller of these limits (m/s,
         rad/s)."""
-        return ShieldParams.for_controller(robot, v_max, w_max, horizon=self.shield_horizon,
-                                      person_margin=self.shield_person_margin,
-                                      static_margin=self.shield_static_margin,
-                                      turn_at_walls=self.shield_turn_at_walls,
-                                      wall_clearance=self.shield_wall_clearance,
-                                      back_off_speed=self.shield_back_off_speed,
-                                      walking_speed=self.shield_walking_speed,
-                                      min_person_radius=self.shield_min_person_radius)
+        return ShieldParams.for_controller(robot, v_max, w_max,
+                                           **self._settings_of(ShieldParams, "shield_"))
+
+    def _settings_of(self, params_class, prefix):
+        """``{field: value}``: each field of ``params_class`` this node has a parameter
+        for, named ``prefix + field``."""
+        return {f.name: getattr(self, prefix + f.name) for f in fields(params_class)
+                if hasattr(self, prefix + f.name)}
 
 
 @dataclass(frozen=True)

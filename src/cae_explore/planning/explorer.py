@@ -630,24 +630,19 @@ class Explorer:
         instead of a candidate (``known_way_ratio``; CAE only). Asked only with the
         goal's own cell known free, as the plan costs a Dijkstra over the map."""
         p = self.params
-        if p.method != "cae" or p.known_way_ratio <= 0.0 or not self._goal_known_free():
+        if p.method != "cae" or p.known_way_ratio <= 0.0 or \
+                self.grid.value_at(self.goal)[0] != 0:  # (the goal's cell: known free?)
             return False
         path = self._plan_to_goal(robot)
         if path is None or len(path) < 2:
             return False
-        length = float(np.hypot(*np.diff(path, axis=0).T).sum())
-        if length > p.known_way_ratio * self._costs_memo[2].to_goal:  # (just ranked)
+        to_goal = self._costs_memo[2].to_goal  # (open_costs ranked them just before)
+        if path_left(path, path[0]) > p.known_way_ratio * to_goal:
             return False
         self.state, self.waypoint_id = FRONTIER, None
         self._follow_path(time, robot, path, to_goal=True)
         return True
 
-    def _goal_known_free(self):
-        """Whether the map cell holding the goal is known and free."""
-        data, grid = self.grid.to_msg_data(), self.grid
-        ix, iy = np.floor((self.goal - grid.origin) / grid.resolution).astype(int)
-        return bool(0 <= iy < data.shape[0] and 0 <= ix < data.shape[1]
-                    and data[iy, ix] == 0)
 
     def _frontier_instead(self, time, robot, best):
         """Whether the best frontier of the built map is followed instead of the best

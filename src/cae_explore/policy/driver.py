@@ -3,8 +3,8 @@
 The policy node calls :meth:`PolicyDriver.command` once per scan. It returns zero when
 there is no goal, when the scan or odometry is older than ``stale_after``, or when the
 goal is reached; a turn on the spot toward a goal that lies behind the robot's side
-(``turn_in_place_above``); the go-to-point controller's command where the actor has stood
-still too long (``stuck_after``); otherwise the actor's action, scaled, limited to the
+(``turn_in_place_above``); a pursuit of the goal where the robot has stood still too long
+before an open way (``stuck_after``); otherwise the actor's action, scaled, limited to the
 robot's speeds and to its accelerations since the last command, and never NaN or infinite
 (an actor's non-finite action is a stop, not a clipped speed).
 """
