@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from cae_explore.errors import CaeError
+from cae_explore.mapping import GridParams, OccupancyGrid
 from cae_explore.perception import check_scan
 from cae_explore.perception.people import (Detections, PeopleParams, PeopleTracker,
                                            detect_people)
@@ -44,10 +45,10 @@ def test_too_wide_and_too_far_segments_are_not_people():
     assert len(detect_people(scan_of([(3.0, 0.0, 0.25)]), (0, 0, 0), far).xy) == 0
 
 
-def detections(*xy, static=False, dynamic=False):
+def detections(*xy, static=False, dynamic=False, mapped=False):
     xy = np.array(xy, np.float64).reshape(-1, 2)
     return Detections(xy, np.full(len(xy), 0.25), np.full(len(xy), dynamic),
-                      np.full(len(xy), static))
+                      np.full(len(xy), static), mapped=mapped)
 
 
 def test_a_walking_person_becomes_one_track_with_its_velocity():
@@ -153,6 +154,17 @@ def test_a_segment_cut_by_the_edge_of_the_view_or_by_a_nearer_hit_is_partial():
     assert len(body) == 1 and hidden.partial[body[0]]
 
 
+def test_a_body_on_free_cells_of_the_map_is_dynamic():
+    params = GridParams()
+    free = np.ones((100, 100), bool)  # 10 m x 10 m of free floor round the robot
+    grid = OccupancyGrid.from_cells(free, ~free, (-5.0, -5.0), params)
+    scan = scan_of([(3.0, 1.0, 0.25)])
+    mapped = detect_people(scan, (0.0, 0.0, 0.0), grid=grid)
+    assert mapped.mapped and list(mapped.dynamic) == [True] and list(mapped.static) == [False]
+    plain = detect_people(scan, (0.0, 0.0, 0.0))
+    assert not plain.mapped and list(plain.dynamic) == [False]
+
+
 def test_a_partial_detection_moves_a_track_less_than_a_whole_one():
     def walked(partial):
         tracker = PeopleTracker()
@@ -175,11 +187,12 @@ def empty_view(pose=(0.0, 0.0, 0.0)):
                       scan_of([]), pose)
 
 
-def lost_behind(params):
-    """A tracker that saw a person walk away behind the robot at 1 m/s and lost them."""
+def lost_behind(params, speed=1.0, **seen):
+    """A tracker that saw a person walk away behind the robot at ``speed`` m/s (their
+    detections made with ``seen``: dynamic, mapped) and lost them."""
     tracker = PeopleTracker(params)
     for k in range(10):
-        tracker.update(0.1 * k, detections((-1.0 - 0.1 * k, 0.0)))
+        tracker.update(0.1 * k, detections((-1.0 - speed * 0.1 * k, 0.0), **seen))
     tracker.update(3.0, empty_view())  # past max_coast_unseen: the track is gone
     return tracker
 
@@ -213,6 +226,62 @@ def test_hypotheses_the_laser_sees_through_are_dropped():
     for k in range(5):
         again.update(3.1 + 0.1 * k, detections((-0.5 + 0.1 * k, 0.0), dynamic=True))
     assert again.people() and again.lost == []
+
+
+def test_only_a_person_who_walked_off_is_remembered():
+    params = PeopleParams(max_coast=0.5, max_coast_unseen=2.0)
+    # standing when lost (a person found by their detections on free cells): not remembered
+    assert lost_behind(params, speed=0.0, dynamic=True).lost == []
+    assert len(lost_behind(PeopleParams(max_coast=0.5, max_coast_unseen=2.0,
+                                        remember_min_speed=0.0),
+                           speed=0.0, dynamic=True).lost) == 1
+    # seen with a map, a track never on free cells (a sliding wall edge) is not remembered
+    assert lost_behind(params, mapped=True).lost == []
+    assert len(lost_behind(params, mapped=True, dynamic=True).lost) == 1
+    assert len(lost_behind(PeopleParams(max_coast=0.5, max_coast_unseen=2.0,
+                                        remember_dynamic_only=False), mapped=True).lost) == 1
+    with pytest.raises(CaeError, match="people.remember_min_speed"):
+        PeopleParams(remember_min_speed=-0.1)
+
+
+def open_view(range_max):
+    """An empty 270-degree scan from the origin whose beams all run out of range."""
+    angles = np.linspace(-0.75 * math.pi, 0.75 * math.pi, N)
+    scan = check_scan(angles[0], angles[1] - angles[0], 0.05, range_max, np.full(N, np.inf),
+                      angles[-1])
+    return Detections(np.zeros((0, 2)), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
+                      scan, (0.0, 0.0, 0.0))
+
+
+def test_a_person_lost_beyond_the_range_ahead_is_not_waited_for():
+    def walked_out_of_range(params):
+        tracker = PeopleTracker(params)
+        for k in range(15):  # 1 m/s straight ahead, out past the laser's 5 m
+            tracker.update(0.1 * k, detections((4.0 + 0.1 * k, 0.0)))
+        tracker.update(4.0, open_view(5.0))
+        return tracker
+    view = open_view(5.0)
+    assert list(view.beyond_range([[6.0, 0.0], [4.0, 0.0], [-6.0, 0.0]])) == [
+        True, False, False]  # (behind the robot is out of view, not beyond range)
+    assert walked_out_of_range(PeopleParams(max_coast=0.5, max_coast_unseen=2.0)).lost == []
+    kept = walked_out_of_range(PeopleParams(max_coast=0.5, max_coast_unseen=2.0,
+                                            forget_beyond_range=False))
+    # without the rule the hypotheses of them walking back sit out there, beyond 5 m
+    assert kept.unseen(4.0) and all(h.position[0] > 5.0 for h in kept.unseen(4.0))
+
+
+def test_a_static_detection_does_not_keep_a_hypothesis_alive():
+    def turned_round_by_a_chair(static):
+        tracker = lost_behind(PeopleParams(max_coast=0.5, max_coast_unseen=2.0,
+                                           remember_unseen=6.0))
+        # the robot turns round: the line behind it is in view; a small thing 0.3 m off it
+        view = Detections(np.array([[-1.5, -0.3]]), np.full(1, 0.1), np.zeros(1, bool),
+                          np.full(1, static), scan_of([(1.5, 0.3, 0.05)]),
+                          (0.0, 0.0, math.pi))
+        tracker.update(3.1, view)
+        return tracker
+    assert turned_round_by_a_chair(static=False).lost != []  # it could be the person
+    assert turned_round_by_a_chair(static=True).lost == []  # furniture in the map: not
 
 
 def test_the_hypotheses_spread_with_time_and_are_off_by_default_zero():

@@ -35,10 +35,13 @@ laser's view (behind the robot, say) is not gone: people walk back the way they 
 robot that cannot see behind it was walked into from behind by a person who had turned
 round. So for ``remember_unseen`` s the tracker keeps hypotheses of that person having
 turned back at each of a set of times (every ``unseen_step`` s since they were last seen),
-walking back at their speed; a hypothesis whose position comes into the laser's view with
-no detection near it is dropped (the person is not there), and all of a person's are
-dropped when a track is near one. The shield keeps clear of these as of people; they are
-not tracks, and nothing else uses them.
+walking back at their speed. Only a person who walked off is remembered (not one standing,
+nor, with a map, a track never seen on free cells: the edge of a wall slides as the robot
+drives past). A hypothesis whose position comes into the laser's view with no detection
+near it (other than a static one: furniture) is dropped (the person is not there), and so is
+one ahead of the robot beyond the laser's range (the person would be seen walking in); all
+of a person's are dropped when a track is near one. The shield keeps clear of these as of
+people; they are not tracks, and nothing else uses them.
 
 The filter is our own (twenty lines of numpy) rather than filterpy's: the nodes run on the
 distribution's Python with its packages only, and filterpy is not among them. The values
@@ -52,7 +55,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..frames import to_local, to_parent
-from ..params import check_int, check_number
+from ..params import check_bool, check_int, check_number
 
 
 @dataclass(frozen=True)
@@ -76,6 +79,16 @@ class PeopleParams:
             see them.
         remember_unseen: s a person lost out of view is still thought to be about (0: not).
         unseen_step: s between the times at which such a person may have turned back.
+        remember_min_speed: m/s; a person lost slower than this is not remembered (standing,
+            they are where the laser last saw them; the hypotheses of chairs the tracker had
+            taken for people only made furniture wider).
+        remember_dynamic_only: with a map, remember only a track seen on free cells
+            ``dynamic_hits`` times.
+        forget_beyond_range: drop a hypothesis that lies in the laser's field of view beyond
+            its range: if the person is there, the laser sees them walk in long before they
+            are near (kept, such hypotheses of a person who walked out of range ahead sat at
+            the range's edge, and the shield slowed the robot to keep them there). Our
+            choice, experiments/shield_contacts.
         unseen_spread: m/s by which such a hypothesis's radius grows with the time since the
             person was last seen (their heading was known to a few degrees, and they need
             not walk straight).
@@ -109,6 +122,9 @@ class PeopleParams:
     remember_unseen: float = 12.0
     unseen_step: float = 0.5
     unseen_spread: float = 0.03
+    remember_min_speed: float = 0.25
+    remember_dynamic_only: bool = True
+    forget_beyond_range: bool = True
     moving_speed: float = 0.25
     min_travel: float = 0.3
     static_logodds: float = 3.0
@@ -134,6 +150,9 @@ class PeopleParams:
         check_number("people.remember_unseen", self.remember_unseen, 0, 120, "s")
         check_number("people.unseen_step", self.unseen_step, 0.05, 10, "s")
         check_number("people.unseen_spread", self.unseen_spread, 0, 1, "m/s")
+        check_number("people.remember_min_speed", self.remember_min_speed, 0, 10, "m/s")
+        check_bool("people.remember_dynamic_only", self.remember_dynamic_only)
+        check_bool("people.forget_beyond_range", self.forget_beyond_range)
         check_number("people.moving_speed", self.moving_speed, 0, 10, "m/s")
         check_number("people.min_travel", self.min_travel, 0, 10, "m")
         check_number("people.static_logodds", self.static_logodds, 0, 100)
@@ -150,7 +169,8 @@ class Detections:
     robot's odom pose they came from (None: everywhere is in view); ``person_hits``:
     ``(H,)`` bool over ``beams.points()``, the hits of person-sized segments that are not
     static (None: not worked out), which scan matching leaves out; ``partial`` ``(K,)`` bool,
-    cut by the field of view's edge or hidden in part by a nearer hit (None: none)."""
+    cut by the field of view's edge or hidden in part by a nearer hit (None: none);
+    ``mapped``: whether a map judged ``dynamic`` and ``static``."""
 
     xy: np.ndarray
     radius: np.ndarray
@@ -160,17 +180,32 @@ class Detections:
     pose: tuple = None
     person_hits: np.ndarray = None
     partial: np.ndarray = None
+    mapped: bool = False
 
     def in_view(self, xy):
         """``(N,)`` bool: whether the laser could have seen the odom-frame points ``xy``
         ``(N, 2)``: within its range and between its beams (True without a scan)."""
-        xy = np.asarray(xy, np.float64).reshape(-1, 2)
         if self.beams is None:
-            return np.ones(len(xy), bool)
-        distance, off, _ = self._nearest_beam(xy)
+            return np.ones(len(np.reshape(xy, (-1, 2))), bool)
+        distance, between = self._distance_and_between_beams(xy)
+        return (distance <= self.beams.range_max) & between
+
+    def beyond_range(self, xy):
+        """``(N,)`` bool: whether the odom-frame points ``xy`` ``(N, 2)`` lie between the
+        laser's beams but beyond its range (False without a scan): what walks in from there
+        is seen on the way."""
+        if self.beams is None:
+            return np.zeros(len(np.reshape(xy, (-1, 2))), bool)
+        distance, between = self._distance_and_between_beams(xy)
+        return (distance > self.beams.range_max) & between
+
+    def _distance_and_between_beams(self, xy):
+        """``(N,)`` m from the laser to each odom-frame point ``xy`` ``(N, 2)``, and ``(N,)``
+        bool, whether its bearing lies within the field of view (by two beam steps)."""
+        distance, off, _ = self._nearest_beam(np.asarray(xy, np.float64).reshape(-1, 2))
         angle = self.beams.angle
         step = abs(angle[1] - angle[0]) if len(angle) > 1 else 0.1
-        return (distance <= self.beams.range_max) & (off <= 2 * step)
+        return distance, off <= 2 * step
 
     def visible(self, xy, radius=0.0):
         """``(N,)`` bool: whether the laser saw the odom-frame points ``xy`` ``(N, 2)``: in
@@ -252,7 +287,7 @@ def detect_people(beams, pose, params=PeopleParams(), grid=None):
         dynamic = share(logodds <= grid.params.free_threshold_logodds)[keep] >= 0.5
         person_segment &= ~static_segment
     return Detections(xy, radius, dynamic, static, beams, pose, person_segment[seg_of],
-                      partial)
+                      partial, grid is not None)
 
 
 def _partial_segments(beams, index, first, last, params):
@@ -293,6 +328,7 @@ class Track:
         self.born_at = np.array(xy, np.float64)  # where it was first seen, m
         self.born = time  # s
         self.whole = (self.state.copy(), time)  # state and time of the last whole detection
+        self.mapped = False  # seen with a map (dynamic_hits then means something)
 
     @property
     def position(self):
@@ -389,10 +425,12 @@ class PeopleTracker:
                         track.whole = (state.copy(), time)
                     track.observed(radius, detections.dynamic[c], detections.static[c], p,
                                    steps[r])
+                    track.mapped |= detections.mapped
             used[cols] = True
         for k in np.flatnonzero(~used):  # a detection left over starts a track
             self.tracks.append(Track(self.next_id, detections.xy[k], detections.radius[k], time,
                                      detections.dynamic[k], detections.static[k], p))
+            self.tracks[-1].mapped = detections.mapped
             self.next_id += 1
         # Past max_coast only a person out of the laser's view lives on (to max_coast_unseen).
         overdue = [t for t in self.tracks if t.reported
@@ -403,12 +441,23 @@ class PeopleTracker:
         hidden = ~detections.in_view([t.position for t in dropped])
         if p.remember_unseen > 0.0:
             self.lost += [LostPerson(t, p) for t, out in zip(dropped, hidden)
-                          if out and t.reported]
+                          if out and t.reported and self._may_come_back(t)]
         self.tracks = [t for t in self.tracks
                        if time - t.seen_at <= p.max_coast or id(t) in keep]
         people = self.people()
         self._forget_lost(time, detections, people)
         return people
+
+    def _may_come_back(self, track):
+        """Whether a person whose ``track`` died out of view is remembered: they walked
+        (``remember_min_speed``), and, seen with a map, on free cells (``dynamic_hits``;
+        the edge of a wall that hides a side corridor slides as the robot drives past, and
+        it never stands on free cells)."""
+        p = self.params
+        if math.hypot(*track.whole[0][2:]) < p.remember_min_speed:
+            return False
+        return not (p.remember_dynamic_only and track.mapped
+                    and track.dynamic_hits < p.dynamic_hits)
 
     def _forget_lost(self, time, detections, people):
         """Drop the hypotheses of lost people that the scan shows are not there (all of
@@ -418,7 +467,8 @@ class PeopleTracker:
         if not self.lost:
             return
         found = np.array([t.position for t in people]).reshape(-1, 2)
-        seen = np.asarray(detections.xy, np.float64).reshape(-1, 2)
+        # (a static detection, a chair or a table leg in the map, is no sign of the person)
+        seen = np.asarray(detections.xy, np.float64).reshape(-1, 2)[~detections.static]
         xy = np.concatenate([lost.positions(time) for lost in self.lost])  # (L K, 2)
         owner = np.repeat(np.arange(len(self.lost)), [len(lost.turns) for lost in self.lost])
         radius = np.array([lost.radius for lost in self.lost])[owner]
@@ -430,6 +480,8 @@ class PeopleTracker:
         tracked = np.zeros(len(self.lost), bool)
         np.logical_or.at(tracked, owner, near(found))  # a person tracked again
         gone = detections.visible(xy, radius) & ~near(seen)
+        if p.forget_beyond_range:
+            gone |= detections.beyond_range(xy)
         kept, start = [], 0
         for i, lost in enumerate(self.lost):
             stop = start + len(lost.turns)
