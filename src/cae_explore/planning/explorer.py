@@ -643,7 +643,6 @@ class Explorer:
         self._follow_path(time, robot, path, to_goal=True)
         return True
 
-
     def _frontier_instead(self, time, robot, best):
         """Whether the best frontier of the built map is followed instead of the best
         candidate (``best``, its index in the last ranking): when the heuristic costs the

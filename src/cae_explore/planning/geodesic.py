@@ -66,13 +66,17 @@ def map_distances(grid, sources_xy, points_xy, cell, clearance):
     dy, dx = np.mgrid[-reach:reach + 1, -reach:reach + 1]
     disk = np.hypot(dx, dy) * res <= clearance
     passable = ~binary_dilation(occupied, disk)
-    edge = np.zeros_like(passable)
-    edge[[0, -1], :] = edge[:, [0, -1]] = True
-    ey, ex = np.nonzero(edge & passable)
+    source_x, source_y = _cell(sources, origin, res)
+    inside = (source_x >= 0) & (source_x < nx) & (source_y >= 0) & (source_y < ny)
+    if not inside.all():  # the passable edge cells, for the sources off the grid
+        edge = np.zeros_like(passable)
+        edge[[0, -1], :] = edge[:, [0, -1]] = True
+        ey, ex = np.nonzero(edge & passable)
+    # where the paths start, blocked or not (by a wall)
+    passable[source_y[inside], source_x[inside]] = True
     nodes, joins = [], ([], [], [])
-    for sx, sy in zip(*_cell(sources, origin, res)):
-        if 0 <= sx < nx and 0 <= sy < ny:
-            passable[sy, sx] = True  # where the paths start, blocked or not (by a wall)
+    for sx, sy, on_grid in zip(source_x, source_y, inside):
+        if on_grid:
             nodes.append(sy * nx + sx)
         else:  # a node of its own, joined to the edge cells by the octile distance
             run_x, run_y = np.abs(ex - sx), np.abs(ey - sy)

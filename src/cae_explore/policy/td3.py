@@ -133,7 +133,7 @@ class TD3:
         if self.updates % c.policy_delay == 0:
             nets = ((self.critic, self.critic_target),)
             if train_actor:
-                actor_loss = -self.critic.q1(obs, self.actor(obs)).mean()
+                actor_loss = self._actor_loss(obs)
                 self.actor_opt.zero_grad()
                 actor_loss.backward()
                 self.actor_opt.step()
@@ -143,6 +143,11 @@ class TD3:
                     tp.data.mul_(1.0 - c.tau).add_(c.tau * p.data)
             actor_loss = None if actor_loss is None else float(actor_loss.detach())
         return float(critic_loss.detach()), actor_loss
+
+    def _actor_loss(self, obs):
+        """The actor's loss on a batch of observations: minus the first critic's value of
+        its actions."""
+        return -self.critic.q1(obs, self.actor(obs)).mean()
 
     def state_dict(self):
         return {"config": asdict(self.config), "obs_size": self.obs_size,
