@@ -37,7 +37,8 @@ from cae_explore.policy.observation import ObservationParams
 from cae_explore.policy.config import TD3Config
 from cae_explore.policy.td3 import TD3
 from cae_explore.policy.privileged import HorizonTeacher, TeacherParams
-from cae_explore.policy.train import check_observation, keep_log_rows, save_checkpoint
+from cae_explore.policy.train import (check_observation, keep_log_rows, load_checkpoint,
+                                      save_checkpoint, widen_agent)
 
 ITERATION_FIELDS = ["iteration", "beta", "episodes", "goal", "collision", "timeout",
                     "steps", "samples", "loss", "wall_s"]
@@ -134,6 +135,31 @@ def imitate(config, progress=True):
         if progress:
             print(json.dumps(row), flush=True)
     return out / "actor.npz"
+
+
+def _start_widened_student(out, init, observation, seed, lr):
+    """The student of a distillation into ``observation`` (which may add people): the TD3
+    checkpoint ``init``'s agent widened to it, or, if ``out`` holds a checkpoint, the run
+    there resumed. Returns ``(agent, optimiser, state, resumed, labels_obs, labels_act)``,
+    ``state`` the checkpoint's (its iteration, steps, episode and wall_s counters when
+    resumed), the labels so far ``(S, obs)`` and ``(S, 2)`` (empty when not resumed)."""
+    checkpoint = out / "checkpoint.pt"
+    resumed = checkpoint.exists()
+    state = load_checkpoint(checkpoint if resumed else init)
+    if resumed:
+        check_observation(checkpoint, state, observation)
+    else:
+        check_observation(init, state, observation, new_people_ok=True)
+        state = {**state, "agent": widen_agent(state["agent"], observation)}
+    agent = TD3(observation.size, TD3Config(**state["agent"]["config"]), seed=seed)
+    agent.load_state_dict(state["agent"], networks_only=True)
+    optimiser = torch.optim.Adam(agent.actor.parameters(), lr=lr)
+    labels_obs = np.zeros((0, observation.size), np.float32)
+    labels_act = np.zeros((0, 2), np.float32)
+    if resumed:
+        with np.load(out / "data.npz") as data:
+            labels_obs, labels_act = data["obs"], data["action"]
+    return agent, optimiser, state, resumed, labels_obs, labels_act
 
 
 def _collect(env, agent, teacher, beta, episodes, rng):

@@ -36,14 +36,10 @@ import torch  # noqa: E402
 
 from cae_explore.perception.people import PeopleParams  # noqa: E402
 from cae_explore.policy.actor import NumpyActor  # noqa: E402
-from cae_explore.policy.config import TD3Config  # noqa: E402
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.observation import ObservationParams  # noqa: E402
 from cae_explore.policy.shielded import ShieldedDrive  # noqa: E402
-from cae_explore.policy.td3 import TD3  # noqa: E402
-from cae_explore.policy.train import (check_observation, load_checkpoint,  # noqa: E402
-                                      widen_agent)
-from imitation import _fit, _save_iteration  # noqa: E402
+from imitation import _fit, _save_iteration, _start_widened_student  # noqa: E402
 
 
 def collect(env, student, teacher_actor, beta, episodes, rng):
@@ -103,26 +99,13 @@ def main():
     env = NavigationEnv(args.world, observation=observation, max_steps=args.max_steps,
                         people=PeopleParams())
     teacher_actor = NumpyActor.load(args.teacher)
-    checkpoint = out / "checkpoint.pt"
-    resumed = checkpoint.exists()
-    state = load_checkpoint(checkpoint if resumed else args.init)
-    if resumed:
-        check_observation(checkpoint, state, observation)
-    else:
-        check_observation(args.init, state, observation, new_people_ok=True)
-        state = {**state, "agent": widen_agent(state["agent"], observation)}
-    agent = TD3(observation.size, TD3Config(**state["agent"]["config"]), seed=args.seed)
-    agent.load_state_dict(state["agent"], networks_only=True)
-    optimiser = torch.optim.Adam(agent.actor.parameters(), lr=args.lr)
+    agent, optimiser, state, resumed, obs_all, act_all = _start_widened_student(
+        out, args.init, observation, args.seed, args.lr)
     first, steps, episodes_done, wall_before = 0, 0, 0, 0.0
-    obs_all = np.zeros((0, observation.size), np.float32)
-    act_all = np.zeros((0, 2), np.float32)
     changed_all = np.zeros(0, bool)
     if resumed:
         first, steps, episodes_done = state["iteration"], state["steps"], state["episode"]
         wall_before = state["wall_s"]
-        with np.load(out / "data.npz") as data:
-            obs_all, act_all = data["obs"], data["action"]
         changed_all = np.load(out / "changed.npy")
     wall0 = time.perf_counter()
     for iteration in range(first, args.iterations):

@@ -36,37 +36,32 @@ import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
 from cae_explore.policy.actor import NumpyActor  # noqa: E402
-from cae_explore.policy.config import TD3Config  # noqa: E402
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
+from cae_explore.policy.evaluate import pedestrian_gaps  # noqa: E402
 from cae_explore.policy.observation import ObservationParams  # noqa: E402
 from cae_explore.policy.privileged import HorizonTeacher, TeacherParams  # noqa: E402
-from cae_explore.policy.td3 import TD3  # noqa: E402
-from cae_explore.policy.train import (check_observation, load_checkpoint,  # noqa: E402
-                                      widen_agent)
-from imitation import _fit, _save_iteration  # noqa: E402
+from imitation import _fit, _save_iteration, _start_widened_student  # noqa: E402
 
 
-def nearest_gap(env):
-    """m between the robot's and the nearest person's bodies (true positions); inf if none."""
-    people = env.result.pedestrians  # (N, 5): x, y, vx, vy, radius
-    if not len(people):
-        return np.inf
-    gt = env.result.ground_truth
-    return float((np.hypot(people[:, 0] - gt.x, people[:, 1] - gt.y)
-                  - people[:, 4] - env.sim.robot.radius).min())
+def teacher_label(env, obs, planner, pretrained, near):
+    """``(label (2,), by_planner)``: the planner's action while a person is within ``near``
+    m of the robot (edge to edge, true positions), else the pretrained actor's on the
+    observation's leading part (``obs[:pretrained.observation.size]``: theirs)."""
+    people = env.result.pedestrians
+    if len(people) and pedestrian_gaps(env).min() < near:
+        return planner(env), True
+    return pretrained(obs[:pretrained.observation.size]), False
 
 
 def collect(envs, student, planner, pretrained, near, beta, episodes, rng):
     """``episodes`` episodes in each env; returns observations, labels, whether the planner
     gave the label, and the outcomes."""
     observations, labels, planned, events = [], [], [], []
-    base = pretrained.observation.size  # the student's observation starts with its
     for env in envs:
         for _ in range(episodes):
             obs, _ = env.reset(seed=int(rng.integers(0, 2 ** 31 - 1)))
             while True:
-                by_planner = nearest_gap(env) < near
-                label = planner(env) if by_planner else pretrained(obs[:base])
+                label, by_planner = teacher_label(env, obs, planner, pretrained, near)
                 observations.append(obs)
                 labels.append(label)
                 planned.append(by_planner)
@@ -120,25 +115,12 @@ def main():
         horizon=args.horizon, margin=args.margin, keep_right=args.keep_right,
         smoothness=args.smoothness), envs[0].dt)
     pretrained = NumpyActor.load(args.teacher)
-    checkpoint = out / "checkpoint.pt"
-    resumed = checkpoint.exists()
-    state = load_checkpoint(checkpoint if resumed else args.init)
-    if resumed:
-        check_observation(checkpoint, state, observation)
-    else:
-        check_observation(args.init, state, observation, new_people_ok=True)
-        state = {**state, "agent": widen_agent(state["agent"], observation)}
-    agent = TD3(observation.size, TD3Config(**state["agent"]["config"]), seed=args.seed)
-    agent.load_state_dict(state["agent"], networks_only=True)
-    optimiser = torch.optim.Adam(agent.actor.parameters(), lr=args.lr)
+    agent, optimiser, state, resumed, obs_all, act_all = _start_widened_student(
+        out, args.init, observation, args.seed, args.lr)
     first, steps, episodes_done, wall_before = 0, 0, 0, 0.0
-    obs_all = np.zeros((0, observation.size), np.float32)
-    act_all = np.zeros((0, 2), np.float32)
     if resumed:
         first, steps, episodes_done = state["iteration"], state["steps"], state["episode"]
         wall_before = state["wall_s"]
-        with np.load(out / "data.npz") as data:
-            obs_all, act_all = data["obs"], data["action"]
     wall0 = time.perf_counter()
     for iteration in range(first, args.iterations):
         rng = np.random.default_rng([args.seed, iteration])

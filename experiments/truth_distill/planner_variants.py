@@ -15,19 +15,8 @@ class LatestContactTeacher(HorizonTeacher):
 
     def command(self, env):
         gt, (gx, gy) = env.result.ground_truth, env.sim.goal
-        radius = env.sim.robot.radius
-        x, y = self._arcs(gt.x, gt.y, gt.yaw)
-        points = np.stack([x.ravel(), y.ravel()], 1)
-        gap = env.sim.world.clearance(points, reach=1.0).reshape(x.shape) - radius  # (C, T)
-        people = env.result.pedestrians
-        if len(people):
-            px = people[:, 0] + people[:, 2] * self.times[:, None]
-            py = people[:, 1] + people[:, 3] * self.times[:, None]
-            g = np.hypot(px[None] - x[:, :, None], py[None] - y[:, :, None]) - people[:, 4]
-            g = g.min(axis=2) - radius
-            gap = np.minimum(gap, g)
-        m = self.params.margin
-        unsafe = gap < m  # (C, T)
+        x, y = self._arcs(gt.x, gt.y, gt.yaw)                          # (C, T)
+        unsafe = self._clearances(env, x, y) < self.params.margin      # (C, T)
         first = np.where(unsafe.any(1), unsafe.argmax(1), len(self.times))
         progress = np.hypot(gx - gt.x, gy - gt.y) - np.hypot(gx - x[:, -1], gy - y[:, -1])
         safe = first == len(self.times)
@@ -44,39 +33,19 @@ class TwoSegmentTeacher(HorizonTeacher):
 
     def command(self, env):
         gt, (gx, gy) = env.result.ground_truth, env.sim.goal
-        radius = env.sim.robot.radius
-        T = self.times
-        k = int(round(self.split / (T[1] - T[0])))
-        x1, y1 = self._arcs(gt.x, gt.y, gt.yaw)            # (C,T)
+        T = len(self.times)
+        k = int(round(self.split / (self.times[1] - self.times[0])))
+        x1, y1 = self._arcs(gt.x, gt.y, gt.yaw)                        # (C, T)
         C = len(self.v)
-        yaw1 = gt.yaw + self.w * T[k - 1]                    # (C,)
-        # second arcs from each first arc's end, over the remaining times
-        t2 = T[:len(T) - k]
-        v, w = self.v[None, :, None], self.w[None, :, None]  # c2 over axis 1
-        yaw0 = yaw1[:, None, None]
-        x0, y0 = x1[:, k - 1][:, None, None], y1[:, k - 1][:, None, None]
-        straight = np.abs(w) < 1e-9
-        ws = np.where(straight, 1.0, w)
-        yaw = yaw0 + w * t2
-        x2 = np.where(straight, x0 + v * t2 * np.cos(yaw0), x0 + v / ws * (np.sin(yaw) - np.sin(yaw0)))
-        y2 = np.where(straight, y0 + v * t2 * np.sin(yaw0), y0 - v / ws * (np.cos(yaw) - np.cos(yaw0)))
-        X = np.concatenate([np.broadcast_to(x1[:, None, :k], (C, C, k)), x2], 2)  # (C,C,T)
-        Y = np.concatenate([np.broadcast_to(y1[:, None, :k], (C, C, k)), y2], 2)
-        wall = env.sim.world.clearance(np.stack([X.ravel(), Y.ravel()], 1), reach=1.0).reshape(X.shape).min(2)
-        clear = wall - radius
-        people = env.result.pedestrians
-        if len(people):
-            px = people[:, 0] + people[:, 2] * T[:, None]
-            py = people[:, 1] + people[:, 3] * T[:, None]
-            g = np.full((C, C), np.inf)
-            for j in range(len(people)):
-                d = np.hypot(px[None, None, :, j] - X, py[None, None, :, j] - Y) - people[j, 4]
-                g = np.minimum(g, d.min(2))
-            clear = np.minimum(clear, g - radius)
+        # Every second command's arc from each first arc's end: (C, C, T), first command on
+        # axis 0; kept for the times left after the first segment.
+        yaw1 = (gt.yaw + self.w * self.times[k - 1])[:, None, None]
+        x2, y2 = self._arcs(x1[:, k - 1, None, None], y1[:, k - 1, None, None], yaw1)
+        X = np.concatenate([np.broadcast_to(x1[:, None, :k], (C, C, k)), x2[..., :T - k]], 2)
+        Y = np.concatenate([np.broadcast_to(y1[:, None, :k], (C, C, k)), y2[..., :T - k]], 2)
+        clear = self._clearances(env, X, Y).min(axis=2)                # (C, C)
         progress = np.hypot(gx - gt.x, gy - gt.y) - np.hypot(gx - X[:, :, -1], gy - Y[:, :, -1])
         safe = clear >= self.params.margin
-        if safe.any():
-            best = np.unravel_index(np.argmax(np.where(safe, progress, -np.inf)), safe.shape)[0]
-        else:
-            best = np.unravel_index(np.argmax(clear), clear.shape)[0]
-        return float(self.v[best]), float(self.w[best])
+        best = np.argmax(np.where(safe, progress, -np.inf)) if safe.any() else np.argmax(clear)
+        first = np.unravel_index(best, safe.shape)[0]
+        return float(self.v[first]), float(self.w[first])

@@ -20,7 +20,7 @@ from cae_explore.policy.actor import NumpyActor  # noqa: E402
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
 from cae_explore.policy.evaluate import VALIDATION_SEED  # noqa: E402
 from cae_explore.policy.privileged import HorizonTeacher, TeacherParams  # noqa: E402
-from distill_truth import nearest_gap  # noqa: E402
+from distill_truth import teacher_label  # noqa: E402
 from planner_variants import LatestContactTeacher, TwoSegmentTeacher  # noqa: E402
 
 VARIANTS = {"plain": HorizonTeacher, "latest_contact": LatestContactTeacher,
@@ -50,7 +50,7 @@ def main():
     for k in range(args.episodes):
         obs, _ = env.reset(seed=VALIDATION_SEED + k)
         while True:
-            action = planner(env) if nearest_gap(env) < args.near else pretrained(obs)
+            action, _ = teacher_label(env, obs, planner, pretrained, args.near)
             obs, _, terminated, truncated, info = env.step(action)
             if terminated or truncated:
                 events.append(info["event"])

@@ -73,17 +73,8 @@ class HorizonTeacher:
     def command(self, env):
         """The chosen ``(v, w)`` in m/s and rad/s."""
         gt, (gx, gy) = env.result.ground_truth, env.sim.goal
-        radius = env.sim.robot.radius
         x, y = self._arcs(gt.x, gt.y, gt.yaw)                     # (C, T)
-        wall = env.sim.world.clearance(np.stack([x.ravel(), y.ravel()], 1),
-                                       reach=1.0).reshape(x.shape).min(axis=1)
-        clear = wall - radius                                     # (C,)
-        people = env.result.pedestrians
-        if len(people):
-            px = people[:, 0] + people[:, 2] * self.times[:, None]  # (T, N) straight walks
-            py = people[:, 1] + people[:, 3] * self.times[:, None]
-            gap = np.hypot(px[None] - x[:, :, None], py[None] - y[:, :, None]) - people[:, 4]
-            clear = np.minimum(clear, gap.min(axis=(1, 2)) - radius)
+        clear = self._clearances(env, x, y).min(axis=1)           # (C,)
         progress = np.hypot(gx - gt.x, gy - gt.y) - np.hypot(gx - x[:, -1], gy - y[:, -1])
         v_now, w_now = env.action_prev
         progress = progress - self.params.smoothness * (np.abs(self.v - v_now)
@@ -94,6 +85,21 @@ class HorizonTeacher:
         best = int(np.argmax(np.where(safe, progress, -np.inf))) if safe.any() \
             else int(np.argmax(clear))
         return float(self.v[best]), float(self.w[best])
+
+    def _clearances(self, env, x, y):
+        """m (the shape of ``x``) between the robot's body at positions ``x``, ``y`` (any
+        shape whose last axis is the prediction's times ``(T,)``) and the nearest wall or
+        person, each person walking straight on from the ground truth now."""
+        radius = env.sim.robot.radius
+        clear = env.sim.world.clearance(np.stack([x.ravel(), y.ravel()], 1),
+                                        reach=1.0).reshape(x.shape) - radius
+        people = env.result.pedestrians
+        if len(people):
+            px = people[:, 0] + people[:, 2] * self.times[:, None]  # (T, N) straight walks
+            py = people[:, 1] + people[:, 3] * self.times[:, None]
+            gap = np.hypot(px - x[..., None], py - y[..., None]) - people[:, 4]
+            clear = np.minimum(clear, gap.min(axis=-1) - radius)
+        return clear
 
     def __call__(self, env):
         return unscale_action(*self.command(env), self.observation)
