@@ -20,6 +20,7 @@ Each contact is put in one class, from the walker who made it:
         [--first-seed 2147484648] [--set turn_at_walls=false] [--turn-back-reach 1.5]
 """
 import argparse
+import dataclasses
 import math
 from collections import Counter
 
@@ -73,8 +74,48 @@ class TurnBackShield(Shield):
         return np.concatenate([turned, back], axis=1), np.concatenate([who, near])
 
 
+class RecordingShield(Shield):
+    """The shield, recording in ``clear`` whether some command of its set was clear of
+    every person (and of the walls) at the last :meth:`command`."""
+
+    def command(self, v, w, pose, points, people, current=None):
+        self.clear = True
+        return super().command(v, w, pose, points, people, current)
+
+    def _people_contact(self, path, pose, people, points):
+        hit, gap = super()._people_contact(path, pose, people, points)
+        static = self._static_contact(path[:, :self.static_steps], points)
+        self.clear = bool(np.isinf(np.minimum(hit, static)).any())
+        return hit, gap
+
+
+class CertainFallbackShield(RecordingShield):
+    """The shield; when no command is clear of every hazard, the one the shield would send
+    judging only ``certain`` (the tracks, set before each :meth:`command`) at constant
+    velocity, if some command is clear of those: the out-of-view hypotheses and the
+    turned-back and sped-up paths are what might happen, and dodging them had taken the
+    robot into people who were there."""
+
+    def __init__(self, params):
+        super().__init__(params)
+        self.plain = RecordingShield(dataclasses.replace(params, turn_at_walls=False,
+                                                         walking_speed=0.0))
+        self.certain = People.none()
+
+    def command(self, v, w, pose, points, people, current=None):
+        start = self.previous if current is None else current
+        out = super().command(v, w, pose, points, people, current)
+        if self.clear:
+            return out
+        alternative = self.plain.command(v, w, pose, points, self.certain, start)
+        if self.plain.clear:
+            self.previous = alternative
+            return alternative
+        return out
+
+
 def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300,
-        tracker_settings=None, turn_back_reach=0.0):
+        tracker_settings=None, turn_back_reach=0.0, fallback="all"):
     actor = NumpyActor.load(model)
     limits = actor.observation
     env = NavigationEnv(world, observation=actor.observation,
@@ -85,6 +126,7 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
         layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
         params = ShieldParams(**{"v_max": limits.v_max, "w_max": limits.w_max, **settings})
         shield = (TurnBackShield(params, turn_back_reach) if turn_back_reach > 0.0
+                  else CertainFallbackShield(params) if fallback == "certain"
                   else Shield(params))
         history = []
         while True:
@@ -93,6 +135,7 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
             points = env.beams.points()
             if source == "tracker":
                 people = people_now(env.hazards, env.result.time)
+                shield.certain = people_now(env.people, env.result.time)
             else:
                 people = true_people(env)
                 if source == "truth-in-view":  # only those the laser sees now
@@ -100,6 +143,7 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
                                       people.radius < 0, env.beams, env.odom_pose)
                     keep = seen.visible(people.xy, 0.3)
                     people = People(people.xy[keep], people.velocity[keep], people.radius[keep])
+                shield.certain = people
             v, w = shield.command(v, w, env.odom_pose, points, people, layer.previous)
             v, w = layer.filter(now, v, w, points, now, now)
             obs, _, terminated, truncated, info = env.drive(v, w)
@@ -134,15 +178,19 @@ def main():
                         help="PeopleParams fields, as YAML values (confirm_hits=2)")
     parser.add_argument("--turn-back-reach", type=float, default=0.0, metavar="M",
                         help="also predict every moving person this near turning back now")
+    parser.add_argument("--fallback", choices=("all", "certain"), default="all",
+                        help="with no command clear of every hazard: the shipped fallback, "
+                             "or the command the shield would send for the tracks alone")
     args = parser.parse_args()
     def fields(items):
         return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in items)}
     events, classes = run(args.model, args.world, args.episodes, args.people, fields(args.set),
                           args.first_seed, args.max_steps, fields(args.tracker_set),
-                          args.turn_back_reach)
+                          args.turn_back_reach, args.fallback)
     n = sum(events.values())
     settings = ' '.join(args.set + args.tracker_set + (
-        [f"turn_back_reach={args.turn_back_reach}"] if args.turn_back_reach else []))
+        [f"turn_back_reach={args.turn_back_reach}"] if args.turn_back_reach else [])
+        + ([f"fallback={args.fallback}"] if args.fallback != "all" else []))
     print(f"{args.model} {args.world} people={args.people} {settings} episodes={n} "
           + " ".join(f"{e}={events[e] / n:.2f}" for e in ("goal", "collision", "timeout"))
           + " contacts: " + " ".join(f"{c}={classes[c]}" for c in ("behind", "turned", "other")))

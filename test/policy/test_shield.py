@@ -180,3 +180,43 @@ def test_parameters_are_checked():
         ShieldParams(walking_speed=-1.0)
     with pytest.raises(ParameterError, match="shield.person_accel"):
         ShieldParams(person_accel=0.0)
+
+
+def _backing_choice(params):
+    """The shield's command for a standing robot with a person walking straight at it,
+    a wall 0.35 m behind it: seen a moment before, facing it, then the robot turned round
+    on the spot (the laser does not look behind)."""
+    shield = Shield(params)
+    wall = np.array([[-0.35, y] for y in np.linspace(-1.5, 1.5, 61)])  # odom frame
+    facing_it = (0.0, 0.0, math.pi)
+    assert shield.command(0.0, 0.0, facing_it, to_local(facing_it, wall),
+                          People.none()) == (0.0, 0.0)
+    return shield.command(0.0, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)),
+                          person(1.2, 0.0, -1.0, 0.0))
+
+
+def test_backing_off_keeps_off_what_the_robot_saw_behind_it():
+    blind = _backing_choice(ShieldParams(remember_behind=0.0))
+    assert blind[0] < 0.0  # without the memory, it backs into the wall
+    v, _ = _backing_choice(ShieldParams())
+    assert v >= 0.0  # with it, it steps aside instead
+
+
+def test_a_jump_of_the_pose_forgets_the_remembered_hits():
+    shield = Shield()
+    wall = np.array([[-0.35, y] for y in np.linspace(-1.5, 1.5, 61)])
+    facing_it = (0.0, 0.0, math.pi)
+    shield.command(0.0, 0.0, facing_it, to_local(facing_it, wall), People.none())
+    shield.command(0.0, 0.0, (5.0, 0.0, 0.0), np.zeros((0, 2)), People.none())  # odometry jump
+    blind = Shield(ShieldParams(remember_behind=0.0))
+    coming = person(1.2, 0.0, -1.0, 0.0)
+    assert shield.command(0.0, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), coming) == \
+        blind.command(0.0, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), coming)
+
+
+def test_the_remembered_hits_do_not_grow_while_the_robot_stands():
+    shield = Shield()
+    wall = np.array([[0.6, y] for y in np.linspace(-0.5, 0.5, 200)])
+    for _ in range(50):
+        shield.command(0.0, 0.0, (0.0, 0.0, 0.0), wall, People.none())
+    assert len(shield._remembered) <= 21  # the 5 cm grid over the 1 m of wall
