@@ -169,8 +169,6 @@ class PolicyNodeParams:
         shield_turn_at_walls: also predict that a person walking into a wall turns back.
         shield_wall_clearance: m before a laser hit at which such a person turns.
         shield_back_off_speed: m/s of the shield's backing-off (0: never back).
-        shield_remember_behind: m; scan hits this near are remembered and checked once
-            behind the robot, where the laser does not look (0: not).
         shield_walking_speed: m/s a slower walking person may speed up to (0: never).
         shield_min_person_radius: m a person's body is taken at least.
         shield_people_max_age: s (ROS time); people messages older than this are not used
@@ -204,7 +202,6 @@ class PolicyNodeParams:
     shield_turn_at_walls: bool = ShieldParams.turn_at_walls
     shield_wall_clearance: float = ShieldParams.wall_clearance
     shield_back_off_speed: float = ShieldParams.back_off_speed
-    shield_remember_behind: float = ShieldParams.remember_behind
     shield_walking_speed: float = ShieldParams.walking_speed
     shield_min_person_radius: float = ShieldParams.min_person_radius
     shield_people_max_age: float = 1.0

@@ -30,21 +30,19 @@ grows along a command does not make it unsafe, so the robot can always leave a t
 the way it came. So a standing robot that a person walks at steps aside or backs off, and a
 robot is never stopped while a safe move exists.
 
-The laser does not see behind the robot: backing off is limited to ``back_off_speed`` (0
-turns it off), and checked against what the scan shows and against the hits of earlier
-scans that have fallen behind the robot (``remember_behind``: backing away from a person at
-0.3 m/s, checked against the scan alone, backed into a table the robot had driven past).
-Everything is in the robot frame (x forward, y left), m, s, rad. The values are our choice
-(the paper has none): a 3 s constant-velocity horizon, as in the crowd-navigation planners
-that do as well with it as with learned predictors; 0.15 m from people, and 0.05 m from
-static points, where the safety layer's own braking margin lies.
+The laser does not see behind the robot: backing off is limited to ``back_off_speed``, and
+checked only against what the scan shows (0 turns it off). Everything is in the robot
+frame (x forward, y left), m, s, rad. The values are our choice (the paper has none): a 3 s
+constant-velocity horizon, as in the crowd-navigation planners that do as well with it as
+with learned predictors; 0.15 m from people, and 0.05 m from static points, where the
+safety layer's own braking margin lies.
 """
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..frames import to_local, to_parent
+from ..frames import to_local
 from ..params import check_bool, check_int, check_number
 from ..robot import TURTLEBOT2
 
@@ -71,13 +69,7 @@ class ShieldParams:
             ``min_person_radius``: the best of 1.0-1.4 m/s and 0.15-0.25 m on env1's and
             env2's validation seeds (a brisk walk is 1.4 m/s).
         person_accel: m/s^2 at which such a person speeds up.
-        back_off_speed: m/s of the backing-off commands (0: never back off). Our choice:
-            the best of 0.1-0.5 m/s on env2's validation seeds (0.3-0.5 alike; faster
-            backing leaves a walker's lane before they come back).
-        remember_behind: m; scan hits within this of the robot are remembered (odom
-            frame) and, once behind it (where the laser does not look), checked as static
-            points (0: not). Our choice: the reach of the fastest backing-off over
-            ``static_horizon`` and then some.
+        back_off_speed: m/s of the backing-off commands (0: never back off).
         speed_steps, turn_steps: how many forward speeds in ``(0, v_max]`` and turn rates
             in ``(0, w_max]`` (each way) make the command set, besides the controller's
             own, a stop and straight ahead.
@@ -99,8 +91,7 @@ class ShieldParams:
     wall_clearance: float = 0.2
     walking_speed: float = 1.4
     person_accel: float = 1.5
-    back_off_speed: float = 0.3
-    remember_behind: float = 1.0
+    back_off_speed: float = 0.1
     speed_steps: int = 4
     turn_steps: int = 3
     v_max: float = TURTLEBOT2.v_max
@@ -134,7 +125,6 @@ class ShieldParams:
         check_number("shield.walking_speed", self.walking_speed, 0, 5, "m/s")
         check_number("shield.person_accel", self.person_accel, 0, 20, "m/s^2", low_open=True)
         check_number("shield.back_off_speed", self.back_off_speed, 0, self.v_max, "m/s")
-        check_number("shield.remember_behind", self.remember_behind, 0, 5, "m")
         check_int("shield.speed_steps", self.speed_steps, 1, 20)
         check_int("shield.turn_steps", self.turn_steps, 1, 20)
         check_number("shield.v_max", self.v_max, 0, 10, "m/s", low_open=True)
@@ -185,8 +175,6 @@ class Shield:
         p = params
         self.times = np.arange(0.0, p.horizon + 1e-9, p.time_step)  # (T,)
         self.static_steps = int(round(p.static_horizon / p.time_step)) + 1
-        self._remembered = np.zeros((0, 2))  # odom-frame hits near the robot
-        self._remembered_at = None  # the pose at which they were last kept
 
     def commands(self, v, w):
         """``(C, 2)`` the command set: the controller's ``(v, w)`` first."""
@@ -248,7 +236,6 @@ class Shield:
             return self.previous
         v = min(max(v, -p.v_max), p.v_max)
         w = min(max(w, -p.w_max), p.w_max)
-        static_points = self._with_remembered(pose, points)
         commands = self.commands(v, w)
         if current is not None and np.all(np.isfinite(current)):
             self.previous = (float(current[0]), float(current[1]))
@@ -258,7 +245,7 @@ class Shield:
             self.previous = (v, w)
             return v, w
         self.last_reason = "people"
-        static_hit = self._static_contact(path[:, :self.static_steps], static_points)
+        static_hit = self._static_contact(path[:, :self.static_steps], points)
         first = np.minimum(person_hit, static_hit)
         safe = np.isinf(first)
         def nearness(a, b):
@@ -278,30 +265,6 @@ class Shield:
             best = pool[np.argmin(distance[pool])]
         self.previous = (float(commands[best, 0]), float(commands[best, 1]))
         return self.previous
-
-    def _with_remembered(self, pose, points):
-        """``(H', 2)`` the scan's hits ``points`` (robot frame) and the remembered ones now
-        behind the robot (``x < 0``); keeps the hits within ``remember_behind`` m, on a
-        5 cm grid so that a standing robot's memory does not grow. A pose farther than
-        that from the last one (the odometry jumped, or the shield was not called for a
-        while) forgets them."""
-        p = self.params
-        points = np.asarray(points, np.float64).reshape(-1, 2)
-        if p.remember_behind <= 0.0:
-            return points
-        last = self._remembered_at
-        moved = math.inf if last is None else math.hypot(pose[0] - last[0], pose[1] - last[1])
-        if moved > p.remember_behind:
-            self._remembered = np.zeros((0, 2))
-        self._remembered_at = pose
-        near = points[np.hypot(points[:, 0], points[:, 1]) <= p.remember_behind]
-        kept = np.concatenate([self._remembered, to_parent(pose, near)])
-        kept = np.unique(np.round(kept / 0.05), axis=0) * 0.05
-        local = to_local(pose, kept)
-        inside = np.hypot(local[:, 0], local[:, 1]) <= p.remember_behind
-        self._remembered = kept[inside]
-        behind = local[inside & (local[:, 0] < 0.0)]
-        return np.concatenate([points, behind])
 
     def _people_contact(self, path, pose, people, points):
         """``(C,)`` s to each command's first intrusion on a person (inf: none), and
