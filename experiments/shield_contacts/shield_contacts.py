@@ -27,6 +27,7 @@ from collections import Counter
 import numpy as np
 import yaml
 
+from cae_explore.frames import to_local, to_parent
 from cae_explore.perception.people import Detections, PeopleParams
 from cae_explore.policy.actor import NumpyActor
 from cae_explore.policy.env import NavigationEnv
@@ -114,8 +115,84 @@ class CertainFallbackShield(RecordingShield):
         return out
 
 
+class ViableShield(Shield):
+    """The shield, also asking of the command it sends that, driven for ``delay`` s, it
+    leaves the robot some command clear of every person (predicted on by ``delay``) for
+    the horizon: a way out a moment on. Contacts had come after more than a second in
+    which no command was clear (``contact_causes.py``)."""
+
+    def __init__(self, params, delay):
+        super().__init__(params)
+        self.delay = delay
+        self.steps_ahead = int(round(delay / params.time_step))
+
+    def command(self, v, w, pose, points, people, current=None):
+        start = self.previous if current is None else (float(current[0]), float(current[1]))
+        self._scene = (pose, np.asarray(points, np.float64).reshape(-1, 2), people, start)
+        out = super().command(v, w, pose, points, people, current)
+        if self.last_reason is not None or len(people.xy) == 0 or self._viable(np.array(out)):
+            return out
+        # clear of people, but with no way out later: choose among the rest
+        self.last_reason, self.previous = "people", start
+        commands = self.commands(*out)
+        path = self.rollout(commands, start)
+        person_hit, person_gap = self._people_contact(path, pose, people, points)
+        static_hit = self._static_contact(path[:, :self.static_steps], points)
+        best = self._replacement(commands, person_hit, person_gap, static_hit)
+        self.previous = (float(commands[best, 0]), float(commands[best, 1]))
+        return self.previous
+
+    def _replacement(self, commands, person_hit, person_gap, static_hit):
+        """The nearest safe command that leaves a way out, else the shield's own choice."""
+        hit = person_hit.copy()
+        while True:
+            best = super()._replacement(commands, hit, person_gap, static_hit)
+            if not np.isinf(min(hit[best], static_hit[best])):  # no safe one left
+                return super()._replacement(commands, person_hit, person_gap, static_hit)
+            if self._viable(commands[best]):
+                return best
+            hit[best] = 0.0  # safe now, but not later
+
+    def _viable(self, command):
+        """Whether some command is clear of people and walls after ``command`` for
+        ``delay`` s (the people on at constant velocity, the walls where they are)."""
+        pose, points, people, start = self._scene
+        p = self.params
+        t = self.times[:self.steps_ahead + 1]
+        x, y = self.rollout(command[None], start)[0, self.steps_ahead]
+        turn = start[1] + np.clip(command[1] - start[1], -p.alpha_max * t, p.alpha_max * t)
+        yaw = float(np.sum(0.5 * (turn[1:] + turn[:-1]) * np.diff(t)))
+        speed = start[0] + np.clip(command[0] - start[0], -p.a_max * t[-1], p.a_max * t[-1])
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        later_pose = (pose[0] + c * x - s * y, pose[1] + s * x + c * y, pose[2] + yaw)
+        later = People(people.xy + self.delay * people.velocity, people.velocity,
+                       people.radius)
+        seen = to_local(later_pose, to_parent(pose, points))
+        escapes = self.commands(float(speed), float(turn[-1]))
+        path = self.rollout(escapes, (float(speed), float(turn[-1])))
+        hit, _ = self._people_contact(path, later_pose, later, seen)
+        static = self._static_contact(path[:, :self.static_steps], seen)
+        return bool(np.isinf(np.minimum(hit, static)).any())
+
+
+class NearSpeedUpShield(Shield):
+    """The shield, predicting the speed-up to ``walking_speed`` only for people within
+    ``reach`` m of the robot (centre to centre): farther, a walker who speeds up is seen
+    doing it in time."""
+
+    def __init__(self, params, reach):
+        super().__init__(params)
+        self.reach = reach
+
+    def _sped_up(self, xy, vel):
+        path, who = super()._sped_up(xy, vel)
+        near = np.hypot(xy[who, 0], xy[who, 1]) <= self.reach
+        return path[:, near], who[near]
+
+
 def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300,
-        tracker_settings=None, turn_back_reach=0.0, fallback="all"):
+        tracker_settings=None, turn_back_reach=0.0, fallback="all", way_out=0.0,
+        speed_up_reach=0.0):
     actor = NumpyActor.load(model)
     limits = actor.observation
     env = NavigationEnv(world, observation=actor.observation,
@@ -127,6 +204,8 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
         params = ShieldParams(**{"v_max": limits.v_max, "w_max": limits.w_max, **settings})
         shield = (TurnBackShield(params, turn_back_reach) if turn_back_reach > 0.0
                   else CertainFallbackShield(params) if fallback == "certain"
+                  else ViableShield(params, way_out) if way_out > 0.0
+                  else NearSpeedUpShield(params, speed_up_reach) if speed_up_reach > 0.0
                   else Shield(params))
         history = []
         while True:
@@ -178,6 +257,10 @@ def main():
                         help="PeopleParams fields, as YAML values (confirm_hits=2)")
     parser.add_argument("--turn-back-reach", type=float, default=0.0, metavar="M",
                         help="also predict every moving person this near turning back now")
+    parser.add_argument("--way-out", type=float, default=0.0, metavar="S",
+                        help="also require of the command sent a way out this many s on")
+    parser.add_argument("--speed-up-reach", type=float, default=0.0, metavar="M",
+                        help="predict the speed-up only for people this near")
     parser.add_argument("--fallback", choices=("all", "certain"), default="all",
                         help="with no command clear of every hazard: the shipped fallback, "
                              "or the command the shield would send for the tracks alone")
@@ -186,11 +269,14 @@ def main():
         return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in items)}
     events, classes = run(args.model, args.world, args.episodes, args.people, fields(args.set),
                           args.first_seed, args.max_steps, fields(args.tracker_set),
-                          args.turn_back_reach, args.fallback)
+                          args.turn_back_reach, args.fallback, args.way_out,
+                          args.speed_up_reach)
     n = sum(events.values())
     settings = ' '.join(args.set + args.tracker_set + (
         [f"turn_back_reach={args.turn_back_reach}"] if args.turn_back_reach else [])
-        + ([f"fallback={args.fallback}"] if args.fallback != "all" else []))
+        + ([f"fallback={args.fallback}"] if args.fallback != "all" else [])
+        + ([f"way_out={args.way_out}"] if args.way_out else [])
+        + ([f"speed_up_reach={args.speed_up_reach}"] if args.speed_up_reach else []))
     print(f"{args.model} {args.world} people={args.people} {settings} episodes={n} "
           + " ".join(f"{e}={events[e] / n:.2f}" for e in ("goal", "collision", "timeout"))
           + " contacts: " + " ".join(f"{c}={classes[c]}" for c in ("behind", "turned", "other")))

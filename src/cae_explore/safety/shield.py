@@ -246,6 +246,16 @@ class Shield:
             return v, w
         self.last_reason = "people"
         static_hit = self._static_contact(path[:, :self.static_steps], points)
+        best = self._replacement(commands, person_hit, person_gap, static_hit)
+        self.previous = (float(commands[best, 0]), float(commands[best, 1]))
+        return self.previous
+
+    def _replacement(self, commands, person_hit, person_gap, static_hit):
+        """The index of the command that replaces the controller's (``commands[0]``), from
+        each command's time to its first contact with a person and with a wall (s, inf:
+        none) and its smallest gap to a person (m)."""
+        p = self.params
+        v, w = commands[0]
         first = np.minimum(person_hit, static_hit)
         safe = np.isinf(first)
         def nearness(a, b):
@@ -263,8 +273,7 @@ class Shield:
             pool = pool[person_gap[pool] >= person_gap[pool].max() - 0.02]
             pool = pool[first[pool] == first[pool].max()]
             best = pool[np.argmin(distance[pool])]
-        self.previous = (float(commands[best, 0]), float(commands[best, 1]))
-        return self.previous
+        return best
 
     def _people_contact(self, path, pose, people, points):
         """``(C,)`` s to each command's first intrusion on a person (inf: none), and
