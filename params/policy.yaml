@@ -38,5 +38,6 @@ shield_turn_at_walls: true  # also predict that a person walking into a wall tur
 shield_wall_clearance: 0.2  # m before a laser hit at which such a person turns, [0, 2]
 shield_back_off_speed: 0.1  # m/s of the shield's backing-off (0: never back), [0, v_max]
 shield_walking_speed: 1.4  # m/s a slower walking person may speed up to (0: never), [0, 5]
+shield_speed_up_reach: 2.5  # m: only people this near the robot are predicted to, [0, 100]
 shield_min_person_radius: 0.25  # m a person's body is taken at least, [0, 2]
 shield_people_max_age: 1.0  # s: people messages older than this are not used, (0, 60]

@@ -170,6 +170,7 @@ class PolicyNodeParams:
         shield_wall_clearance: m before a laser hit at which such a person turns.
         shield_back_off_speed: m/s of the shield's backing-off (0: never back).
         shield_walking_speed: m/s a slower walking person may speed up to (0: never).
+        shield_speed_up_reach: m; only people this near the robot are predicted to.
         shield_min_person_radius: m a person's body is taken at least.
         shield_people_max_age: s (ROS time); people messages older than this are not used
             (the tracker stopped: the shield then passes commands unchanged).
@@ -203,6 +204,7 @@ class PolicyNodeParams:
     shield_wall_clearance: float = ShieldParams.wall_clearance
     shield_back_off_speed: float = ShieldParams.back_off_speed
     shield_walking_speed: float = ShieldParams.walking_speed
+    shield_speed_up_reach: float = ShieldParams.speed_up_reach
     shield_min_person_radius: float = ShieldParams.min_person_radius
     shield_people_max_age: float = 1.0
 

@@ -180,3 +180,15 @@ def test_parameters_are_checked():
         ShieldParams(walking_speed=-1.0)
     with pytest.raises(ParameterError, match="shield.person_accel"):
         ShieldParams(person_accel=0.0)
+
+
+def test_only_a_slow_person_near_the_robot_is_predicted_to_speed_up():
+    # 3.3 m off, walking at 0.3 m/s toward the robot's way: speeding up to a walk, they
+    # would cross it 1.3 m ahead as the robot gets there; but that far, a walker who
+    # speeds up is seen doing it, and the robot drives on.
+    far = person(1.3, 3.0, 0.0, -0.3)
+    assert Shield().command(0.5, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), far) == (0.5, 0.0)
+    everyone = Shield(ShieldParams(speed_up_reach=100.0))
+    assert everyone.command(0.5, 0.0, (0.0, 0.0, 0.0), np.zeros((0, 2)), far) != (0.5, 0.0)
+    with pytest.raises(ParameterError, match="shield.speed_up_reach"):
+        ShieldParams(speed_up_reach=-1.0)

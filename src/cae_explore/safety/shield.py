@@ -14,7 +14,8 @@ once is judged by what it would do), against
   ``wall_clearance`` before it, and that path is checked too (walkers who turned at the end
   of a hall walked into robots that the straight prediction had let stand in their way).
   A person slower than ``walking_speed`` may speed up to it (one who has just turned is
-  slow for a moment), and that path is checked too. The people passed in may include the
+  slow for a moment), and that path is checked too, for people within ``speed_up_reach``
+  (farther, a walker who speeds up is seen doing so in time). The people passed in may include the
   tracker's hypotheses of people out of view (:meth:`~cae_explore.perception.people.PeopleTracker.hazards`);
 * **static points**: the scan's hits (people's included), held still; a replacement is
   unsafe when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s.
@@ -69,6 +70,11 @@ class ShieldParams:
             ``min_person_radius``: the best of 1.0-1.4 m/s and 0.15-0.25 m on env1's and
             env2's validation seeds (a brisk walk is 1.4 m/s).
         person_accel: m/s^2 at which such a person speeds up.
+        speed_up_reach: m, robot centre to person centre; only people this near are
+            predicted to speed up. Our choice: of 2.5 and 3 m (and everyone), 2.5 m kept
+            env2's validation collisions and cut the cafeteria's time on its validation
+            seeds from 79.2 s to 75.8 s (71.1 s without the shield), where walkers 1.3-4.7
+            m away had been credited with a brisk walk (experiments/shield_contacts).
         back_off_speed: m/s of the backing-off commands (0: never back off).
         speed_steps, turn_steps: how many forward speeds in ``(0, v_max]`` and turn rates
             in ``(0, w_max]`` (each way) make the command set, besides the controller's
@@ -91,6 +97,7 @@ class ShieldParams:
     wall_clearance: float = 0.2
     walking_speed: float = 1.4
     person_accel: float = 1.5
+    speed_up_reach: float = 2.5
     back_off_speed: float = 0.1
     speed_steps: int = 4
     turn_steps: int = 3
@@ -124,6 +131,7 @@ class ShieldParams:
         check_number("shield.wall_clearance", self.wall_clearance, 0, 2, "m")
         check_number("shield.walking_speed", self.walking_speed, 0, 5, "m/s")
         check_number("shield.person_accel", self.person_accel, 0, 20, "m/s^2", low_open=True)
+        check_number("shield.speed_up_reach", self.speed_up_reach, 0, 100, "m")
         check_number("shield.back_off_speed", self.back_off_speed, 0, self.v_max, "m/s")
         check_int("shield.speed_steps", self.speed_steps, 1, 20)
         check_int("shield.turn_steps", self.turn_steps, 1, 20)
@@ -343,12 +351,13 @@ class Shield:
 
     def _sped_up(self, xy, vel):
         """``(T, Q, 2)`` the paths of the ``Q`` moving people (at ``xy``, walking at
-        ``vel``, both ``(P, 2)`` in the robot frame) slower than ``walking_speed``, speeding
-        up to it along their heading at ``person_accel``, and ``(Q,)`` which people they
-        are."""
+        ``vel``, both ``(P, 2)`` in the robot frame) within ``speed_up_reach`` and slower
+        than ``walking_speed``, speeding up to it along their heading at ``person_accel``,
+        and ``(Q,)`` which people they are."""
         p = self.params
         speed = np.hypot(vel[:, 0], vel[:, 1])
-        who = np.flatnonzero((speed > 0.1) & (speed < p.walking_speed))
+        near = np.hypot(xy[:, 0], xy[:, 1]) <= p.speed_up_reach
+        who = np.flatnonzero((speed > 0.1) & (speed < p.walking_speed) & near)
         if len(who) == 0:
             return np.zeros((len(self.times), 0, 2)), who
         walked = self._speeding_up(speed[who][None, :], self.times[:, None])  # (T, Q) m
