@@ -12,10 +12,9 @@ Per contact, from the last ``--window`` s before it:
 and the contact's class as ``shield_contacts.py`` gives it.
 
     tools/env.sh python experiments/shield_contacts/contact_causes.py worlds/env2.yaml \
-        --episodes 300 --first-seed 2147485648
+        --episodes 300 --first-seed 2147485648 [--set speed_up_reach=100]
 """
 import argparse
-import math
 import sys
 from pathlib import Path
 
@@ -28,10 +27,10 @@ import numpy as np  # noqa: E402
 from cae_explore.perception.people import PeopleParams  # noqa: E402
 from cae_explore.policy.actor import NumpyActor  # noqa: E402
 from cae_explore.policy.env import NavigationEnv  # noqa: E402
-from cae_explore.policy.evaluate import pedestrian_gaps  # noqa: E402
 from cae_explore.policy.observation import scale_action  # noqa: E402
 from cae_explore.safety import SafetyLayer, SafetyParams, ShieldParams, people_now  # noqa: E402
-from shield_contacts import RecordingShield, classify, true_people  # noqa: E402
+from shield_contacts import (RecordingShield, classify, nearest_walker, settings_from,  # noqa: E402
+                             true_people)
 
 
 def main():
@@ -42,6 +41,8 @@ def main():
     parser.add_argument("--first-seed", type=int, required=True)
     parser.add_argument("--window", type=float, default=1.5, help="s")
     parser.add_argument("--near", type=float, default=0.6, help="m")
+    parser.add_argument("--set", nargs="*", default=[], metavar="FIELD=VALUE",
+                        help="ShieldParams fields, as YAML values (speed_up_reach=100)")
     args = parser.parse_args()
     actor = NumpyActor.load(args.model)
     limits = actor.observation
@@ -51,7 +52,8 @@ def main():
     for k in range(args.episodes):
         obs, _ = env.reset(seed=args.first_seed + k)
         layer = SafetyLayer(SafetyParams(v_max=limits.v_max, w_max=limits.w_max))
-        shield = RecordingShield(ShieldParams(v_max=limits.v_max, w_max=limits.w_max))
+        shield = RecordingShield(ShieldParams(
+            **{"v_max": limits.v_max, "w_max": limits.w_max, **settings_from(args.set)}))
         history = []  # per step: (hazard xy (H, 2), true people xy (P, 2), clear, changed)
         bearings = []
         while True:
@@ -64,11 +66,7 @@ def main():
                             shield.last_reason is not None))
             v, w = layer.filter(now, v, w, points, now, now)
             obs, _, terminated, truncated, info = env.drive(v, w)
-            peds, gt = env.result.pedestrians, env.result.ground_truth
-            nearest = int(np.argmin(pedestrian_gaps(env)))
-            bearing = math.atan2(peds[nearest, 1] - gt.y, peds[nearest, 0] - gt.x) - gt.yaw
-            bearings.append((nearest, math.remainder(bearing, math.tau),
-                             peds[nearest, 2:4].copy()))
+            bearings.append(nearest_walker(env))
             if terminated or truncated:
                 break
         if info["event"] != "collision":

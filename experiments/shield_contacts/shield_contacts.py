@@ -47,6 +47,20 @@ def true_people(env):
     return People(xy, peds[:, 2:4] @ rot.T, peds[:, 4].copy())
 
 
+def settings_from(items):
+    """``{field: value}`` from ``FIELD=VALUE`` strings, the values read as YAML."""
+    return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in items)}
+
+
+def nearest_walker(env):
+    """``(index, bearing, velocity)`` of the simulator's walker nearest the robot (edge to
+    edge): bearing in rad off the robot's heading, velocity ``(2,)`` m/s."""
+    peds, gt = env.result.pedestrians, env.result.ground_truth
+    nearest = int(np.argmin(pedestrian_gaps(env)))
+    bearing = math.atan2(peds[nearest, 1] - gt.y, peds[nearest, 0] - gt.x) - gt.yaw
+    return nearest, math.remainder(bearing, math.tau), peds[nearest, 2:4].copy()
+
+
 def classify(history):
     """The class of a contact from ``history``: per step ``(bearing, velocity)`` of the
     walker who made it, bearing in rad off the robot's heading, the last step last."""
@@ -76,18 +90,17 @@ class TurnBackShield(Shield):
 
 
 class RecordingShield(Shield):
-    """The shield, recording in ``clear`` whether some command of its set was clear of
-    every person (and of the walls) at the last :meth:`command`."""
+    """The shield, recording in ``clear`` whether, at the last :meth:`command`, the
+    controller's command was clear of people or some command of the set was clear of every
+    person and of the walls."""
 
     def command(self, v, w, pose, points, people, current=None):
-        self.clear = True
+        self.clear = True  # (stays so when the controller's command passes)
         return super().command(v, w, pose, points, people, current)
 
-    def _people_contact(self, path, pose, people, points):
-        hit, gap = super()._people_contact(path, pose, people, points)
-        static = self._static_contact(path[:, :self.static_steps], points)
-        self.clear = bool(np.isinf(np.minimum(hit, static)).any())
-        return hit, gap
+    def _replacement(self, commands, person_hit, person_gap, static_hit):
+        self.clear = bool(np.isinf(np.minimum(person_hit, static_hit)).any())
+        return super()._replacement(commands, person_hit, person_gap, static_hit)
 
 
 class CertainFallbackShield(RecordingShield):
@@ -163,8 +176,7 @@ class ViableShield(Shield):
         turn = start[1] + np.clip(command[1] - start[1], -p.alpha_max * t, p.alpha_max * t)
         yaw = float(np.sum(0.5 * (turn[1:] + turn[:-1]) * np.diff(t)))
         speed = start[0] + np.clip(command[0] - start[0], -p.a_max * t[-1], p.a_max * t[-1])
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        later_pose = (pose[0] + c * x - s * y, pose[1] + s * x + c * y, pose[2] + yaw)
+        later_pose = (*to_parent(pose, (x, y)), pose[2] + yaw)
         later = People(people.xy + self.delay * people.velocity, people.velocity,
                        people.radius)
         seen = to_local(later_pose, to_parent(pose, points))
@@ -175,24 +187,8 @@ class ViableShield(Shield):
         return bool(np.isinf(np.minimum(hit, static)).any())
 
 
-class NearSpeedUpShield(Shield):
-    """The shield, predicting the speed-up to ``walking_speed`` only for people within
-    ``reach`` m of the robot (centre to centre): farther, a walker who speeds up is seen
-    doing it in time."""
-
-    def __init__(self, params, reach):
-        super().__init__(params)
-        self.reach = reach
-
-    def _sped_up(self, xy, vel):
-        path, who = super()._sped_up(xy, vel)
-        near = np.hypot(xy[who, 0], xy[who, 1]) <= self.reach
-        return path[:, near], who[near]
-
-
 def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_steps=300,
-        tracker_settings=None, turn_back_reach=0.0, fallback="all", way_out=0.0,
-        speed_up_reach=0.0):
+        tracker_settings=None, turn_back_reach=0.0, fallback="all", way_out=0.0):
     actor = NumpyActor.load(model)
     limits = actor.observation
     env = NavigationEnv(world, observation=actor.observation,
@@ -205,7 +201,6 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
         shield = (TurnBackShield(params, turn_back_reach) if turn_back_reach > 0.0
                   else CertainFallbackShield(params) if fallback == "certain"
                   else ViableShield(params, way_out) if way_out > 0.0
-                  else NearSpeedUpShield(params, speed_up_reach) if speed_up_reach > 0.0
                   else Shield(params))
         history = []
         while True:
@@ -226,11 +221,7 @@ def run(model, world, episodes, source, settings, first_seed=UNSEEN_SEED, max_st
             v, w = shield.command(v, w, env.odom_pose, points, people, layer.previous)
             v, w = layer.filter(now, v, w, points, now, now)
             obs, _, terminated, truncated, info = env.drive(v, w)
-            peds, gt = env.result.pedestrians, env.result.ground_truth
-            nearest = int(np.argmin(pedestrian_gaps(env)))
-            bearing = math.atan2(peds[nearest, 1] - gt.y, peds[nearest, 0] - gt.x) - gt.yaw
-            history.append((nearest, math.remainder(bearing, math.tau),
-                            peds[nearest, 2:4].copy()))
+            history.append(nearest_walker(env))
             if terminated or truncated:
                 break
         events[info["event"]] += 1
@@ -259,24 +250,18 @@ def main():
                         help="also predict every moving person this near turning back now")
     parser.add_argument("--way-out", type=float, default=0.0, metavar="S",
                         help="also require of the command sent a way out this many s on")
-    parser.add_argument("--speed-up-reach", type=float, default=0.0, metavar="M",
-                        help="predict the speed-up only for people this near")
     parser.add_argument("--fallback", choices=("all", "certain"), default="all",
                         help="with no command clear of every hazard: the shipped fallback, "
                              "or the command the shield would send for the tracks alone")
     args = parser.parse_args()
-    def fields(items):
-        return {k: yaml.safe_load(v) for k, v in (item.split("=", 1) for item in items)}
-    events, classes = run(args.model, args.world, args.episodes, args.people, fields(args.set),
-                          args.first_seed, args.max_steps, fields(args.tracker_set),
-                          args.turn_back_reach, args.fallback, args.way_out,
-                          args.speed_up_reach)
+    events, classes = run(args.model, args.world, args.episodes, args.people, settings_from(args.set),
+                          args.first_seed, args.max_steps, settings_from(args.tracker_set),
+                          args.turn_back_reach, args.fallback, args.way_out)
     n = sum(events.values())
     settings = ' '.join(args.set + args.tracker_set + (
         [f"turn_back_reach={args.turn_back_reach}"] if args.turn_back_reach else [])
         + ([f"fallback={args.fallback}"] if args.fallback != "all" else [])
-        + ([f"way_out={args.way_out}"] if args.way_out else [])
-        + ([f"speed_up_reach={args.speed_up_reach}"] if args.speed_up_reach else []))
+        + ([f"way_out={args.way_out}"] if args.way_out else []))
     print(f"{args.model} {args.world} people={args.people} {settings} episodes={n} "
           + " ".join(f"{e}={events[e] / n:.2f}" for e in ("goal", "collision", "timeout"))
           + " contacts: " + " ".join(f"{c}={classes[c]}" for c in ("behind", "turned", "other")))

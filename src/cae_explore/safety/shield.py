@@ -15,8 +15,9 @@ once is judged by what it would do), against
   of a hall walked into robots that the straight prediction had let stand in their way).
   A person slower than ``walking_speed`` may speed up to it (one who has just turned is
   slow for a moment), and that path is checked too, for people within ``speed_up_reach``
-  (farther, a walker who speeds up is seen doing so in time). The people passed in may include the
-  tracker's hypotheses of people out of view (:meth:`~cae_explore.perception.people.PeopleTracker.hazards`);
+  (farther, a walker who speeds up is seen doing so in time). The people passed in may
+  include the tracker's hypotheses of people out of view
+  (:meth:`~cae_explore.perception.people.PeopleTracker.hazards`);
 * **static points**: the scan's hits (people's included), held still; a replacement is
   unsafe when the robot comes within ``static_margin`` of a hit within ``static_horizon`` s.
 
